@@ -1,0 +1,47 @@
+# One entry point for the whole stack. See README.md.
+#   make demo   install what is missing, build, run the main job headless
+#   make test   install, build, run every gtest/rostest + format check; last line "N passed, N failed"
+#   make bench  Google Benchmark binaries of the cores
+SHELL := /bin/bash
+WS    := $(CURDIR)/catkin_ws
+# Debian's ROS needs Debian's python3 (the machine's pyenv python lacks catkin_pkg).
+ROSENV := export PATH=/usr/bin:$$PATH; export ROS_HOME=$(WS)/.ros_home; export ROS_LOG_DIR=$(WS)/.ros_home/log;
+CATKIN := $(ROSENV) cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
+JOBS  ?= 2
+VEHICLES := config/vehicles/auriga_off_off.yaml config/vehicles/auriga_off_on.yaml
+
+.PHONY: all deps build test demo bench format format-check clean
+
+all: build
+
+deps:
+	@bash scripts/install_deps.sh
+
+build: deps
+	@$(CATKIN) -j$(JOBS) 2>&1 | tail -n 40; exit $${PIPESTATUS[0]}
+
+test: build
+	@rm -rf $(WS)/build/test_results
+	@$(CATKIN) -j$(JOBS) run_tests > $(WS)/build/run_tests.log 2>&1; \
+	  rc=$$?; tail -n 30 $(WS)/build/run_tests.log; \
+	  if [ $$rc -ne 0 ]; then echo "[test] catkin_make run_tests exited $$rc (see $(WS)/build/run_tests.log)"; fi
+	@bash scripts/format_check.sh --junit $(WS)/build/test_results/format/format_check.xml || true
+	@$(ROSENV) /usr/bin/python3 scripts/test_summary.py $(WS)/build/test_results
+
+demo: build
+	@$(ROSENV) source $(WS)/devel/setup.bash && \
+	  for f in $(VEHICLES); do rosrun auriga_trailers compute_limits $$f || exit 1; echo; done && \
+	  /usr/bin/python3 scripts/table1.py $(VEHICLES)
+
+bench: build
+	@$(ROSENV) source $(WS)/devel/setup.bash && \
+	  for b in $(WS)/devel/lib/*/bench_*; do echo "== $$(basename $$b)"; $$b --benchmark_min_time=0.2 || exit 1; done
+
+format:
+	@bash scripts/format_check.sh --fix
+
+format-check:
+	@bash scripts/format_check.sh
+
+clean:
+	rm -rf $(WS)/build $(WS)/devel $(WS)/.ros_home

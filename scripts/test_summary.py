@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Counts test cases in every JUnit XML under a folder and prints 'N passed, N failed'.
+
+Exits non-zero when any case failed or errored, when a result file is unreadable,
+or when no test ran at all (a run that tests nothing must not look green).
+"""
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+
+def count(path):
+    """Returns (passed, failed, skipped, failed_names) for one JUnit file."""
+    root = ET.parse(path).getroot()
+    passed = failed = skipped = 0
+    names = []
+    for case in root.iter("testcase"):
+        outcome = [c.tag for c in case if c.tag in ("failure", "error", "skipped")]
+        if "failure" in outcome or "error" in outcome:
+            failed += 1
+            names.append(f"{case.get('classname', '?')}.{case.get('name', '?')}")
+        elif "skipped" in outcome:
+            skipped += 1
+        else:
+            passed += 1
+    # rostest reports a test file that never produced results as a suite-level error.
+    if passed + failed + skipped == 0 and int(root.get("errors", 0) or 0) + int(root.get("failures", 0) or 0) > 0:
+        failed += 1
+        names.append(f"{path.name} (suite error, no test cases)")
+    return passed, failed, skipped, names
+
+
+def main():
+    folder = Path(sys.argv[1] if len(sys.argv) > 1 else "catkin_ws/build/test_results")
+    files = sorted(folder.rglob("*.xml"))
+    passed = failed = skipped = 0
+    failures = []
+    for f in files:
+        try:
+            p, fl, s, names = count(f)
+        except ET.ParseError as e:
+            p, fl, s, names = 0, 1, 0, [f"{f}: unreadable JUnit file ({e})"]
+        passed += p
+        failed += fl
+        skipped += s
+        failures += names
+    for name in failures:
+        print(f"FAILED: {name}")
+    if not files or passed + failed == 0:
+        print(f"no test results found under {folder}")
+        failed = max(failed, 1)
+    line = f"{passed} passed, {failed} failed"
+    if skipped:
+        line += f", {skipped} skipped"
+    print(line)
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
