@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.16)
+project(auriga_trailers)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS roscpp)
+find_package(yaml-cpp REQUIRED)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES auriga_trailers_core
+  CATKIN_DEPENDS roscpp
+  DEPENDS YAML_CPP
+)
+
+# --- ROS-free core: vehicle description, kinematics, curvature limits ---------------------------
+add_library(auriga_trailers_core
+  src/vehicle_config.cpp
+  src/kinematics.cpp
+  src/curvature_limits.cpp
+)
+target_include_directories(auriga_trailers_core PUBLIC include)
+target_link_libraries(auriga_trailers_core PUBLIC yaml-cpp)
+
+add_executable(compute_limits src/compute_limits_main.cpp)
+target_link_libraries(compute_limits auriga_trailers_core)
+
+add_executable(identify_lengths src/identify_lengths_main.cpp)
+target_link_libraries(identify_lengths auriga_trailers_core)
+
+install(TARGETS auriga_trailers_core compute_limits identify_lengths
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+# --- benchmarks (make bench) -----------------------------------------------------------------------
+if(benchmark_FOUND)
+  add_executable(bench_kinematics bench/bench_kinematics.cpp)
+  target_link_libraries(bench_kinematics auriga_trailers_core benchmark::benchmark)
+  target_compile_definitions(bench_kinematics PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+  set_target_properties(bench_kinematics PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+# --- tests ---------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_vehicle_config test/test_vehicle_config.cpp
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test)
+  target_link_libraries(test_vehicle_config auriga_trailers_core)
+  target_compile_definitions(test_vehicle_config PRIVATE
+    CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+
+  catkin_add_gtest(test_kinematics test/test_kinematics.cpp)
+  target_link_libraries(test_kinematics auriga_trailers_core)
+
+  catkin_add_gtest(test_curvature_limits test/test_curvature_limits.cpp)
+  target_link_libraries(test_curvature_limits auriga_trailers_core)
+  target_compile_definitions(test_curvature_limits PRIVATE
+    CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+endif()

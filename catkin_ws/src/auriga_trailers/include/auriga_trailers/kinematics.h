@@ -1,0 +1,146 @@
+// Kinematics of a tractor with N passive single-axle trailers, any mix of on- and off-axle hitches.
+// ROS-free. Conventions of ../shared/reference/kinematics.md: REP-103 body frames (x forward,
+// y left), unit 0 = tractor, units 1..N = trailers, beta_i = theta_{i-1} - theta_i, and every
+// twist is that of the unit's axle midpoint in its own body frame (v < 0 when moving backwards).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "auriga_trailers/vehicle_config.h"
+
+namespace auriga_trailers {
+
+/// Linear and angular speed of one unit's axle midpoint.
+struct Twist2D {
+  double v = 0.0;  ///< [m/s] along the unit's x axis
+  double w = 0.0;  ///< [rad/s] yaw rate, positive counter-clockwise
+};
+
+struct Pose2D {
+  double x = 0.0;      ///< [m]
+  double y = 0.0;      ///< [m]
+  double theta = 0.0;  ///< [rad]
+};
+
+/// Steady state of the whole chain turning about one centre.
+struct SteadyState {
+  bool exists = false;        ///< false when some R_i^2 would be negative
+  std::vector<double> radii;  ///< [m] R_0..R_N of the axle midpoints
+  std::vector<double> beta;   ///< [rad] beta_1..beta_N (index 0 is hitch 1)
+};
+
+/// Geometry of the chain: L_i (i = 1..N) and Lh_i (i = 0..N). Immutable, cheap to copy.
+class TrailerChain {
+ public:
+  explicit TrailerChain(const VehicleConfig& config);
+  /// `lengths` = L_1..L_N, `hitch_offsets` = Lh_0..Lh_{N-1} (Lh_N does not affect the chain).
+  TrailerChain(std::vector<double> lengths, std::vector<double> hitch_offsets);
+
+  std::size_t numTrailers() const { return lengths_.size(); }
+  std::size_t numUnits() const { return lengths_.size() + 1; }
+  double length(std::size_t i) const { return lengths_[i - 1]; }         ///< L_i, i = 1..N
+  double hitchOffset(std::size_t unit) const { return offsets_[unit]; }  ///< Lh_unit, 0..N-1
+  bool onAxle(std::size_t i) const { return offsets_[i - 1] == 0.0; }    ///< hitch i on-axle
+
+  /// Physical chain, one hitch: twist of unit i from unit i-1's twist and beta_i.
+  static Twist2D nextUnit(const Twist2D& prev, double beta, double length, double prev_offset);
+
+  /// Twists of every unit (`units` has numUnits() entries) from the tractor's twist and the hitch
+  /// angles (`beta` has numTrailers() entries). Allocation-free.
+  void propagate(const Twist2D& tractor, const double* beta, Twist2D* units) const;
+
+  /// dbeta_i/dt for every hitch. Allocation-free.
+  void hitchRates(const Twist2D& tractor, const double* beta, double* beta_dot) const;
+
+  /// Axle-midpoint poses of every unit from the tractor pose and the hitch angles.
+  void poses(const Pose2D& tractor, const double* beta, Pose2D* units) const;
+
+  /// Position of the hitch behind `unit` (0..N-1), in the world, given that unit's pose.
+  Pose2D hitchPoint(const Pose2D& unit_pose, std::size_t unit) const;
+
+  /// Steady state for a tractor curvature g0 [1/m] (forward study, from the tractor backwards).
+  SteadyState steadyStateFromTractor(double g0) const;
+  /// Steady state for a last-trailer curvature gN [1/m] (backward study, towards the tractor).
+  SteadyState steadyStateFromLast(double gN) const;
+
+ private:
+  std::vector<double> lengths_;  // L_1..L_N
+  std::vector<double> offsets_;  // Lh_0..Lh_{N-1}
+};
+
+/// Virtual-tractor set-point propagation (paper section 2.2): from a set-point of the last trailer
+/// to the tractor's twist, hitch by hitch, using the measured hitch angles.
+///
+/// Off-axle hitches (Lh_{i-1} != 0) are inverted exactly. Through an on-axle hitch the trailer's
+/// yaw rate does not depend on w_{i-1}, so its curvature g_i is reached by steering the hitch angle
+/// towards beta_ref = atan(L_i g_i) with the proportional law
+///     w_{i-1} = w_i + (k / L_i) |v_{i-1}| (beta_ref - beta_i),  v_{i-1} = v_i cos b + L_i w_i sin
+///     b.
+/// Linearised, the hitch error decays as exp(-(k -+ cos(beta)) s / L_i) over the distance s
+/// travelled (minus sign when pushing), so k > 1 makes the pushed hitch converge and k = 2 gives
+/// a decay length of at most L_i whatever the speed. Validated in reverse by the gtests.
+///
+/// Runs on the vehicle every control cycle: no allocation, no exceptions, O(N).
+class SetpointPropagator {
+ public:
+  SetpointPropagator(const TrailerChain& chain, double on_axle_gain);
+
+  /// `last`: set-point of unit N (its own frame, v < 0 when reversing). `beta`: measured hitch
+  /// angles beta_1..beta_N. `units`, when non-null, receives the set-points of units 0..N.
+  /// Returns the tractor's twist.
+  Twist2D propagate(const Twist2D& last, const double* beta, Twist2D* units = nullptr) const;
+
+  /// One hitch: set-point of unit i-1 from unit i's, with gain k (ignored off-axle).
+  static Twist2D previousUnit(const Twist2D& unit, double beta, double length, double prev_offset,
+                              double on_axle_gain);
+
+  double onAxleGain() const { return gain_; }
+
+ private:
+  TrailerChain chain_;
+  double gain_;
+};
+
+/// State of the whole combination for integration: tractor pose and hitch angles.
+struct ChainState {
+  Pose2D tractor;
+  std::vector<double> beta;  ///< [rad] beta_1..beta_N
+};
+
+/// Integrates ChainState under a tractor twist held constant over a step (classic RK4).
+/// Holds its own scratch buffers: step() allocates nothing. Not thread-safe.
+class ChainIntegrator {
+ public:
+  explicit ChainIntegrator(const TrailerChain& chain);
+  void step(ChainState& state, const Twist2D& tractor, double dt);
+  const TrailerChain& chain() const { return chain_; }
+
+ private:
+  void derivative(const double* x, const Twist2D& tractor, double* dx) const;
+  TrailerChain chain_;
+  std::vector<double> x_, k1_, k2_, k3_, k4_, tmp_;
+  mutable std::vector<Twist2D> units_;
+};
+
+/// First-order actuator of the tractor, as its motor controller delivers it: the commanded twist
+/// is saturated by scaling v and w together (curvature kept) so that no track exceeds its speed,
+/// the Ackermann curvature is bounded by its mechanism, and each track (differential) or the
+/// speed and curvature (Ackermann) follow with the motor time constant.
+class TractorActuator {
+ public:
+  explicit TractorActuator(const TractorConfig& config);
+  /// Saturation applied to a command, without dynamics.
+  Twist2D saturate(const Twist2D& command) const;
+  /// Advances the actuator by dt towards `command` and returns the delivered twist.
+  Twist2D step(const Twist2D& command, double dt);
+  Twist2D output() const;
+  void reset(const Twist2D& twist = {});
+
+ private:
+  TractorConfig config_;
+  double left_ = 0.0, right_ = 0.0;  // [m/s] differential track speeds
+  double v_ = 0.0, g_ = 0.0;         // [m/s], [1/m] Ackermann speed and curvature
+};
+
+}  // namespace auriga_trailers

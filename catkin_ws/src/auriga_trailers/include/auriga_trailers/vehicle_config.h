@@ -1,0 +1,105 @@
+// Vehicle description of an N-trailer combination, loaded from one YAML file per configuration.
+// ROS-free. SI units inside (m, s, rad); the YAML gives angles in degrees, converted on load.
+#pragma once
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace auriga_trailers {
+
+/// Thrown by the loader. The message names the key, the offending value and the allowed range.
+class ConfigError : public std::runtime_error {
+ public:
+  explicit ConfigError(const std::string& what) : std::runtime_error(what) {}
+};
+
+enum class SteeringType { kDifferential, kAckermann };
+
+/// Box used for drawing, collision checks and ray casting, in the unit's body frame.
+struct BodyBox {
+  double front = 0.0;   ///< [m] from the axle midpoint to the front face, positive ahead
+  double rear = 0.0;    ///< [m] from the axle midpoint to the rear face, positive behind
+  double width = 0.0;   ///< [m]
+  double height = 0.0;  ///< [m]
+};
+
+struct TractorConfig {
+  SteeringType type = SteeringType::kDifferential;
+  /// [1/m] mechanical bound of |w/v|; +inf for a differential drive (it can turn on the spot).
+  double max_curvature = std::numeric_limits<double>::infinity();
+  double hitch_offset = 0.0;     ///< [m] axle midpoint to its rear hitch, positive behind
+  double wheelbase = 0.0;        ///< [m] Ackermann only: front to rear axle
+  double track_width = 0.55;     ///< [m] effective track of the differential model
+  double max_track_speed = 1.0;  ///< [m/s] per track; the vehicle's top speed in a straight line
+  double motor_time_constant = 0.10;  ///< [s] first-order lag of each track's speed loop
+  double control_period = 0.01;       ///< [s] the motor controller's speed loop period
+  BodyBox body{0.62, 0.62, 0.75, 0.84};
+};
+
+struct TrailerConfig {
+  std::string name;
+  double length = 0.0;        ///< [m] L_i: front hitch to this trailer's axle
+  double hitch_offset = 0.0;  ///< [m] Lh_i: axle to the rear hitch; 0 = next trailer on-axle
+  double hitch_limit = 0.0;   ///< [rad] beta_i_max, limit of the hitch in front of this trailer
+  BodyBox body;               ///< defaults derived from length and hitch_offset when absent
+};
+
+/// Settings of the off-line transient refinement of the curvature limits (curvature_limits.h).
+struct TransientConfig {
+  double speed = 0.5;              ///< [m/s] leading-unit speed during the test manoeuvres
+  double wheel_rate = 4.18879;     ///< [rad/s] fastest wheel swing a driver makes (240 deg/s)
+  double wheel_limit = 1.0471976;  ///< [rad] theta_m, the haptic wheel's bound (60 deg)
+  double settle_distance = 15.0;   ///< [m] travelled at each lock before the next swing
+  double margin = 0.0;             ///< [rad] required clearance below every hitch limit
+  double tolerance = 1e-3;         ///< [1/m] bisection tolerance of the refined limit
+  double integration_step = 1e-3;  ///< [s] plant integration step (RK4)
+};
+
+/// Set-point propagation in reverse (kinematics.h, SetpointPropagator).
+struct ReverseConfig {
+  /// Dimensionless gain k*L of the on-axle proportional law w_{i-1} = w_i + k|v| (beta_ref-beta),
+  /// with k = on_axle_gain / L_i. Must exceed 1 for the pushed hitch to converge (kinematics.md).
+  double on_axle_gain = 2.0;
+};
+
+/// Optional values reported elsewhere for this configuration (e.g. the paper's Table 1), printed
+/// beside the computed ones for comparison. NaN when absent.
+struct ReferenceLimits {
+  double forward = std::numeric_limits<double>::quiet_NaN();   ///< [1/m]
+  double backward = std::numeric_limits<double>::quiet_NaN();  ///< [1/m]
+};
+
+struct VehicleConfig {
+  std::string name;  ///< defaults to the file's stem
+  std::string description;
+  TractorConfig tractor;
+  std::vector<TrailerConfig> trailers;  ///< from the tractor backwards, at least one
+  TransientConfig transient;
+  ReverseConfig reverse;
+  ReferenceLimits reference;
+
+  std::size_t numTrailers() const { return trailers.size(); }
+  /// L_i for hitch i = 1..N.
+  double length(std::size_t i) const { return trailers.at(i - 1).length; }
+  /// Lh_{i} of unit i = 0..N (0: the tractor).
+  double hitchOffset(std::size_t unit) const {
+    return unit == 0 ? tractor.hitch_offset : trailers.at(unit - 1).hitch_offset;
+  }
+  /// True when trailer i (1..N) is hitched on the axle of unit i-1.
+  bool onAxle(std::size_t i) const { return hitchOffset(i - 1) == 0.0; }
+};
+
+/// Parses and validates a vehicle description given as YAML text. `source` names it in errors.
+/// Throws ConfigError on the first invalid or unknown key; never returns a half-valid config.
+VehicleConfig parseVehicleConfig(const std::string& yaml_text,
+                                 const std::string& source = "<yaml>");
+
+/// Reads `path` and parses it (name defaults to the file's stem).
+VehicleConfig loadVehicleConfig(const std::string& path);
+
+/// Checks a config built in code with the same rules as the loader. Throws ConfigError.
+void validateVehicleConfig(const VehicleConfig& config, const std::string& source = "<config>");
+
+}  // namespace auriga_trailers

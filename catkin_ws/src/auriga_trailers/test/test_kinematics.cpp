@@ -1,0 +1,257 @@
+// Pure kinematics: no roscore.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "auriga_trailers/kinematics.h"
+
+using namespace auriga_trailers;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// Closed-loop reverse drive: the last trailer's set-point is propagated from the hitch angles
+/// every `period`, applied to the tractor instantly (no actuator lag), integrated with RK4.
+struct ReverseLoop {
+  TrailerChain chain;
+  SetpointPropagator propagator;
+  ChainIntegrator integrator;
+  ChainState state;
+
+  ReverseLoop(const TrailerChain& c, double gain) : chain(c), propagator(c, gain), integrator(c) {
+    state.beta.assign(c.numTrailers(), 0.0);
+  }
+  void run(const Twist2D& last, double seconds, double period = 0.01) {
+    const int cycles = static_cast<int>(seconds / period);
+    for (int k = 0; k < cycles; ++k) {
+      const Twist2D cmd = propagator.propagate(last, state.beta.data());
+      for (int j = 0; j < 10; ++j) integrator.step(state, cmd, period / 10);
+    }
+  }
+  Twist2D lastTwist(const Twist2D& tractor) const {
+    std::vector<Twist2D> u(chain.numUnits());
+    chain.propagate(tractor, state.beta.data(), u.data());
+    return u.back();
+  }
+};
+
+TrailerChain offOff() { return TrailerChain({1.2, 0.55}, {1.1, 0.4}); }
+TrailerChain offOn() { return TrailerChain({1.6, 0.55}, {1.1, 0.0}); }
+
+}  // namespace
+
+TEST(Kinematics, NextUnitMatchesHandComputedCases) {
+  // Straight: the trailer moves with the tractor.
+  Twist2D t = TrailerChain::nextUnit({1.0, 0.0}, 0.0, 1.0, 0.5);
+  EXPECT_NEAR(t.v, 1.0, 1e-12);
+  EXPECT_NEAR(t.w, 0.0, 1e-12);
+  // On-axle, tractor spinning in place: the hitch does not move, the trailer does not either.
+  t = TrailerChain::nextUnit({0.0, 1.0}, 0.3, 1.0, 0.0);
+  EXPECT_NEAR(t.v, 0.0, 1e-12);
+  EXPECT_NEAR(t.w, 0.0, 1e-12);
+  // Hitch at 90 deg on-axle: the trailer only rotates, w = v / L.
+  t = TrailerChain::nextUnit({2.0, 0.0}, M_PI / 2, 0.5, 0.0);
+  EXPECT_NEAR(t.v, 0.0, 1e-12);
+  EXPECT_NEAR(t.w, 4.0, 1e-12);
+}
+
+TEST(Kinematics, InverseOfForwardIsIdentityOffAxle) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> len(0.3, 3.0), ang(-80 * kDeg, 80 * kDeg), sp(-2, 2);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const std::size_t n = 1 + trial % 10;
+    std::vector<double> l(n), lh(n), beta(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      l[i] = len(rng);
+      lh[i] = len(rng);  // off-axle everywhere
+      beta[i] = ang(rng);
+    }
+    const TrailerChain chain(l, lh);
+    const SetpointPropagator prop(chain, 2.0);
+    const Twist2D tractor{sp(rng), sp(rng)};
+    std::vector<Twist2D> fwd(n + 1), inv(n + 1);
+    chain.propagate(tractor, beta.data(), fwd.data());
+    const Twist2D back = prop.propagate(fwd[n], beta.data(), inv.data());
+    ASSERT_NEAR(back.v, tractor.v, 1e-9 * (1 + std::abs(tractor.v))) << "trial " << trial;
+    ASSERT_NEAR(back.w, tractor.w, 1e-9 * (1 + std::abs(tractor.w))) << "trial " << trial;
+    for (std::size_t i = 0; i <= n; ++i) {
+      ASSERT_NEAR(inv[i].v, fwd[i].v, 1e-9 * (1 + std::abs(fwd[i].v)));
+      ASSERT_NEAR(inv[i].w, fwd[i].w, 1e-9 * (1 + std::abs(fwd[i].w)));
+    }
+  }
+}
+
+TEST(Kinematics, OnAxleSpeedLineIsExactAtSteadyState) {
+  // At the steady hitch angle the proportional term vanishes and the inverse is consistent.
+  const double l = 0.8, g = 0.5, beta = std::atan(l * g);
+  const Twist2D unit{-0.4, -0.4 * g};
+  const Twist2D prev = SetpointPropagator::previousUnit(unit, beta, l, 0.0, 2.0);
+  const Twist2D again = TrailerChain::nextUnit(prev, beta, l, 0.0);
+  EXPECT_NEAR(again.v, unit.v, 1e-12);
+  EXPECT_NEAR(again.w, unit.w, 1e-12);
+  EXPECT_NEAR(prev.v, unit.v / std::cos(beta), 1e-12);
+}
+
+TEST(Kinematics, PosesChainThroughHitchPoints) {
+  const TrailerChain chain({1.0, 0.7, 1.3}, {0.6, 0.0, 0.4});
+  const std::vector<double> beta{0.3, -0.5, 0.2};
+  std::vector<Pose2D> p(4);
+  chain.poses({1.0, 2.0, 0.7}, beta.data(), p.data());
+  for (std::size_t i = 1; i <= 3; ++i) {
+    const Pose2D h = chain.hitchPoint(p[i - 1], i - 1);
+    // Trailer i's front hitch, L_i ahead of its axle, is unit i-1's rear hitch.
+    EXPECT_NEAR(p[i].x + chain.length(i) * std::cos(p[i].theta), h.x, 1e-12);
+    EXPECT_NEAR(p[i].y + chain.length(i) * std::sin(p[i].theta), h.y, 1e-12);
+    EXPECT_NEAR(p[i - 1].theta - p[i].theta, beta[i - 1], 1e-12);
+  }
+}
+
+TEST(Kinematics, HitchRatesAreConsistentWithPoses) {
+  // Differentiating the poses numerically along an integrated path gives the propagated twists.
+  const TrailerChain chain = offOff();
+  ChainIntegrator integ(chain);
+  ChainState s{{0, 0, 0}, {0.4, -0.3}};
+  const Twist2D tractor{0.7, 0.35};
+  std::vector<Pose2D> p0(3), p1(3);
+  std::vector<Twist2D> u(3);
+  chain.propagate(tractor, s.beta.data(), u.data());
+  chain.poses(s.tractor, s.beta.data(), p0.data());
+  const double dt = 1e-5;
+  integ.step(s, tractor, dt);
+  chain.poses(s.tractor, s.beta.data(), p1.data());
+  for (int i = 0; i < 3; ++i) {
+    const double dx = (p1[i].x - p0[i].x) / dt, dy = (p1[i].y - p0[i].y) / dt;
+    const double v = dx * std::cos(p0[i].theta) + dy * std::sin(p0[i].theta);
+    const double lateral = -dx * std::sin(p0[i].theta) + dy * std::cos(p0[i].theta);
+    EXPECT_NEAR(v, u[i].v, 1e-4) << "unit " << i;
+    EXPECT_NEAR(lateral, 0.0, 1e-4) << "unit " << i << " skids sideways";
+    EXPECT_NEAR((p1[i].theta - p0[i].theta) / dt, u[i].w, 1e-4) << "unit " << i;
+  }
+}
+
+TEST(Kinematics, SteadyStateFromTractorMatchesIntegration) {
+  for (const TrailerChain& chain : {offOff(), offOn()}) {
+    for (double g0 : {0.2, -0.35, 0.5}) {
+      ChainIntegrator integ(chain);
+      ChainState s{{0, 0, 0}, {0.0, 0.0}};
+      for (int k = 0; k < 60000; ++k) integ.step(s, {0.5, 0.5 * g0}, 1e-3);  // 30 m
+      const SteadyState ss = chain.steadyStateFromTractor(g0);
+      ASSERT_TRUE(ss.exists);
+      for (std::size_t i = 0; i < 2; ++i) EXPECT_NEAR(s.beta[i], ss.beta[i], 1e-5) << "g0 " << g0;
+    }
+  }
+}
+
+TEST(Kinematics, SteadyStateFromLastMatchesClosedLoopReverse) {
+  for (const TrailerChain& chain : {offOff(), offOn()}) {
+    for (double gN : {0.2, -0.3}) {
+      ReverseLoop loop(chain, 2.0);
+      const Twist2D last{-0.4, -0.4 * gN};
+      loop.run(last, 80.0);  // 32 m pushed
+      const SteadyState ss = chain.steadyStateFromLast(gN);
+      ASSERT_TRUE(ss.exists);
+      for (std::size_t i = 0; i < 2; ++i)
+        EXPECT_NEAR(loop.state.beta[i], ss.beta[i], 1e-4) << "gN " << gN;
+    }
+  }
+}
+
+TEST(Kinematics, SteadyStateClosedForms) {
+  // One on-axle trailer: tan(beta) = L / R_1, R_1^2 = R_0^2 - L^2.
+  const TrailerChain on({0.8}, {0.0});
+  SteadyState s = on.steadyStateFromTractor(1.0 / 2.0);
+  EXPECT_NEAR(s.beta[0], std::asin(0.8 / 2.0), 1e-12);
+  // Off-axle with Lh = L: R_1 = R_0 and beta = 2 atan(L / R).
+  const TrailerChain off({0.7}, {0.7});
+  s = off.steadyStateFromTractor(-1.0 / 1.5);
+  EXPECT_NEAR(s.beta[0], -2 * std::atan(0.7 / 1.5), 1e-12);
+  s = off.steadyStateFromLast(1.0 / 1.5);
+  EXPECT_NEAR(s.beta[0], 2 * std::atan(0.7 / 1.5), 1e-12);
+  // No steady state when the trailer is longer than the tractor's radius (on-axle).
+  EXPECT_FALSE(on.steadyStateFromTractor(1.0 / 0.5).exists);
+}
+
+TEST(Kinematics, OnAxleLawConvergesInReverse) {
+  // Off/on vehicle pushed in reverse with a constant virtual-tractor command.
+  const TrailerChain chain = offOn();
+  for (double g : {0.3, -0.35}) {
+    ReverseLoop loop(chain, 2.0);
+    const Twist2D last{-0.5, -0.5 * g};
+    loop.run(last, 60.0);
+    const double beta_ref = std::atan(chain.length(2) * g);
+    EXPECT_NEAR(loop.state.beta[1], beta_ref, 0.01 * std::abs(beta_ref));
+    const Twist2D tractor = loop.propagator.propagate(last, loop.state.beta.data());
+    const Twist2D actual = loop.lastTwist(tractor);
+    EXPECT_NEAR(actual.w / actual.v, g, 0.01 * std::abs(g)) << "trailer curvature";
+  }
+}
+
+TEST(Kinematics, OnAxleGainBelowOneDivergesInReverse) {
+  // The reason for the bound in SetpointPropagator: k <= 1 leaves the pushed hitch unstable.
+  const TrailerChain chain({0.6}, {0.0});
+  // Bypass the constructor's check through the static step.
+  ChainIntegrator integ(chain);
+  ChainState s{{0, 0, 0}, {0.02}};
+  const Twist2D last{-0.5, 0.0};
+  for (int k = 0; k < 3000 && std::abs(s.beta[0]) < 1.0; ++k) {
+    const Twist2D cmd = SetpointPropagator::previousUnit(last, s.beta[0], 0.6, 0.0, 0.5);
+    for (int j = 0; j < 10; ++j) integ.step(s, cmd, 1e-3);
+  }
+  EXPECT_GT(std::abs(s.beta[0]), 0.5);
+  EXPECT_THROW(SetpointPropagator(chain, 1.0), std::invalid_argument);
+}
+
+TEST(Kinematics, OpenLoopReverseJackknifesWhileVirtualTractorStaysBounded) {
+  for (const TrailerChain& chain : {offOff(), offOn()}) {
+    // Unaided: the tractor reverses straight from a slightly disturbed state.
+    ChainIntegrator integ(chain);
+    ChainState s{{0, 0, 0}, {2 * kDeg, -1 * kDeg}};
+    double peak = 0;
+    for (int k = 0; k < 40000; ++k) {  // 20 m
+      integ.step(s, {-0.5, 0.0}, 1e-3);
+      peak = std::max({peak, std::abs(s.beta[0]), std::abs(s.beta[1])});
+    }
+    EXPECT_GT(peak, 60 * kDeg) << "open-loop reverse should jackknife";
+
+    // Virtual tractor: the same disturbance, straight command for the last trailer.
+    ReverseLoop loop(chain, 2.0);
+    loop.state.beta = {2 * kDeg, -1 * kDeg};
+    double vpeak = 0;
+    for (int k = 0; k < 40; ++k) {
+      loop.run({-0.5, 0.0}, 1.0);
+      vpeak = std::max({vpeak, std::abs(loop.state.beta[0]), std::abs(loop.state.beta[1])});
+    }
+    EXPECT_LT(vpeak, 5 * kDeg);
+    EXPECT_LT(std::abs(loop.state.beta[0]) + std::abs(loop.state.beta[1]), 0.1 * kDeg);
+  }
+}
+
+TEST(Kinematics, ActuatorSaturationKeepsCurvature) {
+  TractorConfig t;
+  t.track_width = 0.6;
+  t.max_track_speed = 1.0;
+  TractorActuator a(t);
+  const Twist2D cmd{1.0, 1.0};  // right track would need 1.3 m/s
+  const Twist2D s = a.saturate(cmd);
+  EXPECT_NEAR(s.w / s.v, 1.0, 1e-12);
+  EXPECT_NEAR(s.v + 0.3 * s.w, 1.0, 1e-12);
+  // First-order approach: after one time constant, 63 % of the way.
+  t.motor_time_constant = 0.1;
+  TractorActuator lag(t);
+  Twist2D out;
+  for (int k = 0; k < 100; ++k) out = lag.step({0.5, 0.0}, 1e-3);
+  EXPECT_NEAR(out.v, 0.5 * (1 - std::exp(-1.0)), 1e-9);
+  // Ackermann: the mechanism bounds the curvature.
+  TractorConfig ack;
+  ack.type = SteeringType::kAckermann;
+  ack.max_curvature = 0.4;
+  ack.wheelbase = 2.5;
+  EXPECT_NEAR(TractorActuator(ack).saturate({0.5, 0.5}).w, 0.2, 1e-12);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
