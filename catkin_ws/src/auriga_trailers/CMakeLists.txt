@@ -62,3 +62,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_curvature_limits PRIVATE
     CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
 endif()
+
+# --- offscreen camera renderer (OpenCV, ROS-free): library auriga_trailers_camera ------------------
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
+endif()
