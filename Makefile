@@ -34,8 +34,8 @@ demo: build
 	  /usr/bin/python3 scripts/table1.py $(VEHICLES)
 
 bench: build
-	@$(ROSENV) source $(WS)/devel/setup.bash && \
-	  for b in $(WS)/devel/lib/*/bench_*; do echo "== $$(basename $$b)"; $$b --benchmark_min_time=0.2 || exit 1; done
+	@set -o pipefail; $(ROSENV) source $(WS)/devel/setup.bash && \
+	  for b in $(WS)/devel/lib/*/bench_*; do echo "== $$(basename $$b)"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true | grep -v -E "_(mean|stddev|cv) " || exit 1; done
 
 format:
 	@bash scripts/format_check.sh --fix
