@@ -30,8 +30,7 @@ test: build
 
 demo: build
 	@$(ROSENV) source $(WS)/devel/setup.bash && \
-	  for f in $(VEHICLES); do rosrun auriga_trailers compute_limits $$f || exit 1; echo; done && \
-	  /usr/bin/python3 scripts/table1.py $(VEHICLES)
+	  for f in $(VEHICLES); do rosrun auriga_trailers compute_limits $$f || exit 1; echo; done
 
 bench: build
 	@set -o pipefail; $(ROSENV) source $(WS)/devel/setup.bash && \
