@@ -1,0 +1,94 @@
+cmake_minimum_required(VERSION 3.16)
+project(laser_odom)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib sensor_msgs nav_msgs geometry_msgs std_msgs tf2 tf2_ros tf2_msgs rosbag)
+find_package(mrpt-slam REQUIRED)
+find_package(mrpt-maps REQUIRED)
+find_package(mrpt-ros1bridge REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES laser_odom_core laser_odom_ros
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs nav_msgs geometry_msgs std_msgs tf2 tf2_ros tf2_msgs rosbag
+)
+
+# --- ROS-free core: ICP odometry, parameters, pose record, CARMEN reader ------------------------
+add_library(laser_odom_core
+  src/params.cpp
+  src/icp_odometry.cpp
+  src/pose_recorder.cpp
+  src/carmen_reader.cpp
+)
+target_include_directories(laser_odom_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(laser_odom_core PUBLIC mrpt::slam mrpt::maps yaml-cpp)
+
+# --- thin ROS adapter (parameters, conversions via mrpt::ros1bridge, messages) ------------------
+add_library(laser_odom_ros src/ros_adapter.cpp)
+target_include_directories(laser_odom_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(laser_odom_ros PUBLIC laser_odom_core mrpt::ros1bridge ${catkin_LIBRARIES})
+
+# --- nodelet laser_odom/IcpOdometry, its standalone loader, the offline runner -----------------
+add_library(laser_odom_nodelet src/icp_odometry_nodelet.cpp)
+target_link_libraries(laser_odom_nodelet laser_odom_ros ${catkin_LIBRARIES})
+
+add_executable(laser_odom_node src/laser_odom_node.cpp)
+target_include_directories(laser_odom_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(laser_odom_node ${catkin_LIBRARIES})
+
+add_executable(offline src/offline_main.cpp)
+target_link_libraries(offline laser_odom_ros ${catkin_LIBRARIES})
+
+install(TARGETS laser_odom_core laser_odom_ros laser_odom_nodelet laser_odom_node offline
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/evaluate.py scripts/plot_map.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+set(LO_CONFIG_DIR ${PROJECT_SOURCE_DIR}/../../../config)
+set(LO_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../../../../shared/data)
+set(LO_FIXTURE_DIR ${PROJECT_SOURCE_DIR}/../../../bags/fixtures)
+
+# --- synthetic world fixture generator (test support, also used by the benchmark) ---------------
+add_executable(make_fixture test/make_fixture.cpp)
+target_include_directories(make_fixture PRIVATE test ${catkin_INCLUDE_DIRS})
+target_link_libraries(make_fixture laser_odom_ros ${catkin_LIBRARIES})
+
+# --- benchmarks (make bench) -------------------------------------------------------------------------
+if(benchmark_FOUND)
+  add_executable(bench_icp bench/bench_icp.cpp)
+  target_include_directories(bench_icp PRIVATE test)
+  target_link_libraries(bench_icp laser_odom_ros benchmark::benchmark)
+  set_target_properties(bench_icp PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+# --- tests -----------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+
+  catkin_add_gtest(test_laser_odom_core test/test_core.cpp test/test_params.cpp
+    test/test_recorder.cpp test/test_carmen.cpp test/test_ros_adapter.cpp)
+  target_include_directories(test_laser_odom_core PRIVATE test)
+  target_link_libraries(test_laser_odom_core laser_odom_ros)
+  target_compile_definitions(test_laser_odom_core PRIVATE
+    CONFIG_DIR="${LO_CONFIG_DIR}" SHARED_DATA_DIR="${LO_SHARED_DATA_DIR}")
+
+  add_rostest_gtest(test_nodelet_bag test/nodelet_bag.test test/test_nodelet_bag.cpp)
+  target_link_libraries(test_nodelet_bag laser_odom_ros ${catkin_LIBRARIES})
+  add_dependencies(test_nodelet_bag laser_odom_nodelet laser_odom_node)
+  add_rostest(test/bad_params.test DEPENDENCIES laser_odom_node laser_odom_nodelet)
+  roslaunch_add_file_check(launch)
+endif()

@@ -1,0 +1,113 @@
+// ROS-free laser odometry core: MRPT CICP scan-to-keyframe matching seeded by the odometry
+// increment, a point-to-line Gauss-Newton refinement fused with the odometry prior, covariance
+// from the information of both, degeneracy/failure detection with odometry fallback.
+// Time as double seconds, poses in metres and radians.
+#pragma once
+
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/slam/CICP.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "laser_odom/params.h"
+#include "laser_odom/pose2d.h"
+
+namespace laser_odom
+{
+enum class MatchStatus
+{
+  kInitialised,  ///< first scan: becomes the first keyframe, pose = map origin
+  kOk,           ///< ICP accepted, well constrained in every direction
+  kDegenerate,   ///< ICP accepted but weak along one direction: odometry fills that direction
+  kFallback,     ///< ICP rejected: pose follows odometry, covariance inflated
+};
+
+const char* toString(MatchStatus s);
+
+/// Result of one scan.
+struct Estimate
+{
+  double stamp{0.0};             ///< [s]
+  Pose2D pose;                   ///< T_map_base: corrected pose of base_link in map
+  Eigen::Matrix3d covariance{Eigen::Matrix3d::Zero()};  ///< of (x [m], y [m], yaw [rad]) of `pose`, in map
+  Pose2D odom;                   ///< T_odom_base given with the scan
+  MatchStatus status{MatchStatus::kInitialised};
+  std::string detail;            ///< why the status (empty when kOk)
+  int points{0};                 ///< valid points of the scan after decimation
+  int correspondences{0};        ///< points paired in the final refinement
+  double goodness{0.0};          ///< CICP goodness [0, 1]
+  double residual_rms{0.0};      ///< [m] point-to-line RMS at the solution
+  double weakest_constraints{0.0};  ///< smallest eigenvalue of the translational information [pts]
+  bool new_keyframe{false};      ///< this scan became the reference
+};
+
+/// Points of a scan in the robot frame, in beam order, with unit normals where available.
+struct ScanPoints
+{
+  mrpt::maps::CSimplePointsMap map;  ///< x, y [m] in base_link
+  std::vector<Eigen::Vector2d> normals;  ///< per point; (0, 0) when none
+};
+
+/// Converts the valid beams of `scan` (validity and sensorPose honoured) into points in the robot
+/// frame, keeping every `decimation`-th valid point. Non-finite ranges are rejected even when
+/// flagged valid.
+void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation,
+                  double min_point_distance, ScanPoints& out);
+
+/// Estimates unit normals from the neighbours in beam order (PCA over +-window points closer than
+/// max_gap [m]); points without enough neighbours get (0, 0).
+void computeNormals(ScanPoints& pts, int window, double max_gap);
+
+class IcpOdometry
+{
+public:
+  /// Throws ParamError when `params` is invalid.
+  explicit IcpOdometry(const IcpOdometryParams& params);
+
+  /// Processes one scan taken at `stamp` [s] with the robot at `odom` (T_odom_base at the scan's
+  /// time). Scans must come in time order; an older or equal stamp is refused (std::invalid_argument).
+  Estimate process(double stamp, const mrpt::obs::CObservation2DRangeScan& scan,
+                   const Pose2D& odom);
+
+  /// Forgets everything; the next scan re-initialises the map frame at the origin.
+  void reset();
+
+  bool initialised() const { return initialised_; }
+  const Estimate& last() const { return last_; }
+  const IcpOdometryParams& params() const { return params_; }
+  /// Number of keyframes created so far.
+  int keyframes() const { return keyframes_; }
+
+  /// Covariance of an odometry increment `d` under the noise model (diagonal, in the frame of the
+  /// increment's start).
+  Eigen::Matrix3d odomIncrementCovariance(const Pose2D& d) const;
+
+private:
+  struct Refinement
+  {
+    Pose2D x;
+    Eigen::Matrix3d laser_info{Eigen::Matrix3d::Zero()};  ///< sum of w J^T J (no sigma) [pts]
+    int correspondences{0};
+    double rms{0.0};
+  };
+  Refinement refine(const Pose2D& start, const Pose2D& prior, const Eigen::Matrix3d& prior_info,
+                    const ScanPoints& cur) const;
+  void setKeyframe(ScanPoints&& pts, const Pose2D& pose_map, const Eigen::Matrix3d& cov_map);
+
+  IcpOdometryParams params_;
+  mrpt::slam::CICP icp_;
+  bool initialised_{false};
+  int keyframes_{0};
+  ScanPoints kf_;                    ///< keyframe points, in the keyframe's base frame
+  Pose2D kf_pose_;                   ///< T_map_kf
+  Eigen::Matrix3d kf_cov_{Eigen::Matrix3d::Zero()};
+  Pose2D rel_;                       ///< T_kf_base of the last scan
+  Eigen::Matrix3d rel_cov_{Eigen::Matrix3d::Zero()};
+  Pose2D last_odom_;
+  Estimate last_;
+  ScanPoints cur_;  ///< scratch, reused to avoid allocations
+};
+}  // namespace laser_odom

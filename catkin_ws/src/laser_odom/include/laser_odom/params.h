@@ -1,0 +1,104 @@
+// Parameters of the laser odometry core (ROS-free): one struct, a table that names every entry
+// with its YAML key, unit, default and allowed range, and a pure validation function.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace laser_odom
+{
+/// Thrown when a parameter is missing its type, unknown, or out of range. The message names the
+/// parameter, its value and the allowed range.
+class ParamError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Everything the ICP odometry core reads. SI inside (m, rad, s); the YAML gives angles in deg.
+struct IcpOdometryParams
+{
+  // --- MRPT CICP (mrpt::slam::CICP::TConfigParams) -------------------------------------------
+  std::string icp_algorithm{"classic"};  ///< "classic" (icpClassic) or "lm" (Levenberg-Marquardt)
+  int icp_max_iterations{40};            ///< [-] per alignment
+  double icp_threshold_dist{0.5};        ///< [m] initial correspondence distance
+  double icp_threshold_ang{0.0026};      ///< [rad] growth of the distance threshold with range
+  double icp_alfa{0.5};                  ///< [-] threshold shrink factor at each convergence
+  double icp_smallest_threshold_dist{0.05};  ///< [m] final correspondence distance
+  double icp_min_abs_step_trans{1e-6};       ///< [m] convergence step
+  double icp_min_abs_step_rot{1.7e-5};       ///< [rad] convergence step
+  int icp_corresponding_points_decimation{5};  ///< [-] CICP's own kd-tree query decimation
+  // --- scan conversion ---------------------------------------------------------------------------
+  int scan_decimation{1};                ///< [-] keep every n-th valid beam of the current scan
+  double min_point_distance{0.0};        ///< [m] MRPT minDistBetweenLaserPoints (0 keeps all)
+  // --- point-to-line refinement and covariance --------------------------------------------------
+  int refine_iterations{5};              ///< [-] Gauss-Newton steps after CICP (0 disables)
+  double max_correspondence_dist{0.15};  ///< [m] point-to-line pairing distance
+  int normal_window{2};                  ///< [-] neighbours on each side for keyframe normals
+  double normal_max_gap{0.25};           ///< [m] neighbours further than this are not used
+  double point_sigma{0.01};              ///< [m] standard deviation of one range point
+  double robust_kernel{0.05};            ///< [m] Cauchy kernel width on point-to-line residuals
+  // --- failure and degeneracy detection ---------------------------------------------------------
+  int min_points{40};               ///< [-] valid points a scan needs to be matched
+  int min_correspondences{40};      ///< [-] paired points an alignment needs to be accepted
+  double min_goodness{0.3};         ///< [-] CICP goodness (fraction of paired points) to accept
+  double degenerate_min_constraints{8.0};  ///< [-] weakest translational information, in points
+  double max_correction_trans{0.10};  ///< [m] largest departure from the odometry guess per scan
+  double max_correction_rot{0.0873};  ///< [rad] largest departure from the odometry guess per scan
+  double fallback_cov_inflation{10.0};  ///< [-] odometry covariance factor while falling back
+  // --- keyframe policy ------------------------------------------------------------------------------
+  double keyframe_trans{0.30};        ///< [m] new keyframe after this translation
+  double keyframe_rot{0.1745};        ///< [rad] new keyframe after this rotation
+  double keyframe_min_overlap{0.50};  ///< [-] new keyframe when fewer points pair
+  // --- odometry noise model (per increment) ---------------------------------------------------------
+  double odom_sigma_trans_per_m{0.05};    ///< [m/m] translation noise per metre
+  double odom_sigma_rot_per_rad{0.05};    ///< [rad/rad] rotation noise per radian turned
+  double odom_sigma_rot_per_m{0.0175};    ///< [rad/m] rotation noise per metre travelled
+  double odom_sigma_trans_min{0.0005};    ///< [m] floor per increment
+  double odom_sigma_rot_min{0.00035};     ///< [rad] floor per increment
+  // --- pose record --------------------------------------------------------------------------------
+  double record_period{0.27};  ///< [s] period of /recorded_pose (the paper's 270 ms)
+};
+
+/// One row of the parameter table. `scale` converts the YAML value to SI (deg -> rad).
+struct ParamSpec
+{
+  const char* key;
+  const char* unit;  ///< unit of the YAML value
+  double scale;      ///< SI value = YAML value * scale
+  double min, max;   ///< allowed range of the YAML value (inclusive)
+  std::variant<double IcpOdometryParams::*, int IcpOdometryParams::*> member;
+  const char* doc;
+};
+
+/// The table (every numeric parameter). The string parameter is `icp_algorithm`.
+const std::vector<ParamSpec>& paramSpecs();
+
+/// Problems of `p` as messages naming parameter, value and range; empty when valid.
+std::vector<std::string> validate(const IcpOdometryParams& p);
+
+/// Throws ParamError with every problem of `p` (one per line).
+void validateOrThrow(const IcpOdometryParams& p);
+
+/// Source of values by key: returns false when the key is absent. Numbers are passed as double;
+/// `is_integer` tells whether the source value was written as an integer.
+struct ParamSource
+{
+  std::function<bool(const std::string& key, double& value, bool& is_integer)> number;
+  std::function<bool(const std::string& key, std::string& value)> text;
+  std::function<std::vector<std::string>()> keys;  ///< all keys present (for unknown-key checks)
+};
+
+/// Reads every parameter present in `src` (absent ones keep their defaults), rejects unknown
+/// keys and non-integers for integer parameters, then validates. Throws ParamError.
+IcpOdometryParams loadParams(const ParamSource& src);
+
+/// Reads the YAML file `path` (a map of key: value, angles in deg). Throws ParamError.
+IcpOdometryParams loadParamsYaml(const std::string& path);
+
+/// The parameters echoed one per line ("key: value unit"), in YAML units.
+std::string describe(const IcpOdometryParams& p);
+}  // namespace laser_odom

@@ -1,0 +1,66 @@
+// ROS-free helpers around the core: the odometry buffer that gives T_odom_base at a scan's time,
+// and the fixed-period pose record (the paper's pose every 270 ms). Time in double seconds.
+#pragma once
+
+#include <deque>
+#include <vector>
+
+#include "laser_odom/pose2d.h"
+
+namespace laser_odom
+{
+/// Time-ordered odometry poses; linear interpolation between neighbours.
+class OdomBuffer
+{
+public:
+  /// `duration` [s]: how much history is kept.
+  explicit OdomBuffer(double duration = 5.0) : duration_(duration) {}
+
+  /// Adds T_odom_base at `t` [s]. Returns false (and ignores it) when `t` is not newer than the
+  /// newest pose or a value is not finite.
+  bool add(double t, const Pose2D& pose);
+
+  /// T_odom_base at `t` [s]; false when `t` is outside [oldest, newest].
+  bool at(double t, Pose2D& out) const;
+
+  bool empty() const { return buf_.empty(); }
+  double newest() const { return buf_.empty() ? -1e300 : buf_.back().first; }
+  double oldest() const { return buf_.empty() ? 1e300 : buf_.front().first; }
+  void clear() { buf_.clear(); }
+
+private:
+  double duration_;
+  std::deque<std::pair<double, Pose2D>> buf_;
+};
+
+/// A pose of the record.
+struct RecordedPose
+{
+  double stamp;  ///< [s] on the grid t0 + k * period
+  Pose2D pose;   ///< T_map_base
+};
+
+/// Samples a time-ordered pose stream on a fixed grid t0 + k * period (t0 = first pose's time),
+/// interpolating between the two poses that bracket each grid time.
+class PoseRecorder
+{
+public:
+  /// `period` [s] > 0 (validated by IcpOdometryParams::record_period).
+  explicit PoseRecorder(double period) : period_(period) {}
+
+  /// Adds the pose at `t` [s] (must be newer than the previous one) and returns the grid poses
+  /// that became available (zero, one or more).
+  std::vector<RecordedPose> add(double t, const Pose2D& pose);
+
+  void reset() { started_ = false; }
+  double period() const { return period_; }
+
+private:
+  double period_;
+  bool started_{false};
+  double t0_{0.0};
+  long next_k_{0};
+  double last_t_{0.0};
+  Pose2D last_pose_;
+};
+}  // namespace laser_odom

@@ -1,0 +1,353 @@
+#include "laser_odom/icp_odometry.h"
+
+#include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPosePDFGaussian.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace laser_odom
+{
+const char* toString(MatchStatus s)
+{
+  switch (s)
+  {
+    case MatchStatus::kInitialised:
+      return "INITIALISED";
+    case MatchStatus::kOk:
+      return "OK";
+    case MatchStatus::kDegenerate:
+      return "DEGENERATE";
+    case MatchStatus::kFallback:
+      return "ODOM_FALLBACK";
+  }
+  return "UNKNOWN";
+}
+
+void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation,
+                  double min_point_distance, ScanPoints& out)
+{
+  const size_t n = scan.getScanSize();
+  std::vector<float> xs, ys;
+  xs.reserve(n);
+  ys.reserve(n);
+  if (n >= 2)
+  {
+    const double sx = scan.sensorPose.x(), sy = scan.sensorPose.y();
+    const double syaw = scan.sensorPose.yaw();
+    const double step = scan.aperture / static_cast<double>(n - 1);
+    const double min_d2 = min_point_distance * min_point_distance;
+    int valid_count = 0;
+    for (size_t k = 0; k < n; ++k)
+    {
+      if (!scan.getScanRangeValidity(k)) continue;
+      const double r = scan.getScanRange(k);
+      if (!std::isfinite(r) || r <= 0.0) continue;
+      if (valid_count++ % decimation != 0) continue;
+      const double a_local = -0.5 * scan.aperture + step * static_cast<double>(k);
+      const double a = syaw + (scan.rightToLeft ? a_local : -a_local);
+      const double x = sx + r * std::cos(a), y = sy + r * std::sin(a);
+      if (min_d2 > 0.0 && !xs.empty())
+      {
+        const double dx = x - xs.back(), dy = y - ys.back();
+        if (dx * dx + dy * dy < min_d2) continue;
+      }
+      xs.push_back(static_cast<float>(x));
+      ys.push_back(static_cast<float>(y));
+    }
+  }
+  out.map.setAllPoints(xs, ys);
+  out.normals.assign(xs.size(), Eigen::Vector2d::Zero());
+}
+
+void computeNormals(ScanPoints& pts, int window, double max_gap)
+{
+  const auto& xs = pts.map.getPointsBufferRef_x();
+  const auto& ys = pts.map.getPointsBufferRef_y();
+  const int n = static_cast<int>(xs.size());
+  pts.normals.assign(n, Eigen::Vector2d::Zero());
+  const double gap2 = max_gap * max_gap;
+  for (int i = 0; i < n; ++i)
+  {
+    double mx = 0, my = 0;
+    int cnt = 0;
+    int lo = i, hi = i;
+    // grow the neighbourhood while consecutive points stay closer than max_gap
+    while (lo > 0 && i - lo < window)
+    {
+      const double dx = xs[lo - 1] - xs[lo], dy = ys[lo - 1] - ys[lo];
+      if (dx * dx + dy * dy > gap2) break;
+      --lo;
+    }
+    while (hi < n - 1 && hi - i < window)
+    {
+      const double dx = xs[hi + 1] - xs[hi], dy = ys[hi + 1] - ys[hi];
+      if (dx * dx + dy * dy > gap2) break;
+      ++hi;
+    }
+    if (hi - lo + 1 < 3) continue;
+    for (int j = lo; j <= hi; ++j)
+    {
+      mx += xs[j];
+      my += ys[j];
+      ++cnt;
+    }
+    mx /= cnt;
+    my /= cnt;
+    double a = 0, b = 0, c = 0;
+    for (int j = lo; j <= hi; ++j)
+    {
+      const double dx = xs[j] - mx, dy = ys[j] - my;
+      a += dx * dx;
+      b += dx * dy;
+      c += dy * dy;
+    }
+    if (a + c <= 0.0) continue;
+    const double phi = 0.5 * std::atan2(2.0 * b, a - c);  // principal direction
+    pts.normals[i] = Eigen::Vector2d(-std::sin(phi), std::cos(phi));
+  }
+}
+
+IcpOdometry::IcpOdometry(const IcpOdometryParams& params) : params_(params)
+{
+  validateOrThrow(params_);
+  auto& o = icp_.options;
+  o.ICP_algorithm = params_.icp_algorithm == "lm" ? mrpt::slam::icpLevenbergMarquardt
+                                                  : mrpt::slam::icpClassic;
+  o.maxIterations = static_cast<unsigned>(params_.icp_max_iterations);
+  o.thresholdDist = params_.icp_threshold_dist;
+  o.thresholdAng = params_.icp_threshold_ang;
+  o.ALFA = params_.icp_alfa;
+  o.smallestThresholdDist = params_.icp_smallest_threshold_dist;
+  o.minAbsStep_trans = params_.icp_min_abs_step_trans;
+  o.minAbsStep_rot = params_.icp_min_abs_step_rot;
+  o.corresponding_points_decimation =
+      static_cast<uint32_t>(params_.icp_corresponding_points_decimation);
+  o.skip_cov_calculation = true;  // the covariance comes from the point-to-line information
+  o.skip_quality_calculation = true;
+  o.doRANSAC = false;
+}
+
+void IcpOdometry::reset()
+{
+  initialised_ = false;
+  keyframes_ = 0;
+  last_ = Estimate();
+}
+
+Eigen::Matrix3d IcpOdometry::odomIncrementCovariance(const Pose2D& d) const
+{
+  const double dist = d.norm();
+  const double st = std::max(params_.odom_sigma_trans_min, params_.odom_sigma_trans_per_m * dist);
+  const double sr = std::max(params_.odom_sigma_rot_min, params_.odom_sigma_rot_per_rad *
+                                                                 std::abs(d.yaw) +
+                                                             params_.odom_sigma_rot_per_m * dist);
+  return Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
+}
+
+void IcpOdometry::setKeyframe(ScanPoints&& pts, const Pose2D& pose_map,
+                              const Eigen::Matrix3d& cov_map)
+{
+  std::swap(kf_, pts);
+  computeNormals(kf_, params_.normal_window, params_.normal_max_gap);
+  kf_pose_ = pose_map;
+  kf_cov_ = cov_map;
+  rel_ = Pose2D();
+  rel_cov_.setZero();
+  ++keyframes_;
+}
+
+IcpOdometry::Refinement IcpOdometry::refine(const Pose2D& start, const Pose2D& prior,
+                                            const Eigen::Matrix3d& prior_info,
+                                            const ScanPoints& cur) const
+{
+  Refinement out;
+  out.x = start;
+  const auto& xs = cur.map.getPointsBufferRef_x();
+  const auto& ys = cur.map.getPointsBufferRef_y();
+  const auto& kx = kf_.map.getPointsBufferRef_x();
+  const auto& ky = kf_.map.getPointsBufferRef_y();
+  const double maxd2 = params_.max_correspondence_dist * params_.max_correspondence_dist;
+  const double k2 = params_.robust_kernel * params_.robust_kernel;
+  const double inv_var = 1.0 / (params_.point_sigma * params_.point_sigma);
+  const int iters = params_.refine_iterations;
+  for (int it = 0; it <= iters; ++it)
+  {
+    const double c = std::cos(out.x.yaw), s = std::sin(out.x.yaw);
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    int n = 0;
+    double sse = 0.0;
+    for (size_t i = 0; i < xs.size(); ++i)
+    {
+      const double px = xs[i], py = ys[i];
+      const double qx = out.x.x + c * px - s * py, qy = out.x.y + s * px + c * py;
+      float d2 = 0.f;
+      const size_t j =
+          kf_.map.kdTreeClosestPoint2D(static_cast<float>(qx), static_cast<float>(qy), d2);
+      if (d2 > maxd2) continue;
+      const Eigen::Vector2d& nrm = kf_.normals[j];
+      if (nrm.x() == 0.0 && nrm.y() == 0.0) continue;
+      const double r = nrm.x() * (qx - kx[j]) + nrm.y() * (qy - ky[j]);
+      const double w = 1.0 / (1.0 + r * r / k2);
+      const Eigen::Vector3d jac(nrm.x(), nrm.y(),
+                                nrm.x() * (-s * px - c * py) + nrm.y() * (c * px - s * py));
+      h.noalias() += w * jac * jac.transpose();
+      g.noalias() += w * r * jac;
+      sse += r * r;
+      ++n;
+    }
+    out.laser_info = h;
+    out.correspondences = n;
+    out.rms = n > 0 ? std::sqrt(sse / n) : 0.0;
+    if (it == iters || n < 3) break;
+    const Eigen::Vector3d dp(out.x.x - prior.x, out.x.y - prior.y, wrapAngle(out.x.yaw - prior.yaw));
+    const Eigen::Matrix3d a = h * inv_var + prior_info;
+    const Eigen::Vector3d b = g * inv_var + prior_info * dp;
+    const Eigen::Vector3d delta = -a.ldlt().solve(b);
+    if (!delta.allFinite()) break;
+    out.x = Pose2D(out.x.x + delta(0), out.x.y + delta(1), out.x.yaw + delta(2));
+    if (delta.head<2>().norm() < 1e-6 && std::abs(delta(2)) < 1e-7) it = iters - 1;  // converged
+  }
+  return out;
+}
+
+Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRangeScan& scan,
+                              const Pose2D& odom)
+{
+  if (!std::isfinite(stamp) || !std::isfinite(odom.x) || !std::isfinite(odom.y) ||
+      !std::isfinite(odom.yaw))
+    throw std::invalid_argument("laser_odom: non-finite scan stamp or odometry pose");
+  if (initialised_ && stamp <= last_.stamp)
+  {
+    std::ostringstream os;
+    os << "laser_odom: scan at t=" << stamp << " s is not newer than the previous one (t="
+       << last_.stamp << " s)";
+    throw std::invalid_argument(os.str());
+  }
+  scanToPoints(scan, params_.scan_decimation, params_.min_point_distance, cur_);
+  Estimate e;
+  e.stamp = stamp;
+  e.odom = odom;
+  e.points = static_cast<int>(cur_.map.size());
+
+  if (!initialised_)
+  {
+    initialised_ = true;
+    keyframes_ = 0;
+    setKeyframe(std::move(cur_), Pose2D(), Eigen::Matrix3d::Zero());
+    last_odom_ = odom;
+    e.pose = Pose2D();
+    e.covariance.setZero();
+    e.status = MatchStatus::kInitialised;
+    e.new_keyframe = true;
+    if (e.points < params_.min_points)
+      e.detail = "first scan has only " + std::to_string(e.points) + " valid points";
+    last_ = e;
+    return e;
+  }
+
+  const Pose2D d_odom = between(last_odom_, odom);
+  const Eigen::Matrix3d q = odomIncrementCovariance(d_odom);
+  const Pose2D x_pred = rel_ * d_odom;
+  const Eigen::Matrix3d p_pred = composeCovariance(rel_, rel_cov_, d_odom, q);
+
+  std::string reason;
+  Pose2D x = x_pred;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  e.status = MatchStatus::kOk;
+  const int kf_points = static_cast<int>(kf_.map.size());
+  if (e.points < params_.min_points)
+  {
+    reason = "scan has " + std::to_string(e.points) + " valid points (min_points " +
+             std::to_string(params_.min_points) + ")";
+  }
+  else if (kf_points < params_.min_points)
+  {
+    reason = "keyframe has " + std::to_string(kf_points) + " valid points (min_points " +
+             std::to_string(params_.min_points) + ")";
+  }
+  else
+  {
+    mrpt::poses::CPosePDFGaussian init(mrpt::poses::CPose2D(x_pred.x, x_pred.y, x_pred.yaw));
+    mrpt::slam::CICP::TReturnInfo info;
+    const auto pdf = icp_.AlignPDF(&kf_.map, &cur_.map, init, info);
+    const auto m = pdf->getMeanVal();
+    e.goodness = info.goodness;
+    if (!(info.goodness >= params_.min_goodness))
+    {
+      std::ostringstream os;
+      os << "CICP goodness " << info.goodness << " < min_goodness " << params_.min_goodness;
+      reason = os.str();
+    }
+    else
+    {
+      const Eigen::Matrix3d prior_info = (p_pred + 1e-12 * Eigen::Matrix3d::Identity()).inverse();
+      const Refinement ref = refine(Pose2D(m.x(), m.y(), m.phi()), x_pred, prior_info, cur_);
+      e.correspondences = ref.correspondences;
+      e.residual_rms = ref.rms;
+      const Pose2D dev = between(x_pred, ref.x);
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(ref.laser_info.topLeftCorner<2, 2>());
+      e.weakest_constraints = es.eigenvalues()(0);
+      if (ref.correspondences < params_.min_correspondences)
+      {
+        reason = "too few correspondences: " + std::to_string(ref.correspondences) +
+                 " (min_correspondences " + std::to_string(params_.min_correspondences) + ")";
+      }
+      else if (dev.norm() > params_.max_correction_trans ||
+               std::abs(dev.yaw) > params_.max_correction_rot)
+      {
+        std::ostringstream os;
+        os << "correction of " << dev.norm() << " m / " << dev.yaw * 180.0 / M_PI
+           << " deg from the odometry guess exceeds max_correction_trans/rot";
+        reason = os.str();
+      }
+      else
+      {
+        x = ref.x;
+        const double inv_var = 1.0 / (params_.point_sigma * params_.point_sigma);
+        cov = (ref.laser_info * inv_var + prior_info).inverse();
+        cov = 0.5 * (cov + cov.transpose());
+        if (e.weakest_constraints < params_.degenerate_min_constraints)
+        {
+          const Eigen::Vector2d dir = es.eigenvectors().col(0);
+          std::ostringstream os;
+          os << "weak along (" << dir.x() << ", " << dir.y() << ") of the robot: "
+             << e.weakest_constraints << " < degenerate_min_constraints "
+             << params_.degenerate_min_constraints << "; odometry fills that direction";
+          e.status = MatchStatus::kDegenerate;
+          e.detail = os.str();
+        }
+      }
+    }
+  }
+  if (!reason.empty())
+  {
+    x = x_pred;
+    cov = composeCovariance(rel_, rel_cov_, d_odom, q * params_.fallback_cov_inflation);
+    e.status = MatchStatus::kFallback;
+    e.detail = reason;
+  }
+  rel_ = x;
+  rel_cov_ = cov;
+  last_odom_ = odom;
+  e.pose = kf_pose_ * rel_;
+  e.covariance = composeCovariance(kf_pose_, kf_cov_, rel_, rel_cov_);
+
+  const bool moved = rel_.norm() > params_.keyframe_trans || std::abs(rel_.yaw) > params_.keyframe_rot;
+  const bool low_overlap = e.status != MatchStatus::kFallback && e.points > 0 &&
+                           e.correspondences < params_.keyframe_min_overlap * e.points;
+  const bool replace_failed = e.status == MatchStatus::kFallback && e.points >= params_.min_points;
+  if (moved || low_overlap || replace_failed || params_.keyframe_trans <= 0.0)
+  {
+    setKeyframe(std::move(cur_), e.pose, e.covariance);
+    e.new_keyframe = true;
+  }
+  last_ = e;
+  return e;
+}
+}  // namespace laser_odom

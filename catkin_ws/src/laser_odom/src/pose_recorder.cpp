@@ -1,0 +1,74 @@
+#include "laser_odom/pose_recorder.h"
+
+#include <cmath>
+
+namespace laser_odom
+{
+bool OdomBuffer::add(double t, const Pose2D& pose)
+{
+  if (!std::isfinite(t) || !std::isfinite(pose.x) || !std::isfinite(pose.y) ||
+      !std::isfinite(pose.yaw))
+    return false;
+  if (!buf_.empty() && t <= buf_.back().first) return false;
+  buf_.emplace_back(t, pose);
+  while (buf_.size() > 2 && buf_.front().first < t - duration_) buf_.pop_front();
+  return true;
+}
+
+bool OdomBuffer::at(double t, Pose2D& out) const
+{
+  if (buf_.empty() || t < buf_.front().first || t > buf_.back().first) return false;
+  if (buf_.size() == 1)
+  {
+    out = buf_.front().second;
+    return true;
+  }
+  // binary search for the first entry with time >= t
+  size_t lo = 0, hi = buf_.size() - 1;
+  while (lo < hi)
+  {
+    const size_t mid = (lo + hi) / 2;
+    if (buf_[mid].first < t)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  if (lo == 0)
+  {
+    out = buf_.front().second;
+    return true;
+  }
+  const auto& a = buf_[lo - 1];
+  const auto& b = buf_[lo];
+  out = interpolate(a.second, b.second, (t - a.first) / (b.first - a.first));
+  return true;
+}
+
+std::vector<RecordedPose> PoseRecorder::add(double t, const Pose2D& pose)
+{
+  std::vector<RecordedPose> out;
+  if (!std::isfinite(t)) return out;
+  if (!started_)
+  {
+    started_ = true;
+    t0_ = t;
+    next_k_ = 1;
+    last_t_ = t;
+    last_pose_ = pose;
+    out.push_back({t, pose});
+    return out;
+  }
+  if (t <= last_t_) return out;
+  for (;;)
+  {
+    const double tk = t0_ + static_cast<double>(next_k_) * period_;
+    if (tk > t) break;
+    const double s = (tk - last_t_) / (t - last_t_);
+    out.push_back({tk, interpolate(last_pose_, pose, s)});
+    ++next_k_;
+  }
+  last_t_ = t;
+  last_pose_ = pose;
+  return out;
+}
+}  // namespace laser_odom
