@@ -5,14 +5,22 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS roscpp)
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs visualization_msgs
+  rosgraph_msgs image_transport)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
 
+# The repository's config/ directory (symlinks resolved, so that a workspace that links this
+# package from elsewhere still finds it).
+get_filename_component(AURIGA_PKG_REAL "${PROJECT_SOURCE_DIR}" REALPATH)
+get_filename_component(AURIGA_CONFIG_DIR "${AURIGA_PKG_REAL}/../../../config" ABSOLUTE)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES auriga_trailers_core
-  CATKIN_DEPENDS roscpp
+  LIBRARIES auriga_trailers_core auriga_trailers_sim
+  CATKIN_DEPENDS roscpp nodelet pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs
+    visualization_msgs rosgraph_msgs image_transport
   DEPENDS YAML_CPP
 )
 
@@ -31,7 +39,23 @@ target_link_libraries(compute_limits auriga_trailers_core)
 add_executable(identify_lengths src/identify_lengths_main.cpp)
 target_link_libraries(identify_lengths auriga_trailers_core)
 
-install(TARGETS auriga_trailers_core compute_limits identify_lengths
+# --- ROS-free simulation core: world, plant, sensor models, ray caster, URDF generator --------------
+add_library(auriga_trailers_sim
+  src/sim/world.cpp
+  src/sim/ray_caster.cpp
+  src/sim/plant.cpp
+  src/sim/sensors.cpp
+  src/sim/sim_params.cpp
+  src/sim/simulation.cpp
+  src/sim/urdf.cpp
+)
+target_include_directories(auriga_trailers_sim PUBLIC include)
+target_link_libraries(auriga_trailers_sim PUBLIC auriga_trailers_core yaml-cpp)
+
+add_executable(make_urdf src/make_urdf_main.cpp)
+target_link_libraries(make_urdf auriga_trailers_sim)
+
+install(TARGETS auriga_trailers_core auriga_trailers_sim compute_limits identify_lengths make_urdf
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -41,7 +65,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(benchmark_FOUND)
   add_executable(bench_kinematics bench/bench_kinematics.cpp)
   target_link_libraries(bench_kinematics auriga_trailers_core benchmark::benchmark)
-  target_compile_definitions(bench_kinematics PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+  target_compile_definitions(bench_kinematics PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
   set_target_properties(bench_kinematics PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
@@ -52,18 +76,23 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/test)
   target_link_libraries(test_vehicle_config auriga_trailers_core)
   target_compile_definitions(test_vehicle_config PRIVATE
-    CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+    CONFIG_DIR="${AURIGA_CONFIG_DIR}")
 
   catkin_add_gtest(test_kinematics test/test_kinematics.cpp)
   target_link_libraries(test_kinematics auriga_trailers_core)
 
+  catkin_add_gtest(test_sim_core test/test_sim_core.cpp)
+  target_link_libraries(test_sim_core auriga_trailers_sim)
+  target_compile_definitions(test_sim_core PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
+
   catkin_add_gtest(test_curvature_limits test/test_curvature_limits.cpp)
   target_link_libraries(test_curvature_limits auriga_trailers_core)
   target_compile_definitions(test_curvature_limits PRIVATE
-    CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+    CONFIG_DIR="${AURIGA_CONFIG_DIR}")
 endif()
 
 # --- offscreen camera renderer (OpenCV, ROS-free): library auriga_trailers_camera ------------------
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
+option(AURIGA_WITH_CAMERA "Build the camera renderer (camera.cmake) and the simulator's cameras" ON)
+if(AURIGA_WITH_CAMERA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
 endif()

@@ -5,15 +5,35 @@
   <description>
     Vehicle model of a tractor with N passive trailers (Auriga-alpha case study): vehicle YAML
     loader, ROS-free kinematics core (propagation, virtual-tractor set-point inversion, steady
-    states) and the off-line curvature-limit tool.
+    states), the off-line curvature-limit tool, and the simulator (plant, terrain, odometry,
+    draw-wire hitch sensors, SICK LMS 200, PTZ cameras, lane world, URDF generator) as the
+    nodelet auriga_trailers/Simulator.
   </description>
   <maintainer email="adas-trailers@example.org">ADAS trailers team</maintainer>
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>image_transport</depend>
   <build_depend>yaml-cpp</build_depend>
   <exec_depend>yaml-cpp</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>gtest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -1,0 +1,136 @@
+// Parameters of the simulator: stepping and pacing, sensor models, faults (config/sim/*.yaml).
+// ROS-free. SI units inside; the YAML gives angles in degrees. One struct per component, checked
+// by validateSimParams(), which the loader calls and a gtest calls directly.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "auriga_trailers/vehicle_config.h"
+
+namespace auriga_trailers {
+namespace sim {
+
+/// Stepping, pacing and command handling (section `simulation`).
+struct SimulationParams {
+  /// [s] fixed plant step. A sensor fires at the first step at or after its nominal time (no
+  /// accumulated drift; jitter below one step); the DSP's control period must be a multiple.
+  double step = 0.001;
+  /// Simulated seconds per wall-clock second; 0 = as fast as possible (headless runs).
+  double real_time_factor = 1.0;
+  double clock_period = 0.001;               ///< [s] of simulated time between /clock messages
+  std::uint64_t seed = 1;                    ///< seed of every random stream: same seed, same run
+  double cmd_timeout = 0.2;                  ///< [s] a /cmd_vel older than this counts as zero
+  double ground_truth_period = 0.01;         ///< [s] /ground_truth/* period
+  double duration = 0.0;                     ///< [s] of simulated time before stopping; 0 = forever
+  std::vector<double> initial_hitch_angles;  ///< [rad] beta_1..beta_N at start; empty = zeros
+};
+
+/// Track encoders and the DSP's odometry (section `odometry`).
+struct OdometryParams {
+  double period = 0.03;           ///< [s] the DSP computes odometry every 30 ms
+  double tick_distance = 5.0e-4;  ///< [m] of track travel per encoder tick (quantisation)
+  /// Std of each track's scale-factor error (calibration), drawn once per run. Dimensionless.
+  double scale_error_std = 0.005;
+  /// Std of the relative error of the track width the DSP assumes, drawn once. Dimensionless.
+  double track_width_error_std = 0.01;
+  double speed_noise_std = 0.005;  ///< [m/s] white noise on each measured track speed
+  /// Standard deviations written into the message covariance (not used to make noise).
+  double reported_v_std = 0.02;  ///< [m/s]
+  double reported_w_std = 0.05;  ///< [rad/s]
+};
+
+/// Draw-wire hitch-angle sensors (section `hitch_sensors`). The wire runs from a point on the
+/// front unit (`front_arm` ahead of the hitch, `lateral` to the left) to a point on the trailer
+/// (`rear_arm` behind the hitch, `lateral` to the left); its length is measured and inverted.
+struct HitchSensorParams {
+  double period = 0.01;            ///< [s] /hitch_angles period
+  double front_arm = 0.15;         ///< [m]
+  double rear_arm = 0.15;          ///< [m]
+  double lateral = 0.15;           ///< [m] > 0
+  double length_noise_std = 2e-4;  ///< [m] white noise on the wire length
+  double resolution = 1e-4;        ///< [m] wire-length quantisation
+};
+
+/// SICK LMS 200 at the tractor's front (section `laser`).
+struct LaserParams {
+  double mount_forward = 0.0;  ///< [m] ahead of the tractor body's front face
+  double mount_height = 0.35;  ///< [m] beam plane above the ground
+  double resolution = 0.5 * 3.14159265358979323846 / 180.0;  ///< [rad] 0.5 or 1 deg
+  double rate = 37.5;                                        ///< [Hz] <= 75 (1 deg), 37.5 (0.5)
+  double range_min = 0.05;                                   ///< [m] closer: -inf (REP-117)
+  double range_max = 80.0;                                   ///< [m] nothing hit: +inf
+  double range_noise_std = 0.01;                             ///< [m]
+  double range_resolution = 0.01;                            ///< [m] quantisation (cm mode)
+  double invalid_probability = 5e-4;  ///< per beam: an erroneous return, reported NaN
+  bool see_vehicle = true;            ///< the trailers' bodies are obstacles too
+  std::size_t beams() const;          ///< 181 or 361 (180 deg field of view)
+};
+
+/// A PTZ camera (sections `front_camera`, `rear_camera`). Mount pose of the PTZ base in the
+/// unit's frame (tractor for the front, last trailer for the rear), then pan (about z, left
+/// positive) and tilt (about y, down positive) of the optical axis, and the zoom as field of view.
+struct CameraParams {
+  bool enabled = true;
+  double x = 0.0, y = 0.0, z = 1.0;        ///< [m] PTZ base in the unit's frame
+  double yaw = 0.0;                        ///< [rad] base orientation (pi: looking backwards)
+  double pan = 0.0;                        ///< [rad] initial pan
+  double tilt = 0.0;                       ///< [rad] initial tilt, positive down
+  double hfov = 1.0;                       ///< [rad] initial horizontal field of view (zoom)
+  double pan_limit = 3.0;                  ///< [rad] |pan| allowed by the PTZ head
+  double tilt_min = -0.5, tilt_max = 1.5;  ///< [rad]
+  double hfov_min = 0.1, hfov_max = 1.6;   ///< [rad] zoom range
+  int width = 640, height = 480;           ///< [px]
+  double rate = 12.0;                      ///< [Hz] 10-15 Hz like the IP cameras
+};
+
+enum class HitchFaultMode { kStuck, kNan };
+
+/// A hitch sensor that fails from `start` on: stuck at its last value, or NaN.
+struct HitchFault {
+  std::size_t hitch = 1;  ///< 1..N
+  HitchFaultMode mode = HitchFaultMode::kStuck;
+  double start = 0.0;  ///< [s] of simulated time
+};
+
+/// Faults for the reliability tests (section `faults`).
+struct FaultParams {
+  double noise_scale = 1.0;  ///< multiplies every sensor noise std (0 = noise-free sensors)
+  /// Probability that one message is lost, per topic family.
+  double dropout_odom = 0.0, dropout_hitch = 0.0, dropout_scan = 0.0, dropout_camera = 0.0;
+  std::vector<HitchFault> hitch;
+};
+
+struct SimParams {
+  SimulationParams simulation;
+  OdometryParams odometry;
+  HitchSensorParams hitch_sensors;
+  LaserParams laser;
+  CameraParams front_camera;
+  CameraParams rear_camera;
+  FaultParams faults;
+};
+
+/// Defaults of the cameras (front on the tractor's top looking ahead, rear overhead on the last
+/// trailer looking back and down with part of the trailer in view) for a given vehicle.
+void defaultCameraMounts(const VehicleConfig& vehicle, SimParams& params);
+
+/// Parses config/sim YAML text. Missing keys keep their defaults (cameras: defaultCameraMounts);
+/// unknown keys and out-of-range values throw ConfigError. Calls validateSimParams.
+SimParams parseSimParams(const std::string& yaml_text, const VehicleConfig& vehicle,
+                         const std::string& source = "<sim>");
+SimParams loadSimParams(const std::string& path, const VehicleConfig& vehicle);
+
+/// Cross-checks that need the vehicle and the whole set: periods are multiples of the step, the
+/// DSP's control period is a multiple of the step, hitch-sensor geometry invertible over each
+/// hitch's range, faults name existing hitches, laser rate allowed at its resolution...
+/// Throws ConfigError naming the parameter, its value and the allowed range.
+void validateSimParams(const SimParams& params, const VehicleConfig& vehicle,
+                       const std::string& source = "<sim>");
+
+/// Number of plant steps in `period` (period must be a multiple of step within 1e-9 s).
+std::size_t stepsIn(double period, double step);
+
+}  // namespace sim
+}  // namespace auriga_trailers

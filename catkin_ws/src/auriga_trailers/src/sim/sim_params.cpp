@@ -1,0 +1,317 @@
+#include "auriga_trailers/sim/sim_params.h"
+
+#include <cmath>
+
+#include "yaml_reader.h"
+
+namespace auriga_trailers {
+namespace sim {
+namespace {
+
+using sim_detail::fmt;
+using sim_detail::YamlReader;
+constexpr double kDeg = M_PI / 180.0;
+
+void readCamera(YamlReader& top, const std::string& k, CameraParams& c) {
+  top.markSeen(k);
+  if (!top.has(k)) return;
+  YamlReader s(top.child(k), k, top.source());
+  c.enabled = s.flag("enabled", c.enabled);
+  c.x = s.number("x", c.x, -50, 50, "m");
+  c.y = s.number("y", c.y, -50, 50, "m");
+  c.z = s.number("z", c.z, 0, 20, "m");
+  c.yaw = s.number("yaw", c.yaw / kDeg, -360, 360, "deg", false, false, kDeg);
+  c.pan = s.number("pan", c.pan / kDeg, -360, 360, "deg", false, false, kDeg);
+  c.tilt = s.number("tilt", c.tilt / kDeg, -90, 90, "deg", false, false, kDeg);
+  c.hfov = s.number("hfov", c.hfov / kDeg, 1, 170, "deg", false, false, kDeg);
+  c.pan_limit = s.number("pan_limit", c.pan_limit / kDeg, 0, 360, "deg", false, false, kDeg);
+  c.tilt_min = s.number("tilt_min", c.tilt_min / kDeg, -90, 90, "deg", false, false, kDeg);
+  c.tilt_max = s.number("tilt_max", c.tilt_max / kDeg, -90, 90, "deg", false, false, kDeg);
+  c.hfov_min = s.number("hfov_min", c.hfov_min / kDeg, 1, 170, "deg", false, false, kDeg);
+  c.hfov_max = s.number("hfov_max", c.hfov_max / kDeg, 1, 170, "deg", false, false, kDeg);
+  c.width = static_cast<int>(s.number("width", c.width, 16, 4096, "px"));
+  c.height = static_cast<int>(s.number("height", c.height, 16, 4096, "px"));
+  c.rate = s.number("rate", c.rate, 0, 60, "Hz", false, true);
+  s.rejectUnknown();
+}
+
+}  // namespace
+
+std::size_t LaserParams::beams() const {
+  return static_cast<std::size_t>(std::lround(M_PI / resolution)) + 1;
+}
+
+std::size_t stepsIn(double period, double step) {
+  return static_cast<std::size_t>(std::lround(period / step));
+}
+
+void defaultCameraMounts(const VehicleConfig& v, SimParams& p) {
+  // Front: on the tractor's top, looking ahead and slightly down.
+  auto& f = p.front_camera;
+  f.x = 0.5 * v.tractor.body.front;
+  f.y = 0.0;
+  f.z = v.tractor.body.height + 0.15;
+  f.yaw = 0.0;
+  f.tilt = 15 * kDeg;
+  f.hfov = 60 * kDeg;
+  // Rear: on a mast over the last trailer, looking back and down, the trailer's rear in view.
+  const auto& last = v.trailers.back();
+  auto& r = p.rear_camera;
+  r.x = 0.5 * last.body.front;
+  r.y = 0.0;
+  r.z = last.body.height + 0.9;
+  r.yaw = M_PI;
+  r.tilt = 40 * kDeg;
+  r.hfov = 70 * kDeg;
+}
+
+void validateSimParams(const SimParams& p, const VehicleConfig& v, const std::string& source) {
+  auto fail = [&](const std::string& key, double value, const std::string& allowed) {
+    throw ConfigError(source + ": '" + key + "' = " + fmt(value) + " is invalid: " + allowed);
+  };
+  const auto& s = p.simulation;
+  if (!(s.step > 0 && s.step <= 0.01)) fail("simulation.step", s.step, "allowed (0, 0.01] s");
+  const double cp = v.tractor.control_period;
+  const double ratio = cp / s.step;
+  if (std::abs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1)
+    fail("simulation.step", s.step,
+         "the vehicle's tractor.control_period (" + fmt(cp) + " s) must be a multiple of it");
+  if (!(s.real_time_factor >= 0 && s.real_time_factor <= 1000))
+    fail("simulation.real_time_factor", s.real_time_factor, "allowed [0, 1000] (0 = fastest)");
+  auto period = [&](const std::string& key, double value, double hi) {
+    if (!(value >= s.step && value <= hi))
+      fail(key, value, "allowed [simulation.step = " + fmt(s.step) + ", " + fmt(hi) + "] s");
+  };
+  period("simulation.clock_period", s.clock_period, 0.1);
+  period("simulation.ground_truth_period", s.ground_truth_period, 1.0);
+  period("odometry.period", p.odometry.period, 1.0);
+  period("hitch_sensors.period", p.hitch_sensors.period, 1.0);
+  if (!(s.cmd_timeout > 0 && s.cmd_timeout <= 10))
+    fail("simulation.cmd_timeout", s.cmd_timeout, "allowed (0, 10] s");
+  if (!(s.duration >= 0)) fail("simulation.duration", s.duration, "allowed >= 0 s (0 = forever)");
+  if (!s.initial_hitch_angles.empty() && s.initial_hitch_angles.size() != v.numTrailers())
+    fail("simulation.initial_hitch_angles", static_cast<double>(s.initial_hitch_angles.size()),
+         "must list one angle per trailer (" + std::to_string(v.numTrailers()) + ") or be empty");
+  for (std::size_t i = 0; i < s.initial_hitch_angles.size(); ++i)
+    if (!(std::abs(s.initial_hitch_angles[i]) < v.trailers[i].hitch_limit))
+      fail(
+          "simulation.initial_hitch_angles[" + std::to_string(i) + "]",
+          s.initial_hitch_angles[i] / kDeg,
+          "|beta| must be below the hitch limit " + fmt(v.trailers[i].hitch_limit / kDeg) + " deg");
+
+  const auto& o = p.odometry;
+  if (!(o.tick_distance > 0 && o.tick_distance <= 0.05))
+    fail("odometry.tick_distance", o.tick_distance, "allowed (0, 0.05] m");
+  if (!(o.scale_error_std >= 0 && o.scale_error_std <= 0.1))
+    fail("odometry.scale_error_std", o.scale_error_std, "allowed [0, 0.1]");
+  if (!(o.track_width_error_std >= 0 && o.track_width_error_std <= 0.2))
+    fail("odometry.track_width_error_std", o.track_width_error_std, "allowed [0, 0.2]");
+  if (!(o.speed_noise_std >= 0 && o.speed_noise_std <= 1))
+    fail("odometry.speed_noise_std", o.speed_noise_std, "allowed [0, 1] m/s");
+  if (!(o.reported_v_std > 0) || !(o.reported_w_std > 0))
+    fail("odometry.reported_v_std / reported_w_std", std::min(o.reported_v_std, o.reported_w_std),
+         "must be > 0");
+
+  const auto& h = p.hitch_sensors;
+  if (!(h.front_arm > 0 && h.rear_arm > 0 && h.lateral > 0))
+    fail("hitch_sensors.front_arm / rear_arm / lateral",
+         std::min({h.front_arm, h.rear_arm, h.lateral}), "every arm must be > 0 m");
+  if (!(h.length_noise_std >= 0 && h.length_noise_std <= 0.01))
+    fail("hitch_sensors.length_noise_std", h.length_noise_std, "allowed [0, 0.01] m");
+  if (!(h.resolution >= 0 && h.resolution <= 0.01))
+    fail("hitch_sensors.resolution", h.resolution, "allowed [0, 0.01] m");
+  {
+    // The wire length must be monotonic over each hitch's whole range (plus 2 deg of margin).
+    const double k = h.front_arm * h.rear_arm - h.lateral * h.lateral;
+    const double m = h.lateral * (h.front_arm + h.rear_arm);
+    const double phi = std::atan2(m, k);
+    for (std::size_t i = 0; i < v.numTrailers(); ++i) {
+      const double lim = v.trailers[i].hitch_limit + 2 * kDeg;
+      if (!(-phi < -lim && M_PI - phi > lim))
+        fail("hitch_sensors.lateral", h.lateral,
+             "the draw wire is not invertible over hitch " + std::to_string(i + 1) + "'s +-" +
+                 fmt(v.trailers[i].hitch_limit / kDeg) + " deg (range [" + fmt(-phi / kDeg) + ", " +
+                 fmt((M_PI - phi) / kDeg) + "] deg); make lateral^2 close to front*rear");
+    }
+  }
+
+  const auto& l = p.laser;
+  const double res_deg = l.resolution / kDeg;
+  if (std::abs(res_deg - 0.5) > 1e-9 && std::abs(res_deg - 1.0) > 1e-9)
+    fail("laser.resolution", res_deg, "the LMS 200 scans 180 deg at 0.5 or 1 deg");
+  const double max_rate = std::abs(res_deg - 1.0) < 1e-9 ? 75.0 : 37.5;
+  if (!(l.rate > 0 && l.rate <= max_rate))
+    fail("laser.rate", l.rate, "allowed (0, " + fmt(max_rate) + "] Hz at " + fmt(res_deg) + " deg");
+  if (!(1.0 / l.rate >= s.step)) fail("laser.rate", l.rate, "its period must be >= the step");
+  if (!(l.range_min >= 0 && l.range_min < l.range_max))
+    fail("laser.range_min", l.range_min, "allowed [0, range_max)");
+  if (!(l.range_max > 0 && l.range_max <= 80))
+    fail("laser.range_max", l.range_max, "allowed (0, 80] m (LMS 200)");
+  if (!(l.range_noise_std >= 0 && l.range_noise_std <= 1))
+    fail("laser.range_noise_std", l.range_noise_std, "allowed [0, 1] m");
+  if (!(l.range_resolution >= 0 && l.range_resolution <= 0.1))
+    fail("laser.range_resolution", l.range_resolution, "allowed [0, 0.1] m");
+  if (!(l.invalid_probability >= 0 && l.invalid_probability <= 1))
+    fail("laser.invalid_probability", l.invalid_probability, "allowed [0, 1]");
+  if (!(l.mount_height > 0 && l.mount_height <= 5))
+    fail("laser.mount_height", l.mount_height, "allowed (0, 5] m");
+
+  for (const auto* cam : {&p.front_camera, &p.rear_camera}) {
+    const std::string n = cam == &p.front_camera ? "front_camera" : "rear_camera";
+    if (!(cam->tilt_min <= cam->tilt && cam->tilt <= cam->tilt_max))
+      fail(n + ".tilt", cam->tilt / kDeg,
+           "allowed [tilt_min, tilt_max] = [" + fmt(cam->tilt_min / kDeg) + ", " +
+               fmt(cam->tilt_max / kDeg) + "] deg");
+    if (!(std::abs(cam->pan) <= cam->pan_limit))
+      fail(n + ".pan", cam->pan / kDeg,
+           "allowed |pan| <= pan_limit = " + fmt(cam->pan_limit / kDeg) + " deg");
+    if (!(cam->hfov_min <= cam->hfov && cam->hfov <= cam->hfov_max))
+      fail(n + ".hfov", cam->hfov / kDeg,
+           "allowed [hfov_min, hfov_max] = [" + fmt(cam->hfov_min / kDeg) + ", " +
+               fmt(cam->hfov_max / kDeg) + "] deg");
+    if (!(1.0 / cam->rate >= s.step))
+      fail(n + ".rate", cam->rate, "its period must be >= the step");
+  }
+
+  const auto& f = p.faults;
+  if (!(f.noise_scale >= 0 && f.noise_scale <= 100))
+    fail("faults.noise_scale", f.noise_scale, "allowed [0, 100]");
+  const std::pair<const char*, double> drops[] = {{"faults.dropout.odom", f.dropout_odom},
+                                                  {"faults.dropout.hitch_angles", f.dropout_hitch},
+                                                  {"faults.dropout.scan", f.dropout_scan},
+                                                  {"faults.dropout.cameras", f.dropout_camera}};
+  for (const auto& d : drops)
+    if (!(d.second >= 0 && d.second <= 1)) fail(d.first, d.second, "allowed [0, 1] (probability)");
+  for (std::size_t i = 0; i < f.hitch.size(); ++i) {
+    const auto& hf = f.hitch[i];
+    if (hf.hitch < 1 || hf.hitch > v.numTrailers())
+      fail("faults.hitch_sensors[" + std::to_string(i) + "].hitch", static_cast<double>(hf.hitch),
+           "allowed 1.." + std::to_string(v.numTrailers()));
+    if (!(hf.start >= 0))
+      fail("faults.hitch_sensors[" + std::to_string(i) + "].start", hf.start, "allowed >= 0 s");
+  }
+}
+
+SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
+                         const std::string& source) {
+  const YAML::Node root = sim_detail::parseYamlText(text, source, "simulator parameter");
+  SimParams p;
+  defaultCameraMounts(v, p);
+  YamlReader top(root, "", source);
+
+  top.markSeen("simulation");
+  {
+    YamlReader s(top.child("simulation"), "simulation", source);
+    auto& q = p.simulation;
+    q.step = s.number("step", q.step, 0, 0.01, "s", false, true);
+    q.real_time_factor = s.number("real_time_factor", q.real_time_factor, 0, 1000, "(0 = fastest)");
+    q.clock_period = s.number("clock_period", q.clock_period, 0, 0.1, "s", false, true);
+    q.seed = static_cast<std::uint64_t>(s.number("seed", 1, 0, 4294967295.0, "(integer)"));
+    q.cmd_timeout = s.number("cmd_timeout", q.cmd_timeout, 0, 10, "s", false, true);
+    q.ground_truth_period =
+        s.number("ground_truth_period", q.ground_truth_period, 0, 1, "s", false, true);
+    q.duration = s.number("duration", q.duration, 0, 1e7, "s");
+    s.markSeen("initial_hitch_angles");
+    const YAML::Node ih = s.child("initial_hitch_angles");
+    if (s.has("initial_hitch_angles")) {
+      if (!ih.IsSequence()) s.fail("simulation.initial_hitch_angles", "must be a list in deg");
+      for (std::size_t i = 0; i < ih.size(); ++i)
+        q.initial_hitch_angles.push_back(
+            s.checked(ih[i], "simulation.initial_hitch_angles[" + std::to_string(i) + "]", -90, 90,
+                      "deg") *
+            kDeg);
+    }
+    s.rejectUnknown();
+  }
+  top.markSeen("odometry");
+  {
+    YamlReader s(top.child("odometry"), "odometry", source);
+    auto& o = p.odometry;
+    o.period = s.number("period", o.period, 0, 1, "s", false, true);
+    o.tick_distance = s.number("tick_distance", o.tick_distance, 0, 0.05, "m", false, true);
+    o.scale_error_std = s.number("scale_error_std", o.scale_error_std, 0, 0.1, "");
+    o.track_width_error_std =
+        s.number("track_width_error_std", o.track_width_error_std, 0, 0.2, "");
+    o.speed_noise_std = s.number("speed_noise_std", o.speed_noise_std, 0, 1, "m/s");
+    o.reported_v_std = s.number("reported_v_std", o.reported_v_std, 0, 10, "m/s", false, true);
+    o.reported_w_std = s.number("reported_w_std", o.reported_w_std, 0, 10, "rad/s", false, true);
+    s.rejectUnknown();
+  }
+  top.markSeen("hitch_sensors");
+  {
+    YamlReader s(top.child("hitch_sensors"), "hitch_sensors", source);
+    auto& h = p.hitch_sensors;
+    h.period = s.number("period", h.period, 0, 1, "s", false, true);
+    h.front_arm = s.number("front_arm", h.front_arm, 0, 2, "m", false, true);
+    h.rear_arm = s.number("rear_arm", h.rear_arm, 0, 2, "m", false, true);
+    h.lateral = s.number("lateral", h.lateral, 0, 2, "m", false, true);
+    h.length_noise_std = s.number("length_noise_std", h.length_noise_std, 0, 0.01, "m");
+    h.resolution = s.number("resolution", h.resolution, 0, 0.01, "m");
+    s.rejectUnknown();
+  }
+  top.markSeen("laser");
+  {
+    YamlReader s(top.child("laser"), "laser", source);
+    auto& l = p.laser;
+    l.mount_forward = s.number("mount_forward", l.mount_forward, -2, 2, "m");
+    l.mount_height = s.number("mount_height", l.mount_height, 0, 5, "m", false, true);
+    l.resolution = s.number("resolution", 0.5, 0.5, 1.0, "deg (0.5 or 1)", false, false, kDeg);
+    l.rate = s.number("rate", l.rate, 0, 75, "Hz", false, true);
+    l.range_min = s.number("range_min", l.range_min, 0, 80, "m");
+    l.range_max = s.number("range_max", l.range_max, 0, 80, "m", false, true);
+    l.range_noise_std = s.number("range_noise_std", l.range_noise_std, 0, 1, "m");
+    l.range_resolution = s.number("range_resolution", l.range_resolution, 0, 0.1, "m");
+    l.invalid_probability = s.number("invalid_probability", l.invalid_probability, 0, 1, "");
+    l.see_vehicle = s.flag("see_vehicle", l.see_vehicle);
+    s.rejectUnknown();
+  }
+  readCamera(top, "front_camera", p.front_camera);
+  readCamera(top, "rear_camera", p.rear_camera);
+  top.markSeen("faults");
+  {
+    YamlReader s(top.child("faults"), "faults", source);
+    auto& f = p.faults;
+    f.noise_scale = s.number("noise_scale", f.noise_scale, 0, 100, "");
+    s.markSeen("dropout");
+    {
+      YamlReader d(s.child("dropout"), "faults.dropout", source);
+      f.dropout_odom = d.number("odom", 0, 0, 1, "(probability)");
+      f.dropout_hitch = d.number("hitch_angles", 0, 0, 1, "(probability)");
+      f.dropout_scan = d.number("scan", 0, 0, 1, "(probability)");
+      f.dropout_camera = d.number("cameras", 0, 0, 1, "(probability)");
+      d.rejectUnknown();
+    }
+    s.markSeen("hitch_sensors");
+    const YAML::Node hs = s.child("hitch_sensors");
+    if (s.has("hitch_sensors") && !hs.IsSequence())
+      s.fail("faults.hitch_sensors", "must be a list of {hitch, mode: stuck|nan, start}");
+    for (std::size_t i = 0; hs.IsSequence() && i < hs.size(); ++i) {
+      const std::string k = "faults.hitch_sensors[" + std::to_string(i) + "]";
+      YamlReader h(hs[i], k, source);
+      HitchFault hf;
+      hf.hitch = static_cast<std::size_t>(h.number("hitch", 1, 1, 100, "(1..N)", true));
+      const std::string mode = h.text("mode", "", true);
+      if (mode == "stuck") {
+        hf.mode = HitchFaultMode::kStuck;
+      } else if (mode == "nan") {
+        hf.mode = HitchFaultMode::kNan;
+      } else {
+        h.fail(k + ".mode", "= '" + mode + "' is not one of: stuck, nan");
+      }
+      hf.start = h.number("start", 0, 0, 1e7, "s");
+      h.rejectUnknown();
+      f.hitch.push_back(hf);
+    }
+    s.rejectUnknown();
+  }
+  top.rejectUnknown();
+  validateSimParams(p, v, source);
+  return p;
+}
+
+SimParams loadSimParams(const std::string& path, const VehicleConfig& v) {
+  return parseSimParams(sim_detail::readTextFile(path, "simulator parameter"), v, path);
+}
+
+}  // namespace sim
+}  // namespace auriga_trailers
