@@ -1,0 +1,910 @@
+#include "auriga_trailers/camera_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+namespace auriga_trailers {
+namespace camera {
+
+namespace {
+
+using V2 = Eigen::Vector2d;
+using V3 = Eigen::Vector3d;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kShift = 4;               // sub-pixel bits of the rasteriser (1/16 px)
+constexpr double kScale = 1 << kShift;  // fixed-point scale
+constexpr double kGuard = 16.0;         // [px] guard band of the side clipping planes
+constexpr int kConeFacets = 16;
+constexpr int kTrunkFacets = 8;
+constexpr int kCrownFacets = 10;
+constexpr double kAmbient = 0.6;  // share of the light that does not depend on orientation
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+[[noreturn]] void fail(const std::string& name, double value, const std::string& range) {
+  throw CameraError(name + " = " + fmt(value) + ": must be " + range);
+}
+
+void requireFinite(const std::string& name, double v) {
+  if (!std::isfinite(v)) fail(name, v, "finite");
+}
+void requirePositive(const std::string& name, double v) {
+  if (!std::isfinite(v) || v <= 0.0) fail(name, v, "> 0 and finite");
+}
+void requireNonNegative(const std::string& name, double v) {
+  if (!std::isfinite(v) || v < 0.0) fail(name, v, ">= 0 and finite");
+}
+
+cv::Scalar bgr(const Rgb& c) { return cv::Scalar(c.b, c.g, c.r); }
+
+cv::Scalar shaded(const Rgb& c, double factor) {
+  factor = std::clamp(factor, 0.0, 1.0);
+  return cv::Scalar(std::round(c.b * factor), std::round(c.g * factor), std::round(c.r * factor));
+}
+
+Rgb mix(const Rgb& a, const Rgb& b, double t) {
+  auto m = [t](std::uint8_t x, std::uint8_t y) {
+    return static_cast<std::uint8_t>(std::lround(x + (static_cast<double>(y) - x) * t));
+  };
+  return {m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
+}
+
+bool finite(const V3& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+}
+
+/// Half-space n.p + d >= 0, in camera (optical) coordinates; n is a unit vector.
+struct Plane {
+  V3 n;
+  double d;
+  double eval(const V3& p) const { return n.dot(p) + d; }
+};
+
+/// Sutherland-Hodgman: the part of `in` inside `pl` into `out`.
+void clipPolygon(const std::vector<V3>& in, const Plane& pl, std::vector<V3>& out) {
+  out.clear();
+  const std::size_t n = in.size();
+  if (n == 0) return;
+  V3 prev = in[n - 1];
+  double dp = pl.eval(prev);
+  for (std::size_t i = 0; i < n; ++i) {
+    const V3& cur = in[i];
+    const double dc = pl.eval(cur);
+    if (dc >= 0.0) {
+      if (dp < 0.0) out.push_back(prev + (dp / (dp - dc)) * (cur - prev));
+      out.push_back(cur);
+    } else if (dp >= 0.0) {
+      out.push_back(prev + (dp / (dp - dc)) * (cur - prev));
+    }
+    prev = cur;
+    dp = dc;
+  }
+}
+
+/// Bounding volume of a solid for ordering and culling: an oriented box on the ground plane.
+struct Bounds {
+  double cx, cy, yaw, hx, hy, z0, z1;
+  /// Closest distance [m] from `p` to the box.
+  double distance(const V3& p) const {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const double dx = p.x() - cx, dy = p.y() - cy;
+    const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
+    const double ex = std::max(0.0, std::abs(lx) - hx);
+    const double ey = std::max(0.0, std::abs(ly) - hy);
+    const double ez = p.z() < z0 ? z0 - p.z() : (p.z() > z1 ? p.z() - z1 : 0.0);
+    return std::sqrt(ex * ex + ey * ey + ez * ez);
+  }
+  V3 centre() const { return {cx, cy, 0.5 * (z0 + z1)}; }
+  double radius() const {
+    const double hz = 0.5 * (z1 - z0);
+    return std::sqrt(hx * hx + hy * hy + hz * hz);
+  }
+};
+
+Bounds boundsOf(const Cone& c) {
+  const double plate = 1.2 * c.base_radius;
+  return {c.x, c.y, 0.0, plate, plate, 0.0, c.height};
+}
+Bounds boundsOf(const Tree& t) {
+  const double r = std::max(t.trunk_radius, t.crown_radius);
+  return {t.x, t.y, 0.0, r, r, 0.0, t.height};
+}
+Bounds boundsOf(const Box& b) {
+  const double off = 0.5 * (b.front - b.rear);
+  return {b.x + off * std::cos(b.yaw),
+          b.y + off * std::sin(b.yaw),
+          b.yaw,
+          0.5 * (b.front + b.rear),
+          0.5 * b.width,
+          b.base,
+          b.base + b.height};
+}
+Box boxOf(const Wall& w) {
+  const V2 d = w.b - w.a;
+  const double len = d.norm();
+  const V2 m = 0.5 * (w.a + w.b);
+  Box b;
+  b.x = m.x();
+  b.y = m.y();
+  b.yaw = std::atan2(d.y(), d.x());
+  b.front = b.rear = 0.5 * len + 0.5 * w.thickness;
+  b.width = w.thickness;
+  b.height = w.height;
+  b.base = 0.0;
+  b.color = w.color;
+  return b;
+}
+
+struct SolidRef {
+  enum Kind { kCone, kTree, kWall, kBox, kExtraBox } kind;
+  int index;
+  double key;  // [m] closest distance to the camera
+};
+
+V3 sunDirection() { return V3(-0.35, 0.45, 0.82).normalized(); }
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------------
+// Validation
+// ------------------------------------------------------------------------------------------------
+
+void validateScene(const Scene& scene) {
+  for (std::size_t i = 0; i < scene.zones.size(); ++i) {
+    const auto& z = scene.zones[i];
+    const std::string n = "zones[" + std::to_string(i) + "]";
+    if (z.polygon.size() < 3)
+      fail(n + ".polygon size", static_cast<double>(z.polygon.size()), ">= 3 vertices");
+    for (std::size_t k = 0; k < z.polygon.size(); ++k) {
+      requireFinite(n + ".polygon[" + std::to_string(k) + "].x", z.polygon[k].x());
+      requireFinite(n + ".polygon[" + std::to_string(k) + "].y", z.polygon[k].y());
+    }
+  }
+  for (std::size_t i = 0; i < scene.lines.size(); ++i) {
+    const auto& l = scene.lines[i];
+    const std::string n = "lines[" + std::to_string(i) + "]";
+    if (l.points.size() < 2)
+      fail(n + ".points size", static_cast<double>(l.points.size()), ">= 2 points");
+    for (std::size_t k = 0; k < l.points.size(); ++k) {
+      requireFinite(n + ".points[" + std::to_string(k) + "].x", l.points[k].x());
+      requireFinite(n + ".points[" + std::to_string(k) + "].y", l.points[k].y());
+    }
+    requirePositive(n + ".width", l.width);
+  }
+  for (std::size_t i = 0; i < scene.cones.size(); ++i) {
+    const auto& c = scene.cones[i];
+    const std::string n = "cones[" + std::to_string(i) + "]";
+    requireFinite(n + ".x", c.x);
+    requireFinite(n + ".y", c.y);
+    requirePositive(n + ".base_radius", c.base_radius);
+    requirePositive(n + ".height", c.height);
+  }
+  for (std::size_t i = 0; i < scene.walls.size(); ++i) {
+    const auto& w = scene.walls[i];
+    const std::string n = "walls[" + std::to_string(i) + "]";
+    requireFinite(n + ".a.x", w.a.x());
+    requireFinite(n + ".a.y", w.a.y());
+    requireFinite(n + ".b.x", w.b.x());
+    requireFinite(n + ".b.y", w.b.y());
+    if (!((w.b - w.a).norm() > 1e-6)) fail(n + " length", (w.b - w.a).norm(), "> 1e-6 m");
+    requirePositive(n + ".height", w.height);
+    requirePositive(n + ".thickness", w.thickness);
+  }
+  for (std::size_t i = 0; i < scene.trees.size(); ++i) {
+    const auto& t = scene.trees[i];
+    const std::string n = "trees[" + std::to_string(i) + "]";
+    requireFinite(n + ".x", t.x);
+    requireFinite(n + ".y", t.y);
+    requirePositive(n + ".trunk_radius", t.trunk_radius);
+    requirePositive(n + ".height", t.height);
+    requireNonNegative(n + ".crown_radius", t.crown_radius);
+  }
+  for (std::size_t i = 0; i < scene.boxes.size(); ++i) {
+    const auto& b = scene.boxes[i];
+    const std::string n = "boxes[" + std::to_string(i) + "]";
+    requireFinite(n + ".x", b.x);
+    requireFinite(n + ".y", b.y);
+    requireFinite(n + ".yaw", b.yaw);
+    requireFinite(n + ".front", b.front);
+    requireFinite(n + ".rear", b.rear);
+    if (!(b.front + b.rear > 0.0)) fail(n + ".front + rear", b.front + b.rear, "> 0");
+    requirePositive(n + ".width", b.width);
+    requirePositive(n + ".height", b.height);
+    requireNonNegative(n + ".base", b.base);
+  }
+}
+
+void validateCameraParams(const CameraParams& p) {
+  if (p.width < 16 || p.width > 4096) fail("width", p.width, "in [16, 4096] px");
+  if (p.height < 16 || p.height > 4096) fail("height", p.height, "in [16, 4096] px");
+  if (!(p.hfov > 0.0 && p.hfov < 170.0 * kPi / 180.0))
+    fail("hfov", p.hfov, "in (0, 2.967) rad, i.e. (0, 170) deg");
+  requirePositive("near_clip", p.near_clip);
+  if (!(p.far_clip > p.near_clip) || !std::isfinite(p.far_clip))
+    fail("far_clip", p.far_clip, "finite and > near_clip (" + fmt(p.near_clip) + " m)");
+  requireFinite("mount.x", p.mount.x);
+  requireFinite("mount.y", p.mount.y);
+  requireFinite("mount.z", p.mount.z);
+  requireFinite("mount.yaw", p.mount.yaw);
+  if (!(std::abs(p.mount.pitch) <= kPi / 2))
+    fail("mount.pitch", p.mount.pitch, "in [-pi/2, pi/2] rad");
+  const PtzLimits& l = p.ptz_limits;
+  requireFinite("ptz_limits.pan_min", l.pan_min);
+  requireFinite("ptz_limits.pan_max", l.pan_max);
+  if (!(l.pan_min <= l.pan_max)) fail("ptz_limits.pan_max", l.pan_max, ">= pan_min");
+  if (!(l.tilt_min >= -kPi / 2 - 1e-9)) fail("ptz_limits.tilt_min", l.tilt_min, ">= -pi/2 rad");
+  if (!(l.tilt_max <= kPi / 2 + 1e-9)) fail("ptz_limits.tilt_max", l.tilt_max, "<= pi/2 rad");
+  if (!(l.tilt_min <= l.tilt_max)) fail("ptz_limits.tilt_max", l.tilt_max, ">= tilt_min");
+  if (!(l.zoom_min >= 1.0) || !std::isfinite(l.zoom_min))
+    fail("ptz_limits.zoom_min", l.zoom_min, ">= 1 and finite");
+  if (!(l.zoom_max >= l.zoom_min) || !(l.zoom_max <= 100.0))
+    fail("ptz_limits.zoom_max", l.zoom_max, "in [zoom_min, 100]");
+  try {
+    validatePtz(p.ptz_initial, l);
+  } catch (const CameraError& e) {
+    throw CameraError(std::string("ptz_initial: ") + e.what());
+  }
+}
+
+void validatePtz(const PtzState& ptz, const PtzLimits& l) {
+  if (!(std::isfinite(ptz.pan) && ptz.pan >= l.pan_min && ptz.pan <= l.pan_max))
+    fail("pan", ptz.pan, "in [" + fmt(l.pan_min) + ", " + fmt(l.pan_max) + "] rad");
+  if (!(std::isfinite(ptz.tilt) && ptz.tilt >= l.tilt_min && ptz.tilt <= l.tilt_max))
+    fail("tilt", ptz.tilt, "in [" + fmt(l.tilt_min) + ", " + fmt(l.tilt_max) + "] rad");
+  if (!(std::isfinite(ptz.zoom) && ptz.zoom >= l.zoom_min && ptz.zoom <= l.zoom_max))
+    fail("zoom", ptz.zoom, "in [" + fmt(l.zoom_min) + ", " + fmt(l.zoom_max) + "]");
+}
+
+// ------------------------------------------------------------------------------------------------
+// Camera model
+// ------------------------------------------------------------------------------------------------
+
+std::array<double, 9> Intrinsics::K() const { return {fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0}; }
+
+std::array<double, 12> Intrinsics::P() const {
+  return {fx, 0.0, cx, 0.0, 0.0, fy, cy, 0.0, 0.0, 0.0, 1.0, 0.0};
+}
+
+double Intrinsics::hfov() const { return 2.0 * std::atan(0.5 * width / fx); }
+
+Intrinsics intrinsicsFor(const CameraParams& params, double zoom) {
+  if (!(std::isfinite(zoom) && zoom > 0.0)) fail("zoom", zoom, "> 0 and finite");
+  Intrinsics k;
+  k.width = params.width;
+  k.height = params.height;
+  k.fx = k.fy = zoom * 0.5 * params.width / std::tan(0.5 * params.hfov);
+  k.cx = 0.5 * (params.width - 1);
+  k.cy = 0.5 * (params.height - 1);
+  return k;
+}
+
+Eigen::Matrix3d opticalInLinkRotation() {
+  Eigen::Matrix3d r;
+  // Columns: optical x (right) = -y_link, optical y (down) = -z_link, optical z (ahead) = x_link.
+  r << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return r;
+}
+
+Eigen::Isometry3d mountInUnit(const CameraMount& m) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(V3(m.x, m.y, m.z));
+  t.rotate(Eigen::AngleAxisd(m.yaw, V3::UnitZ()));
+  t.rotate(Eigen::AngleAxisd(m.pitch, V3::UnitY()));
+  return t;
+}
+
+Eigen::Isometry3d linkInMount(const PtzState& ptz) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.rotate(Eigen::AngleAxisd(ptz.pan, V3::UnitZ()));
+  t.rotate(Eigen::AngleAxisd(ptz.tilt, V3::UnitY()));
+  return t;
+}
+
+Eigen::Isometry3d opticalInUnit(const CameraMount& mount, const PtzState& ptz) {
+  Eigen::Isometry3d t = mountInUnit(mount) * linkInMount(ptz);
+  t.rotate(opticalInLinkRotation());
+  return t;
+}
+
+Eigen::Isometry3d unitInWorld(const Pose2D& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(V3(pose.x, pose.y, 0.0));
+  t.rotate(Eigen::AngleAxisd(pose.theta, V3::UnitZ()));
+  return t;
+}
+
+Eigen::Isometry3d opticalInWorld(const Pose2D& unit_pose, const CameraMount& mount,
+                                 const PtzState& ptz) {
+  return unitInWorld(unit_pose) * opticalInUnit(mount, ptz);
+}
+
+std::optional<Eigen::Vector2d> projectPoint(const Intrinsics& k,
+                                            const Eigen::Isometry3d& optical_in_world,
+                                            const Eigen::Vector3d& p_world, double near_clip) {
+  const V3 p = optical_in_world.inverse(Eigen::Isometry) * p_world;
+  if (!(p.z() > near_clip) || !finite(p)) return std::nullopt;
+  return V2(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy);
+}
+
+std::optional<Eigen::Vector3d> pixelToGround(const Intrinsics& k,
+                                             const Eigen::Isometry3d& optical_in_world,
+                                             const Eigen::Vector2d& pixel, double ground_z) {
+  const V3 d_opt((pixel.x() - k.cx) / k.fx, (pixel.y() - k.cy) / k.fy, 1.0);
+  const V3 d = optical_in_world.linear() * d_opt;
+  const V3 o = optical_in_world.translation();
+  if (!finite(d) || !(std::abs(d.z()) > 1e-12)) return std::nullopt;
+  const double s = (ground_z - o.z()) / d.z();
+  if (!(s > 0.0)) return std::nullopt;
+  return V3(o + s * d);
+}
+
+// ------------------------------------------------------------------------------------------------
+// Scene helpers
+// ------------------------------------------------------------------------------------------------
+
+std::vector<Box> vehicleBoxes(const VehicleConfig& config, const std::vector<Pose2D>& unit_poses,
+                              Rgb tractor, Rgb trailer) {
+  if (unit_poses.size() != config.numTrailers() + 1)
+    fail("unit_poses size", static_cast<double>(unit_poses.size()),
+         std::to_string(config.numTrailers() + 1) + " (tractor + trailers)");
+  std::vector<Box> boxes;
+  const Rgb wheel{35, 35, 35};
+  for (std::size_t u = 0; u < unit_poses.size(); ++u) {
+    const Pose2D& p = unit_poses[u];
+    const BodyBox& body = u == 0 ? config.tractor.body : config.trailers[u - 1].body;
+    Box b;
+    b.x = p.x;
+    b.y = p.y;
+    b.yaw = p.theta;
+    b.front = body.front;
+    b.rear = body.rear;
+    b.width = body.width;
+    // The tractor's tracks reach the ground; a trailer's box stands on its wheels.
+    b.base = u == 0 ? 0.0 : std::min(0.2, 0.3 * body.height);
+    b.height = body.height - b.base;
+    b.color = u == 0 ? tractor : trailer;
+    if (b.height <= 0.0 || b.front + b.rear <= 0.0 || b.width <= 0.0) continue;
+    boxes.push_back(b);
+    if (u == 0) continue;
+    // Two wheels on the trailer's axle, outside the body.
+    const double r = std::max(0.1, b.base + 0.05);
+    for (int side = -1; side <= 1; side += 2) {
+      const double off = side * (0.5 * body.width + 0.06);
+      Box w;
+      w.x = p.x - off * std::sin(p.theta);
+      w.y = p.y + off * std::cos(p.theta);
+      w.yaw = p.theta;
+      w.front = w.rear = r;
+      w.width = 0.1;
+      w.height = 2.0 * r;
+      w.color = wheel;
+      boxes.push_back(w);
+    }
+  }
+  return boxes;
+}
+
+namespace {
+
+// The example course: straight 18 m, left 90 deg turn of radius 5 m, straight 12 m, right 90 deg
+// turn of radius 5 m, straight 15 m (60.7 m in all), extended by straights before and after.
+constexpr double kLaneR = 5.0;
+constexpr double kLaneS1 = 18.0;
+constexpr double kLaneS2 = 12.0;
+constexpr double kLaneS3 = 15.0;
+constexpr double kLaneHalfWidth = 1.5;
+
+double laneLength() { return kLaneS1 + kLaneS2 + kLaneS3 + 2.0 * kLaneR * kPi / 2.0; }
+
+/// Pose of the centre line at arc length s (any s: straight extensions before 0 and after the end).
+Pose2D lanePoseAt(double s) {
+  const double arc = kLaneR * kPi / 2.0;
+  if (s <= kLaneS1) return {s, 0.0, 0.0};
+  s -= kLaneS1;
+  if (s <= arc) {
+    const double a = s / kLaneR;
+    return {kLaneS1 + kLaneR * std::sin(a), kLaneR * (1.0 - std::cos(a)), a};
+  }
+  s -= arc;
+  const double x1 = kLaneS1 + kLaneR, y1 = kLaneR;
+  if (s <= kLaneS2) return {x1, y1 + s, kPi / 2.0};
+  s -= kLaneS2;
+  const double y2 = y1 + kLaneS2;
+  if (s <= arc) {
+    const double a = s / kLaneR;  // turning right: heading pi/2 - a, centre at (x1 + R, y2)
+    return {x1 + kLaneR * (1.0 - std::cos(a)), y2 + kLaneR * std::sin(a), kPi / 2.0 - a};
+  }
+  s -= arc;
+  return {x1 + kLaneR + s, y2 + kLaneR, 0.0};
+}
+
+V2 laneOffset(double s, double lateral) {
+  const Pose2D p = lanePoseAt(s);
+  return {p.x - lateral * std::sin(p.theta), p.y + lateral * std::cos(p.theta)};
+}
+
+/// Band of the ground along the lane between arc lengths s0 and s1, half-width hw.
+std::vector<V2> laneBand(double s0, double s1, double hw) {
+  std::vector<V2> left, right;
+  const int n = std::max(2, static_cast<int>(std::ceil((s1 - s0) / 0.5)) + 1);
+  for (int i = 0; i < n; ++i) {
+    const double s = s0 + (s1 - s0) * i / (n - 1);
+    left.push_back(laneOffset(s, hw));
+    right.push_back(laneOffset(s, -hw));
+  }
+  std::vector<V2> poly(right.begin(), right.end());
+  poly.insert(poly.end(), left.rbegin(), left.rend());
+  return poly;
+}
+
+/// Small deterministic generator (the scene must not depend on a library's RNG).
+struct Lcg {
+  std::uint64_t state;
+  double next() {  // uniform in [0, 1)
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  }
+};
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> exampleLaneCentreLine() {
+  std::vector<V2> pts;
+  const double len = laneLength();
+  const int n = static_cast<int>(std::ceil(len / 0.5));
+  for (int i = 0; i <= n; ++i) {
+    const Pose2D p = lanePoseAt(len * i / n);
+    pts.emplace_back(p.x, p.y);
+  }
+  return pts;
+}
+
+Scene exampleLaneScene(double cone_spacing) {
+  if (!(cone_spacing >= 0.5 && cone_spacing <= 20.0))
+    fail("cone_spacing", cone_spacing, "in [0.5, 20] m");
+  Scene sc;
+  const double len = laneLength();
+  const double paved_end = 30.0;  // [m] of arc length: paved before, irregular soil after
+
+  sc.zones.push_back({"paved", laneBand(-10.0, paved_end, 3.0), {118, 118, 122}});
+  sc.zones.push_back({"soil", laneBand(paved_end, len + 8.0, 3.5), {128, 98, 64}});
+  // Irregular soil: darker and lighter patches, ruts and stones (deterministic).
+  Lcg rng{20130917};
+  for (int i = 0; i < 90; ++i) {
+    const double s = paved_end + 0.5 + (len + 7.0 - paved_end) * rng.next();
+    const double lat = -3.0 + 6.0 * rng.next();
+    const V2 c = laneOffset(s, lat);
+    const double r = 0.15 + 0.45 * rng.next();
+    const double shade = rng.next();
+    const Rgb col = shade < 0.5 ? Rgb{100, 76, 50} : Rgb{150, 120, 84};
+    GroundZone z{"soil_patch", {}, col};
+    const int k = 6;
+    const double a0 = 2.0 * kPi * rng.next();
+    for (int j = 0; j < k; ++j) {
+      const double a = a0 + 2.0 * kPi * j / k;
+      const double rr = r * (0.6 + 0.4 * rng.next());
+      z.polygon.emplace_back(c.x() + rr * std::cos(a), c.y() + 0.7 * rr * std::sin(a));
+    }
+    sc.zones.push_back(z);
+  }
+  // A gravel yard beside the start and a patch of darker grass.
+  sc.zones.push_back({"gravel", {{-14, -7}, {-4, -7}, {-4, -3.2}, {-14, -3.2}}, {160, 152, 135}});
+  sc.zones.push_back(
+      {"grass_dark", {{30, 2}, {46, 2}, {46, 15}, {38, 18.5}, {30, 18.5}}, {78, 112, 58}});
+
+  // Paint: start and finish lines across the lane.
+  for (double s : {0.0, len}) {
+    sc.lines.push_back({{laneOffset(s, 1.9), laneOffset(s, -1.9)}, 0.12, {235, 235, 235}});
+  }
+
+  // Cones on both sides of the 3 m lane.
+  const int n = static_cast<int>(std::floor(len / cone_spacing + 1e-9));
+  for (int i = 0; i <= n; ++i) {
+    for (double side : {-1.0, 1.0}) {
+      const V2 p = laneOffset(i * cone_spacing, side * kLaneHalfWidth);
+      Cone c;
+      c.x = p.x();
+      c.y = p.y();
+      sc.cones.push_back(c);
+    }
+  }
+
+  // Surroundings that a 2D laser sees: a building front, a fence, a shed inside the first bend.
+  sc.walls.push_back({{-15, -10}, {38, -10}, 4.0, 0.3, {185, 170, 150}});
+  sc.walls.push_back({{38, -10}, {58, -4}, 3.0, 0.3, {175, 165, 150}});
+  sc.walls.push_back({{58, -4}, {58, 34}, 1.6, 0.1, {140, 130, 115}});
+  sc.walls.push_back({{-15, 34}, {58, 34}, 1.6, 0.1, {140, 130, 115}});
+  sc.walls.push_back({{-15, -10}, {-15, 34}, 1.6, 0.1, {140, 130, 115}});
+  sc.walls.push_back({{4, 9}, {14, 9}, 2.6, 0.25, {205, 195, 170}});
+  sc.walls.push_back({{14, 9}, {14, 16}, 2.6, 0.25, {190, 180, 160}});
+  sc.walls.push_back({{14, 16}, {4, 16}, 2.6, 0.25, {205, 195, 170}});
+  sc.walls.push_back({{4, 16}, {4, 9}, 2.6, 0.25, {190, 180, 160}});
+  // A parked trailer (box) on the gravel yard.
+  Box crate;
+  crate.x = -9.0;
+  crate.y = -5.0;
+  crate.yaw = 0.3;
+  crate.front = crate.rear = 1.5;
+  crate.width = 1.8;
+  crate.height = 1.6;
+  crate.base = 0.3;
+  crate.color = {210, 210, 205};
+  sc.boxes.push_back(crate);
+
+  const double tree_xy[][2] = {{-6, 5},  {-2, 12}, {-8, 20}, {2, 26},  {16, 28}, {22, 30},
+                               {33, 6},  {37, 10}, {42, 5},  {34, 14}, {44, 13}, {50, 26},
+                               {52, 10}, {8, -6},  {20, -7}, {30, -6}, {-10, 28}};
+  Lcg trng{7};
+  for (const auto& xy : tree_xy) {
+    Tree t;
+    t.x = xy[0];
+    t.y = xy[1];
+    t.height = 4.0 + 3.0 * trng.next();
+    t.crown_radius = 1.2 + 1.0 * trng.next();
+    t.trunk_radius = 0.12 + 0.1 * trng.next();
+    sc.trees.push_back(t);
+  }
+  return sc;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Renderer
+// ------------------------------------------------------------------------------------------------
+
+struct CameraRenderer::Scratch {
+  std::vector<V3> a, b;          // clipping buffers (camera coordinates)
+  std::vector<cv::Point> pts;    // projected, fixed point
+  std::vector<SolidRef> solids;  // draw list
+  std::vector<Box> wall_boxes;
+  std::array<V3, kConeFacets + 1> ring;  // unit circle table for cones
+  std::array<V3, 16> face;               // one face in world coordinates
+
+  // Per-frame state.
+  Eigen::Matrix3d r_cw;  // world -> camera rotation
+  V3 t_cw;               // world -> camera translation
+  V3 cam_w;              // camera position in the world
+  Intrinsics k;
+  std::array<Plane, 5> planes;
+  cv::Mat* image = nullptr;
+  RenderStats* stats = nullptr;
+  V3 sun_c;  // sun direction in camera coordinates
+
+  /// Fills the polygon `v[0..n)` given in world coordinates (convex unless `convex` is false).
+  void fillWorld(const V3* v, int n, const cv::Scalar& color, bool convex) {
+    a.clear();
+    for (int i = 0; i < n; ++i) {
+      if (!finite(v[i])) return;
+      a.push_back(r_cw * v[i] + t_cw);
+    }
+    fillCamera(color, convex);
+  }
+
+  /// Clips `a` (camera coordinates) to the view volume and fills it.
+  void fillCamera(const cv::Scalar& color, bool convex) {
+    for (const Plane& pl : planes) {
+      clipPolygon(a, pl, b);
+      std::swap(a, b);
+      if (a.size() < 3) {
+        ++stats->polygons_clipped;
+        return;
+      }
+    }
+    pts.clear();
+    for (const V3& p : a) {
+      const double u = k.fx * p.x() / p.z() + k.cx, w = k.fy * p.y() / p.z() + k.cy;
+      pts.emplace_back(static_cast<int>(std::lround(u * kScale)),
+                       static_cast<int>(std::lround(w * kScale)));
+    }
+    if (convex) {
+      cv::fillConvexPoly(*image, pts.data(), static_cast<int>(pts.size()), color, cv::LINE_8,
+                         kShift);
+    } else {
+      const cv::Point* ptr = pts.data();
+      const int npts = static_cast<int>(pts.size());
+      cv::fillPoly(*image, &ptr, &npts, 1, color, cv::LINE_8, kShift);
+    }
+    ++stats->polygons_drawn;
+  }
+
+  /// A face of a convex solid with interior point `inside`: culled when it faces away from the
+  /// camera, otherwise shaded (ambient + Lambert) and filled.
+  void solidFace(const V3* v, int n, const V3& inside, const Rgb& color) {
+    a.clear();
+    for (int i = 0; i < n; ++i) {
+      if (!finite(v[i])) return;
+      a.push_back(r_cw * v[i] + t_cw);
+    }
+    // Newell normal, oriented away from the interior.
+    V3 nrm = V3::Zero();
+    for (int i = 0; i < n; ++i) {
+      const V3& p = a[i];
+      const V3& q = a[(i + 1) % n];
+      nrm += V3((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()),
+                (p.x() - q.x()) * (p.y() + q.y()));
+    }
+    const double len = nrm.norm();
+    if (!(len > 1e-12)) return;
+    nrm /= len;
+    const V3 in_c = r_cw * inside + t_cw;
+    if (nrm.dot(a[0] - in_c) < 0.0) nrm = -nrm;
+    if (nrm.dot(a[0]) >= 0.0) {  // camera at the origin is behind the face's plane
+      ++stats->faces_culled;
+      return;
+    }
+    const double lambert = std::max(0.0, nrm.dot(sun_c));
+    fillCamera(shaded(color, kAmbient + (1.0 - kAmbient) * lambert), true);
+  }
+
+  void drawBox(const Box& bx) {
+    const double c = std::cos(bx.yaw), s = std::sin(bx.yaw);
+    const double xs[2] = {-bx.rear, bx.front};
+    const double ys[2] = {-0.5 * bx.width, 0.5 * bx.width};
+    const double zs[2] = {bx.base, bx.base + bx.height};
+    V3 corner[8];  // index = ix + 2 iy + 4 iz
+    for (int i = 0; i < 8; ++i) {
+      const double lx = xs[i & 1], ly = ys[(i >> 1) & 1];
+      corner[i] = V3(bx.x + c * lx - s * ly, bx.y + s * lx + c * ly, zs[(i >> 2) & 1]);
+    }
+    const V3 inside = 0.5 * (corner[0] + corner[7]);
+    static const int kFaces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                     {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+    for (const auto& f : kFaces) {
+      for (int j = 0; j < 4; ++j) face[j] = corner[f[j]];
+      solidFace(face.data(), 4, inside, bx.color);
+    }
+  }
+
+  /// Frustum of revolution (cone band) between heights z0 and z1, radii r0 and r1 (r1 may be 0).
+  /// Faceted frustum of revolution about the vertical through (x, y) between heights z0 and z1,
+  /// radii r0 and r1 (either may be 0), with kConeFacets / step facets.
+  void drawBand(double x, double y, double z0, double r0, double z1, double r1, int step,
+                const Rgb& color, const V3& inside) {
+    for (int i = 0; i < kConeFacets; i += step) {
+      const V3& p = ring[i];
+      const V3& q = ring[std::min(i + step, kConeFacets)];
+      face[0] = V3(x + r0 * p.x(), y + r0 * p.y(), z0);
+      face[1] = V3(x + r0 * q.x(), y + r0 * q.y(), z0);
+      if (r1 > 1e-9 && r0 > 1e-9) {
+        face[2] = V3(x + r1 * q.x(), y + r1 * q.y(), z1);
+        face[3] = V3(x + r1 * p.x(), y + r1 * p.y(), z1);
+        solidFace(face.data(), 4, inside, color);
+      } else if (r0 > 1e-9) {
+        face[2] = V3(x, y, z1);
+        solidFace(face.data(), 3, inside, color);
+      } else {
+        face[0] = V3(x, y, z0);
+        face[1] = V3(x + r1 * q.x(), y + r1 * q.y(), z1);
+        face[2] = V3(x + r1 * p.x(), y + r1 * p.y(), z1);
+        solidFace(face.data(), 3, inside, color);
+      }
+    }
+  }
+
+  void drawCone(const Cone& c) {
+    // Square base plate, then the cone (seen from above the plate covers nothing of the cone).
+    Box plate;
+    plate.x = c.x;
+    plate.y = c.y;
+    plate.front = plate.rear = 1.2 * c.base_radius;
+    plate.width = 2.4 * c.base_radius;
+    plate.height = std::min(0.03, 0.1 * c.height);
+    plate.color = mix(c.color, {20, 20, 20}, 0.55);
+    drawBox(plate);
+    const double z0 = plate.height, h = c.height - z0, r = c.base_radius;
+    const V3 inside(c.x, c.y, z0 + 0.25 * h);
+    auto rad = [&](double z) { return r * (1.0 - (z - z0) / h); };
+    if (c.stripe) {
+      const double za = z0 + 0.45 * h, zb = z0 + 0.7 * h;
+      drawBand(c.x, c.y, z0, r, za, rad(za), 1, c.color, inside);
+      drawBand(c.x, c.y, za, rad(za), zb, rad(zb), 1, {240, 240, 240}, inside);
+      drawBand(c.x, c.y, zb, rad(zb), c.height, 0.0, 1, c.color, inside);
+    } else {
+      drawBand(c.x, c.y, z0, r, c.height, 0.0, 1, c.color, inside);
+    }
+  }
+
+  void drawTree(const Tree& t) {
+    const int trunk_step = kConeFacets / kTrunkFacets;
+    const double z_trunk = t.crown_radius > 0.0 ? t.height - t.crown_radius : t.height;
+    const V3 trunk_in(t.x, t.y, 0.5 * z_trunk);
+    drawBand(t.x, t.y, 0.0, t.trunk_radius, z_trunk, t.trunk_radius, trunk_step, t.trunk_color,
+             trunk_in);
+    if (t.crown_radius <= 0.0) {  // bare trunk: close its top
+      for (int i = 0; i < kConeFacets; i += trunk_step)
+        face[i / trunk_step] =
+            V3(t.x + t.trunk_radius * ring[i].x(), t.y + t.trunk_radius * ring[i].y(), z_trunk);
+      solidFace(face.data(), kTrunkFacets, trunk_in, t.trunk_color);
+      return;
+    }
+    // Crown: a faceted double cone, widest at z_eq, from z_bot up to the top.
+    const double z_eq = t.height - 1.1 * t.crown_radius;
+    const double z_bot = std::max(0.3 * t.height, t.height - 2.8 * t.crown_radius);
+    const V3 crown_in(t.x, t.y, z_eq);
+    const int step = std::max(1, kConeFacets / kCrownFacets);
+    drawBand(t.x, t.y, z_bot, 0.0, z_eq, t.crown_radius, step, t.crown_color, crown_in);
+    drawBand(t.x, t.y, z_eq, t.crown_radius, t.height, 0.0, step, t.crown_color, crown_in);
+  }
+};
+
+CameraRenderer::CameraRenderer(const CameraParams& params)
+    : params_(params), scratch_(std::make_unique<Scratch>()) {
+  validateCameraParams(params_);
+  for (int i = 0; i <= kConeFacets; ++i) {
+    const double a = 2.0 * kPi * i / kConeFacets;
+    scratch_->ring[i] = V3(std::cos(a), std::sin(a), 0.0);
+  }
+}
+
+CameraRenderer::~CameraRenderer() = default;
+CameraRenderer::CameraRenderer(CameraRenderer&&) noexcept = default;
+CameraRenderer& CameraRenderer::operator=(CameraRenderer&&) noexcept = default;
+
+void CameraRenderer::render(const Scene& scene, const std::vector<Box>& extra_boxes,
+                            const Pose2D& unit_pose, const PtzState& ptz, cv::Mat& image) {
+  validatePtz(ptz, params_.ptz_limits);
+  render(scene, extra_boxes, opticalInWorld(unit_pose, params_.mount, ptz), ptz.zoom, image);
+}
+
+void CameraRenderer::render(const Scene& scene, const std::vector<Box>& extra_boxes,
+                            const Eigen::Isometry3d& optical_in_world, double zoom,
+                            cv::Mat& image) {
+  const PtzLimits& lim = params_.ptz_limits;
+  if (!(std::isfinite(zoom) && zoom >= lim.zoom_min && zoom <= lim.zoom_max))
+    fail("zoom", zoom, "in [" + fmt(lim.zoom_min) + ", " + fmt(lim.zoom_max) + "]");
+  if (!optical_in_world.matrix().allFinite())
+    throw CameraError("optical_in_world: the camera pose is not finite");
+
+  Scratch& S = *scratch_;
+  stats_ = RenderStats{};
+  S.stats = &stats_;
+  S.image = &image;
+  S.k = intrinsicsFor(params_, zoom);
+  const Intrinsics& k = S.k;
+  const Eigen::Matrix3d r_wc = optical_in_world.linear();
+  S.r_cw = r_wc.transpose();
+  S.cam_w = optical_in_world.translation();
+  S.t_cw = -(S.r_cw * S.cam_w);
+  S.sun_c = S.r_cw * sunDirection();
+  image.create(params_.height, params_.width, CV_8UC3);
+
+  // View volume in camera coordinates: near plane and four side planes with a guard band.
+  const double left = k.cx + kGuard, right = (k.width - 1) - k.cx + kGuard;
+  const double top = k.cy + kGuard, bottom = (k.height - 1) - k.cy + kGuard;
+  S.planes[0] = {V3(0, 0, 1), -params_.near_clip};
+  S.planes[1] = {V3(k.fx, 0, left).normalized(), 0.0};
+  S.planes[2] = {V3(-k.fx, 0, right).normalized(), 0.0};
+  S.planes[3] = {V3(0, k.fy, top).normalized(), 0.0};
+  S.planes[4] = {V3(0, -k.fy, bottom).normalized(), 0.0};
+
+  // Sky: vertical gradient by the elevation of the ray through the image's central column.
+  for (int v = 0; v < k.height; ++v) {
+    const V3 d = r_wc * V3(0.0, (v - k.cy) / k.fy, 1.0);
+    const double e = std::clamp(d.z() / d.norm(), 0.0, 1.0);
+    image.row(v).setTo(bgr(mix(scene.sky_horizon, scene.sky_zenith, std::sqrt(e))));
+  }
+
+  // Ground plane up to the exact horizon: pixels whose ray goes down, i.e. up_c . d(u, v) < 0.
+  if (S.cam_w.z() > 0.0) {
+    const V3 up = S.r_cw * V3::UnitZ();
+    const double ga = up.x() / k.fx, gb = up.y() / k.fy;
+    const double gc = up.z() - ga * k.cx - gb * k.cy;  // h(u, v) = ga u + gb v + gc
+    const V2 rect[4] = {{-0.5, -0.5},
+                        {k.width - 0.5, -0.5},
+                        {k.width - 0.5, k.height - 0.5},
+                        {-0.5, k.height - 0.5}};
+    S.pts.clear();
+    for (int i = 0; i < 4; ++i) {
+      const V2& p = rect[i];
+      const V2& q = rect[(i + 1) % 4];
+      const double hp = -(ga * p.x() + gb * p.y() + gc), hq = -(ga * q.x() + gb * q.y() + gc);
+      auto push = [&S](const V2& x) {
+        S.pts.emplace_back(static_cast<int>(std::lround(x.x() * kScale)),
+                           static_cast<int>(std::lround(x.y() * kScale)));
+      };
+      if (hp >= 0.0) push(p);
+      if ((hp >= 0.0) != (hq >= 0.0)) push(p + (hp / (hp - hq)) * (q - p));
+    }
+    if (S.pts.size() >= 3) {
+      cv::fillConvexPoly(image, S.pts.data(), static_cast<int>(S.pts.size()), bgr(scene.ground),
+                         cv::LINE_8, kShift);
+      ++stats_.polygons_drawn;
+    }
+    // Ground zones in their order, then paint. Seen from above they need no depth sorting.
+    for (const GroundZone& z : scene.zones) {
+      S.a.clear();
+      bool ok = z.polygon.size() >= 3;
+      for (const V2& p : z.polygon) {
+        const V3 pw(p.x(), p.y(), 0.0);
+        if (!finite(pw)) ok = false;
+        S.a.push_back(S.r_cw * pw + S.t_cw);
+      }
+      if (ok) S.fillCamera(bgr(z.color), false);
+    }
+    for (const GroundLine& l : scene.lines) {
+      for (std::size_t i = 0; i + 1 < l.points.size(); ++i) {
+        const V2 p = l.points[i], q = l.points[i + 1];
+        const V2 d = q - p;
+        const double len = d.norm();
+        if (!(len > 1e-9) || !(l.width > 0.0)) continue;
+        const V2 nrm = V2(-d.y(), d.x()) * (0.5 * l.width / len);
+        const V3 quad[4] = {{p.x() + nrm.x(), p.y() + nrm.y(), 0.0},
+                            {q.x() + nrm.x(), q.y() + nrm.y(), 0.0},
+                            {q.x() - nrm.x(), q.y() - nrm.y(), 0.0},
+                            {p.x() - nrm.x(), p.y() - nrm.y(), 0.0}};
+        S.fillWorld(quad, 4, bgr(l.color), true);
+      }
+    }
+  }
+
+  // Solids, from far to near.
+  S.wall_boxes.clear();
+  for (const Wall& w : scene.walls) S.wall_boxes.push_back(boxOf(w));
+  S.solids.clear();
+  const double far = params_.far_clip;
+  auto consider = [&](SolidRef::Kind kind, int index, const Bounds& b) {
+    const V3 centre = b.centre();
+    if (!finite(centre) || !std::isfinite(b.radius())) return;
+    const double key = b.distance(S.cam_w);
+    if (key > far) {
+      ++stats_.objects_far;
+      return;
+    }
+    const V3 cc = S.r_cw * centre + S.t_cw;
+    const double rad = b.radius();
+    for (const Plane& pl : S.planes) {
+      if (pl.eval(cc) < -rad) {
+        ++stats_.objects_outside;
+        return;
+      }
+    }
+    S.solids.push_back({kind, index, key});
+  };
+  for (std::size_t i = 0; i < scene.cones.size(); ++i)
+    consider(SolidRef::kCone, static_cast<int>(i), boundsOf(scene.cones[i]));
+  for (std::size_t i = 0; i < scene.trees.size(); ++i)
+    consider(SolidRef::kTree, static_cast<int>(i), boundsOf(scene.trees[i]));
+  for (std::size_t i = 0; i < S.wall_boxes.size(); ++i)
+    consider(SolidRef::kWall, static_cast<int>(i), boundsOf(S.wall_boxes[i]));
+  for (std::size_t i = 0; i < scene.boxes.size(); ++i)
+    consider(SolidRef::kBox, static_cast<int>(i), boundsOf(scene.boxes[i]));
+  for (std::size_t i = 0; i < extra_boxes.size(); ++i)
+    consider(SolidRef::kExtraBox, static_cast<int>(i), boundsOf(extra_boxes[i]));
+  std::sort(S.solids.begin(), S.solids.end(), [](const SolidRef& x, const SolidRef& y) {
+    if (x.key != y.key) return x.key > y.key;
+    if (x.kind != y.kind) return x.kind < y.kind;
+    return x.index < y.index;
+  });
+  for (const SolidRef& s : S.solids) {
+    switch (s.kind) {
+      case SolidRef::kCone:
+        S.drawCone(scene.cones[s.index]);
+        break;
+      case SolidRef::kTree:
+        S.drawTree(scene.trees[s.index]);
+        break;
+      case SolidRef::kWall:
+        S.drawBox(S.wall_boxes[s.index]);
+        break;
+      case SolidRef::kBox:
+        S.drawBox(scene.boxes[s.index]);
+        break;
+      case SolidRef::kExtraBox:
+        S.drawBox(extra_boxes[s.index]);
+        break;
+    }
+  }
+  S.image = nullptr;
+  S.stats = nullptr;
+}
+
+}  // namespace camera
+}  // namespace auriga_trailers
