@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.16)
+project(adas_haptics)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib std_msgs geometry_msgs sensor_msgs nav_msgs message_generation
+  auriga_trailers)
+find_package(yaml-cpp REQUIRED)
+find_package(benchmark QUIET)
+
+add_message_files(FILES DriverControls.msg DriverInput.msg AdasState.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES adas_haptics_core
+  CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs sensor_msgs nav_msgs message_runtime
+                 auriga_trailers
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# --- ROS-free core ---------------------------------------------------------------------------------
+add_library(adas_haptics_core
+  src/adas_core.cpp
+  src/wheel_model.cpp
+  src/evdev_wheel.cpp
+  src/driver_model.cpp
+)
+target_link_libraries(adas_haptics_core ${catkin_LIBRARIES} yaml-cpp)
+
+# --- nodelets --------------------------------------------------------------------------------------
+add_library(adas_haptics_nodelets
+  src/nodelets/adas_transform_nodelet.cpp
+  src/nodelets/haptic_wheel_nodelet.cpp
+  src/nodelets/sim_driver_nodelet.cpp
+)
+target_link_libraries(adas_haptics_nodelets adas_haptics_core ${catkin_LIBRARIES})
+add_dependencies(adas_haptics_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+
+install(TARGETS adas_haptics_core adas_haptics_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# --- benchmarks ------------------------------------------------------------------------------------
+if(benchmark_FOUND)
+  add_executable(bench_adas bench/bench_adas.cpp)
+  target_link_libraries(bench_adas adas_haptics_core benchmark::benchmark)
+  target_compile_definitions(bench_adas PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+  set_target_properties(bench_adas PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
+# --- tests -----------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_adas_core test/test_adas_core.cpp)
+  target_link_libraries(test_adas_core adas_haptics_core)
+  target_compile_definitions(test_adas_core PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+
+  catkin_add_gtest(test_wheel test/test_wheel.cpp)
+  target_link_libraries(test_wheel adas_haptics_core)
+  target_compile_definitions(test_wheel PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+
+  catkin_add_gtest(test_driver_model test/test_driver_model.cpp)
+  target_link_libraries(test_driver_model adas_haptics_core)
+  target_compile_definitions(test_driver_model PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+endif()

@@ -1,0 +1,63 @@
+// Haptic steering wheel, ROS-free: the simulated wheel's dynamics and the device interface.
+//
+// Inside its bound the wheel is a centring spring-damper (paper equation 2):
+//     J theta'' + b theta' + k theta = tau_driver
+// At +-theta_m it meets a mechanical stop: a perfectly inelastic constraint (the angle stays at
+// the bound and the outward rate is cancelled); the stop's reaction is what the driver feels.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+namespace adas_haptics {
+
+struct WheelFeel {
+  double inertia = 2.50e-4;            ///< J [kg m^2] (paper)
+  double damping = 7.18e-3;            ///< b [kg m^2/s] = [N m s/rad] (paper)
+  double stiffness = 7.12e-2;          ///< k [kg m^2/s^2] = [N m/rad] (paper)
+  double limit = 60.0 * M_PI / 180.0;  ///< theta_m [rad] (paper: 60 deg)
+};
+
+/// Throws auriga_trailers::ConfigError naming the field.
+void validate(const WheelFeel& f, const std::string& source = "wheel feel");
+
+/// One reading of the driver's controls, whatever the device.
+struct WheelReading {
+  double angle = 0.0;  ///< [rad] + = left
+  double rate = 0.0;   ///< [rad/s]
+  double pedal = 0.0;  ///< [0..1]
+  int lever = 0;       ///< +1 forward, -1 reverse, 0 neutral
+  bool at_limit = false;
+  double stop_torque = 0.0;  ///< [N m] reaction of the end stop on the wheel (0 inside)
+};
+
+/// The simulated wheel: integrates the dynamics with a fixed step (1 ms by default).
+class SimulatedWheel {
+ public:
+  explicit SimulatedWheel(const WheelFeel& feel, double step = 1e-3);
+
+  /// Changes the feel; a new bound below the current angle pushes the wheel back to it.
+  void setFeel(const WheelFeel& feel);
+  const WheelFeel& feel() const { return feel_; }
+
+  /// Advances by `dt` (a multiple of the step is exact; the rest is carried over) under a
+  /// driver torque held constant. Semi-implicit Euler, then the stop constraint.
+  void advance(double driver_torque, double dt);
+
+  double angle() const { return angle_; }
+  double rate() const { return rate_; }
+  bool atLimit() const { return at_limit_; }
+  double stopTorque() const { return stop_torque_; }
+  void reset(double angle = 0.0, double rate = 0.0);
+
+ private:
+  void integrateStep(double torque);
+  WheelFeel feel_;
+  double step_;
+  double carry_ = 0.0;
+  double angle_ = 0.0, rate_ = 0.0;
+  bool at_limit_ = false;
+  double stop_torque_ = 0.0;
+};
+
+}  // namespace adas_haptics

@@ -1,0 +1,29 @@
+# State of the ADAS transform, every control cycle (10 ms).
+Header header
+int8 direction           # +1 forward, -1 reverse, 0 none (standstill before the first command)
+string leading_unit      # "tractor" forward, the last trailer's name in reverse
+bool assist              # false: unaided baseline (wheel -> tractor directly)
+float64 g_m              # [1/m] curvature limit of the leading unit now in force
+float64 wheel_angle      # [rad]
+float64 wheel_limit      # [rad] theta_m
+float64 pedal            # [0..1]
+float64 v_s              # [m/s] speed set-point of the leading unit (magnitude)
+float64 g_s              # [1/m] curvature set-point of the leading unit (driver's frame: + = left)
+float64 cmd_v            # [m/s] tractor speed sent on /cmd_vel
+float64 cmd_w            # [rad/s] tractor yaw rate sent on /cmd_vel
+float64 saturation       # [0..1] factor applied to keep every track within its speed
+float64[] hitch_angles   # [rad] measured beta_1..beta_N
+float64[] hitch_limits   # [rad]
+float64[] hitch_margins  # [rad] limit - |beta|
+bool stopped             # a safety stop is in force (zero speed)
+uint8 stop_reason        # one of the constants below
+string stop_detail       # human-readable reason, e.g. "hitch_2 NaN"
+uint8 OK = 0
+uint8 WHEEL_STALE = 1
+uint8 HITCH_STALE = 2
+uint8 NON_FINITE_INPUT = 3
+uint8 OUT_OF_RANGE_INPUT = 4
+uint8 HITCH_AT_LIMIT = 5
+uint8 SECOND_PUBLISHER = 6
+uint8 WAITING_PEDAL_RELEASE = 7
+uint8 NO_DIRECTION = 8

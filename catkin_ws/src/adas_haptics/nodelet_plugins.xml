@@ -1,0 +1,11 @@
+<library path="lib/libadas_haptics_nodelets">
+  <class name="adas_haptics/AdasTransform" type="adas_haptics::AdasTransformNodelet" base_class_type="nodelet::Nodelet">
+    <description>Driver controls + hitch angles -> /cmd_vel: curvature limits, virtual tractor, safety stops.</description>
+  </class>
+  <class name="adas_haptics/HapticWheel" type="adas_haptics::HapticWheelNodelet" base_class_type="nodelet::Nodelet">
+    <description>Haptic steering wheel: simulated (1 kHz dynamics) or Linux evdev force feedback.</description>
+  </class>
+  <class name="adas_haptics/SimDriver" type="adas_haptics::SimDriverNodelet" base_class_type="nodelet::Nodelet">
+    <description>Simulated driver: lane following, unaided baseline, or constant commands.</description>
+  </class>
+</library>

@@ -1,0 +1,340 @@
+#include "adas_haptics/adas_core.h"
+
+#include <auriga_trailers/curvature_limits.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace adas_haptics {
+
+using auriga_trailers::ConfigError;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+std::string str(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+void require(bool ok, const std::string& source, const std::string& key, double value,
+             const std::string& range) {
+  if (!ok)
+    throw ConfigError(source + ": '" + key + "' = " + str(value) + " is out of range: " + range);
+}
+}  // namespace
+
+const char* toString(StopReason r) {
+  switch (r) {
+    case StopReason::kOk:
+      return "ok";
+    case StopReason::kWheelStale:
+      return "wheel/pedal data stale";
+    case StopReason::kHitchStale:
+      return "hitch angles stale";
+    case StopReason::kNonFiniteInput:
+      return "non-finite input";
+    case StopReason::kOutOfRangeInput:
+      return "input out of range";
+    case StopReason::kHitchAtLimit:
+      return "hitch at its limit";
+    case StopReason::kSecondPublisher:
+      return "second publisher on the command topic";
+    case StopReason::kWaitingPedalRelease:
+      return "waiting for the pedal to be released";
+    case StopReason::kNoDirection:
+      return "no direction selected";
+  }
+  return "unknown";
+}
+
+void validate(const AdasParams& p, const std::string& src) {
+  require(p.control_period > 0 && p.control_period <= 0.1, src, "control_period", p.control_period,
+          "(0, 0.1] s");
+  require(p.max_speed > 0 && p.max_speed <= 10, src, "max_speed", p.max_speed, "(0, 10] m/s");
+  require(p.wheel_limit > 0 && p.wheel_limit <= M_PI, src, "wheel_limit", p.wheel_limit / kDeg,
+          "(0, 180] deg");
+  require(p.forward_limit >= 0 && std::isfinite(p.forward_limit), src, "forward_limit",
+          p.forward_limit, "[0, inf) 1/m (0 = computed)");
+  require(p.backward_limit >= 0 && std::isfinite(p.backward_limit), src, "backward_limit",
+          p.backward_limit, "[0, inf) 1/m (0 = computed)");
+  require(p.unaided_max_curvature > 0 && std::isfinite(p.unaided_max_curvature), src,
+          "unaided_max_curvature", p.unaided_max_curvature, "(0, inf) 1/m");
+  require(p.controls_timeout > 0 && p.controls_timeout <= 2, src, "controls_timeout",
+          p.controls_timeout, "(0, 2] s");
+  require(p.hitch_timeout > 0 && p.hitch_timeout <= 2, src, "hitch_timeout", p.hitch_timeout,
+          "(0, 2] s");
+  require(p.hitch_stop_margin >= 0 && p.hitch_stop_margin < 0.5, src, "hitch_stop_margin",
+          p.hitch_stop_margin / kDeg, "[0, 28.6) deg");
+  require(p.hitch_sensor_range > 0 && p.hitch_sensor_range <= M_PI, src, "hitch_sensor_range",
+          p.hitch_sensor_range / kDeg, "(0, 180] deg");
+  require(p.wheel_tolerance >= 0 && p.wheel_tolerance < 0.5, src, "wheel_tolerance",
+          p.wheel_tolerance / kDeg, "[0, 28.6) deg");
+  require(p.standstill_time >= 0 && p.standstill_time <= 5, src, "standstill_time",
+          p.standstill_time, "[0, 5] s");
+  require(p.pedal_release >= 0 && p.pedal_release < 1, src, "pedal_release", p.pedal_release,
+          "[0, 1)");
+}
+
+AdasParams parseAdasParams(const std::string& text, const std::string& src) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(src + ": not valid YAML: " + e.what());
+  }
+  const YAML::Node n = root["adas"] ? root["adas"] : root;
+  if (!n.IsMap()) throw ConfigError(src + ": expected a mapping 'adas:'");
+  AdasParams p;
+  struct Key {
+    const char* name;
+    double* field;
+    double scale;  // YAML unit -> SI
+  };
+  const Key keys[] = {
+      {"control_period", &p.control_period, 1},
+      {"max_speed", &p.max_speed, 1},
+      {"wheel_limit_deg", &p.wheel_limit, kDeg},
+      {"forward_limit", &p.forward_limit, 1},
+      {"backward_limit", &p.backward_limit, 1},
+      {"unaided_max_curvature", &p.unaided_max_curvature, 1},
+      {"controls_timeout", &p.controls_timeout, 1},
+      {"hitch_timeout", &p.hitch_timeout, 1},
+      {"hitch_stop_margin_deg", &p.hitch_stop_margin, kDeg},
+      {"hitch_sensor_range_deg", &p.hitch_sensor_range, kDeg},
+      {"wheel_tolerance_deg", &p.wheel_tolerance, kDeg},
+      {"standstill_time", &p.standstill_time, 1},
+      {"pedal_release", &p.pedal_release, 1},
+  };
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "assist") {
+      try {
+        p.assist = kv.second.as<bool>();
+      } catch (const YAML::Exception&) {
+        throw ConfigError(src + ": 'adas.assist' must be true or false");
+      }
+      continue;
+    }
+    const Key* key = nullptr;
+    for (const auto& c : keys)
+      if (k == c.name) key = &c;
+    if (!key) {
+      std::string known = "assist";
+      for (const auto& c : keys) known += std::string(", ") + c.name;
+      throw ConfigError(src + ": 'adas." + k + "' is not a known key (known: " + known + ")");
+    }
+    try {
+      *key->field = kv.second.as<double>() * key->scale;
+    } catch (const YAML::Exception&) {
+      throw ConfigError(src + ": 'adas." + k + "' is not a number");
+    }
+  }
+  validate(p, src);
+  return p;
+}
+
+AdasParams loadAdasParams(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open ADAS parameter file");
+  std::stringstream s;
+  s << in.rdbuf();
+  return parseAdasParams(s.str(), path);
+}
+
+AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
+                             const AdasParams& params)
+    : vehicle_(vehicle),
+      params_(params),
+      propagator_(auriga_trailers::TrailerChain(vehicle), vehicle.reverse.on_axle_gain) {
+  validate(params_);
+  g_forward_ = params_.forward_limit;
+  g_backward_ = params_.backward_limit;
+  if (g_forward_ == 0.0 || g_backward_ == 0.0) {
+    const auto l = auriga_trailers::computeLimits(vehicle_);
+    if (g_forward_ == 0.0) g_forward_ = l.forward.limit;
+    if (g_backward_ == 0.0) g_backward_ = l.backward.limit;
+  }
+  if (!(g_forward_ > 0 && std::isfinite(g_forward_)) ||
+      !(g_backward_ > 0 && std::isfinite(g_backward_)))
+    throw ConfigError(vehicle_.name + ": no usable curvature limit (forward " + str(g_forward_) +
+                      ", backward " + str(g_backward_) + " 1/m)");
+  for (std::size_t i = 0; i < vehicle_.trailers.size(); ++i) {
+    limits_.push_back(vehicle_.trailers[i].hitch_limit);
+    hitch_names_.push_back("hitch_" + std::to_string(i + 1));
+  }
+  beta_.assign(limits_.size(), 0.0);
+  out_.margins.assign(limits_.size(), 0.0);
+  out_.detail.reserve(128);
+}
+
+const std::string& AdasTransform::leadingUnit(int direction) const {
+  if (direction < 0 && params_.assist) return vehicle_.trailers.back().name;
+  return tractor_name_;
+}
+
+void AdasTransform::setHitchAngles(double stamp, const std::vector<double>& beta) {
+  hitch_stamp_ = stamp;
+  hitch_count_received_ = beta.size();
+  if (beta.size() == beta_.size()) std::copy(beta.begin(), beta.end(), beta_.begin());
+}
+
+void AdasTransform::setSecondPublisher(bool present, const std::string& who) {
+  second_publisher_ = present;
+  second_publisher_name_ = who;
+}
+
+StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
+  const auto& p = params_;
+  if (second_publisher_) {
+    *detail = "another node publishes the command topic" +
+              (second_publisher_name_.empty() ? std::string() : ": " + second_publisher_name_);
+    return StopReason::kSecondPublisher;
+  }
+  if (controls_.stamp < 0 || now - controls_.stamp > p.controls_timeout) {
+    *detail = controls_.stamp < 0
+                  ? "no wheel/pedal data yet"
+                  : "last wheel/pedal data " + str(now - controls_.stamp) + " s old";
+    return StopReason::kWheelStale;
+  }
+  if (hitch_stamp_ < 0 || now - hitch_stamp_ > p.hitch_timeout) {
+    *detail = hitch_stamp_ < 0 ? "no hitch angles yet"
+                               : "last hitch angles " + str(now - hitch_stamp_) + " s old";
+    return StopReason::kHitchStale;
+  }
+  if (!std::isfinite(controls_.wheel_angle) || !std::isfinite(controls_.pedal)) {
+    *detail = "wheel_angle = " + str(controls_.wheel_angle) + ", pedal = " + str(controls_.pedal);
+    return StopReason::kNonFiniteInput;
+  }
+  if (hitch_count_received_ != beta_.size()) {
+    *detail = "expected " + std::to_string(beta_.size()) + " hitch angles, got " +
+              std::to_string(hitch_count_received_);
+    return StopReason::kOutOfRangeInput;
+  }
+  for (std::size_t i = 0; i < beta_.size(); ++i) {
+    if (!std::isfinite(beta_[i])) {
+      *detail = hitch_names_[i] + " = " + str(beta_[i]);
+      return StopReason::kNonFiniteInput;
+    }
+  }
+  if (std::abs(controls_.wheel_angle) > p.wheel_limit + p.wheel_tolerance) {
+    *detail = "wheel_angle = " + str(controls_.wheel_angle / kDeg) + " deg beyond +-" +
+              str(p.wheel_limit / kDeg) + " deg";
+    return StopReason::kOutOfRangeInput;
+  }
+  if (controls_.pedal < 0 || controls_.pedal > 1) {
+    *detail = "pedal = " + str(controls_.pedal) + " outside [0, 1]";
+    return StopReason::kOutOfRangeInput;
+  }
+  if (controls_.lever < -1 || controls_.lever > 1) {
+    *detail = "lever = " + std::to_string(controls_.lever) + " not in {-1, 0, 1}";
+    return StopReason::kOutOfRangeInput;
+  }
+  for (std::size_t i = 0; i < beta_.size(); ++i) {
+    if (std::abs(beta_[i]) > p.hitch_sensor_range) {
+      *detail = hitch_names_[i] + " = " + str(beta_[i] / kDeg) + " deg beyond the sensor range";
+      return StopReason::kOutOfRangeInput;
+    }
+  }
+  if (params_.assist) {
+    for (std::size_t i = 0; i < beta_.size(); ++i) {
+      if (std::abs(beta_[i]) >= limits_[i] - p.hitch_stop_margin) {
+        *detail = hitch_names_[i] + " = " + str(beta_[i] / kDeg) + " deg at its limit " +
+                  str(limits_[i] / kDeg) + " deg";
+        return StopReason::kHitchAtLimit;
+      }
+    }
+  }
+  return StopReason::kOk;
+}
+
+double AdasTransform::saturationFactor(const Twist2D& t) const {
+  const auto& tr = vehicle_.tractor;
+  double peak;
+  if (tr.type == auriga_trailers::SteeringType::kAckermann) {
+    peak = std::abs(t.v);
+  } else {
+    const double half = 0.5 * tr.track_width;
+    peak = std::max(std::abs(t.v - half * t.w), std::abs(t.v + half * t.w));
+  }
+  return peak > tr.max_track_speed ? tr.max_track_speed / peak : 1.0;
+}
+
+const AdasOutput& AdasTransform::step(double now) {
+  for (std::size_t i = 0; i < beta_.size(); ++i) out_.margins[i] = limits_[i] - std::abs(beta_[i]);
+
+  std::string detail;
+  StopReason reason = checkInputs(now, &detail);
+  if (reason != StopReason::kOk) {
+    latched_ = true;
+  } else if (latched_) {
+    if (controls_.pedal > params_.pedal_release) {
+      reason = StopReason::kWaitingPedalRelease;
+      detail = "release the pedal to resume";
+    } else {
+      latched_ = false;
+    }
+  }
+
+  // Direction: changes only after the command has been zero for standstill_time.
+  const int requested = controls_.lever;
+  const bool standing = zero_since_ >= 0 && now - zero_since_ >= params_.standstill_time - 1e-9;
+  if (reason == StopReason::kOk && requested != 0 && requested != direction_ &&
+      (direction_ == 0 || standing))
+    direction_ = requested;
+
+  out_.direction = direction_;
+  out_.g_m = direction_ < 0 ? (params_.assist ? g_backward_ : params_.unaided_max_curvature)
+                            : (params_.assist ? g_forward_ : params_.unaided_max_curvature);
+  const double theta = std::clamp(controls_.wheel_angle, -params_.wheel_limit, params_.wheel_limit);
+  out_.g_s = std::isfinite(theta) ? out_.g_m * theta / params_.wheel_limit : 0.0;
+  out_.v_s = 0.0;
+  out_.cmd = {0.0, 0.0};
+  out_.saturation = 1.0;
+
+  const bool moving_allowed =
+      reason == StopReason::kOk && direction_ != 0 && requested == direction_;
+  if (moving_allowed) {
+    out_.v_s = controls_.pedal * params_.max_speed;
+    Twist2D cmd;
+    if (direction_ > 0) {
+      cmd = {out_.v_s, out_.g_s * out_.v_s};
+    } else if (params_.assist) {
+      // Virtual tractor: the driver faces backwards, so + g_s (left) is + yaw while v < 0.
+      const Twist2D last{-out_.v_s, out_.g_s * out_.v_s};
+      cmd = propagator_.propagate(last, beta_.data());
+    } else {
+      // Unaided: the wheel steers the tractor as in a car reversing (+ g_s = + w / v).
+      cmd = {-out_.v_s, -out_.g_s * out_.v_s};
+    }
+    if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) {
+      reason = StopReason::kNonFiniteInput;
+      detail = "propagated command is not finite";
+      latched_ = true;
+      cmd = {0.0, 0.0};
+    }
+    out_.saturation = saturationFactor(cmd);
+    out_.cmd = {cmd.v * out_.saturation, cmd.w * out_.saturation};
+  }
+  if (reason == StopReason::kOk && direction_ == 0) {
+    reason = StopReason::kNoDirection;
+    detail = "select forward or reverse";
+  }
+
+  const bool zero = out_.cmd.v == 0.0 && out_.cmd.w == 0.0;
+  if (!zero) {
+    zero_since_ = -1.0;
+  } else if (zero_since_ < 0) {
+    zero_since_ = now;
+  }
+  out_.stopped = reason != StopReason::kOk;
+  out_.reason = reason;
+  if (out_.detail != detail) out_.detail = detail;
+  return out_;
+}
+
+}  // namespace adas_haptics

@@ -1,0 +1,168 @@
+// Nodelet adas_haptics/AdasTransform: ROS adapter of AdasTransform (adas_core.h).
+//
+// Subscribes  wheel/controls (adas_haptics/DriverControls), hitch_angles (sensor_msgs/JointState),
+//             cmd_vel (to detect a second publisher)
+// Publishes   cmd_vel (geometry_msgs/Twist) every control period, adas/state (AdasState),
+//             adas/wheel_limit (std_msgs/Float64, latched: the bound the wheel must render)
+// Parameters  ~vehicle_file, ~adas_file (YAML), ~assist (overrides the file when set)
+#include <adas_haptics/AdasState.h>
+#include <adas_haptics/DriverControls.h>
+#include <geometry_msgs/Twist.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Float64.h>
+
+#include <mutex>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "adas_haptics/adas_core.h"
+
+namespace adas_haptics {
+
+class AdasTransformNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    std::string vehicle_file, adas_file;
+    if (!pnh.getParam("vehicle_file", vehicle_file) || !pnh.getParam("adas_file", adas_file)) {
+      NODELET_FATAL("parameters ~vehicle_file and ~adas_file are required; not starting");
+      ros::shutdown();
+      return;
+    }
+    try {
+      const auto vehicle = auriga_trailers::loadVehicleConfig(vehicle_file);
+      AdasParams params = loadAdasParams(adas_file);
+      bool assist;
+      if (pnh.getParam("assist", assist)) params.assist = assist;
+      adas_ = std::make_unique<AdasTransform>(vehicle, params);
+      NODELET_INFO(
+          "ADAS for '%s' (%zu trailers), assist %s: g_m forward %.3f 1/m, backward %.3f 1/m, "
+          "theta_m %.1f deg, max speed %.2f m/s, cycle %.0f ms",
+          vehicle.name.c_str(), vehicle.trailers.size(), params.assist ? "on" : "OFF (unaided)",
+          adas_->forwardLimit(), adas_->backwardLimit(), params.wheel_limit * 180 / M_PI,
+          params.max_speed, params.control_period * 1e3);
+      for (std::size_t i = 0; i < vehicle.trailers.size(); ++i)
+        hitch_names_.push_back("hitch_" + std::to_string(i + 1));
+    } catch (const std::exception& e) {
+      NODELET_FATAL("invalid configuration, not starting: %s", e.what());
+      ros::shutdown();
+      return;
+    }
+    const auto& p = adas_->params();
+    cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+    state_pub_ = nh.advertise<AdasState>("adas/state", 10);
+    limit_pub_ = nh.advertise<std_msgs::Float64>("adas/wheel_limit", 1, true);
+    std_msgs::Float64 lim;
+    lim.data = p.wheel_limit;
+    limit_pub_.publish(lim);
+    controls_sub_ = nh.subscribe("wheel/controls", 10, &AdasTransformNodelet::onControls, this,
+                                 ros::TransportHints().tcpNoDelay());
+    hitch_sub_ = nh.subscribe("hitch_angles", 10, &AdasTransformNodelet::onHitch, this,
+                              ros::TransportHints().tcpNoDelay());
+    cmd_sub_ = nh.subscribe("cmd_vel", 10, &AdasTransformNodelet::onCommandSeen, this);
+    state_.hitch_limits = adas_->hitchLimits();
+    state_.wheel_limit = p.wheel_limit;
+    state_.assist = p.assist;
+    timer_ = nh.createTimer(ros::Duration(p.control_period), &AdasTransformNodelet::onTimer, this);
+  }
+
+  void onControls(const DriverControls::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ControlsSample c;
+    c.stamp = (m->header.stamp.isZero() ? ros::Time::now() : m->header.stamp).toSec();
+    c.wheel_angle = m->wheel_angle;
+    c.pedal = m->pedal;
+    c.lever = m->lever;
+    adas_->setControls(c);
+  }
+
+  void onHitch(const sensor_msgs::JointState::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    beta_.assign(hitch_names_.size(), std::numeric_limits<double>::quiet_NaN());
+    std::size_t found = 0;
+    for (std::size_t i = 0; i < m->name.size() && i < m->position.size(); ++i) {
+      for (std::size_t j = 0; j < hitch_names_.size(); ++j) {
+        if (m->name[i] == hitch_names_[j]) {
+          beta_[j] = m->position[i];
+          ++found;
+        }
+      }
+    }
+    if (found != hitch_names_.size()) beta_.resize(found);  // reported as a count mismatch
+    const ros::Time t = m->header.stamp.isZero() ? ros::Time::now() : m->header.stamp;
+    adas_->setHitchAngles(t.toSec(), beta_);
+  }
+
+  void onCommandSeen(const ros::MessageEvent<geometry_msgs::Twist const>& ev) {
+    const std::string& who = ev.getPublisherName();
+    if (who == ros::this_node::getName()) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    other_publisher_ = who;
+    other_seen_ = ros::Time::now();
+  }
+
+  void onTimer(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ros::Time now = ros::Time::now();
+    const bool other = !other_publisher_.empty() && (now - other_seen_).toSec() < 1.0;
+    adas_->setSecondPublisher(other || cmd_sub_.getNumPublishers() > 1, other_publisher_);
+    const AdasOutput& o = adas_->step(now.toSec());
+
+    geometry_msgs::Twist cmd;
+    cmd.linear.x = o.cmd.v;
+    cmd.angular.z = o.cmd.w;
+    cmd_pub_.publish(cmd);
+
+    if (o.reason != last_reason_ || (o.stopped && o.detail != last_detail_ && !o.detail.empty())) {
+      if (o.stopped && o.reason != StopReason::kWaitingPedalRelease &&
+          o.reason != StopReason::kNoDirection)
+        NODELET_WARN("STOP: %s (%s)", toString(o.reason), o.detail.c_str());
+      else if (o.stopped)
+        NODELET_INFO("standing: %s (%s)", toString(o.reason), o.detail.c_str());
+      else
+        NODELET_INFO("running: direction %s, leading unit %s, g_m %.3f 1/m",
+                     o.direction > 0 ? "forward" : "reverse",
+                     adas_->leadingUnit(o.direction).c_str(), o.g_m);
+      last_reason_ = o.reason;
+      last_detail_ = o.detail;
+    }
+
+    if (state_pub_.getNumSubscribers() == 0) return;
+    state_.header.stamp = now;
+    state_.direction = static_cast<std::int8_t>(o.direction);
+    state_.leading_unit = adas_->leadingUnit(o.direction);
+    state_.g_m = o.g_m;
+    state_.wheel_angle = adas_->controls().wheel_angle;
+    state_.pedal = adas_->controls().pedal;
+    state_.v_s = o.v_s;
+    state_.g_s = o.g_s;
+    state_.cmd_v = o.cmd.v;
+    state_.cmd_w = o.cmd.w;
+    state_.saturation = o.saturation;
+    state_.hitch_angles = adas_->hitchAngles();
+    state_.hitch_margins = o.margins;
+    state_.stopped = o.stopped;
+    state_.stop_reason = static_cast<std::uint8_t>(o.reason);
+    state_.stop_detail = o.detail;
+    state_pub_.publish(state_);
+  }
+
+  std::unique_ptr<AdasTransform> adas_;
+  std::vector<std::string> hitch_names_;
+  std::vector<double> beta_;
+  ros::Publisher cmd_pub_, state_pub_, limit_pub_;
+  ros::Subscriber controls_sub_, hitch_sub_, cmd_sub_;
+  ros::Timer timer_;
+  std::mutex mutex_;
+  std::string other_publisher_;
+  ros::Time other_seen_;
+  StopReason last_reason_ = StopReason::kOk;
+  std::string last_detail_;
+  AdasState state_;
+};
+
+}  // namespace adas_haptics
+
+PLUGINLIB_EXPORT_CLASS(adas_haptics::AdasTransformNodelet, nodelet::Nodelet)

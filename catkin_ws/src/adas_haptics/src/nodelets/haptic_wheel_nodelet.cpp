@@ -1,0 +1,235 @@
+// Nodelet adas_haptics/HapticWheel: the driver's wheel, lever and pedal.
+//
+// ~backend: sim   SimulatedWheel integrated in 1 ms steps over the elapsed (simulated) time,
+//                 driven by wheel/driver_input (adas_haptics/DriverInput: torque, pedal, lever);
+//           evdev EvdevWheel on a Linux input device, polled and force-updated in its own thread
+//                 at the mapping's update_rate (wall clock), with ~device_file as the mapping.
+// Publishes wheel/controls (adas_haptics/DriverControls) at ~publish_rate.
+// Subscribes adas/wheel_limit (std_msgs/Float64 [rad]): the bound to render; the feel changes.
+// Parameters ~wheel_file (YAML: inertia, damping, stiffness, limit_deg, publish_rate,
+//            input_timeout), ~backend, ~device_file.
+#include <adas_haptics/DriverControls.h>
+#include <adas_haptics/DriverInput.h>
+#include <auriga_trailers/vehicle_config.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <std_msgs/Float64.h>
+#include <yaml-cpp/yaml.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <pluginlib/class_list_macros.hpp>
+#include <thread>
+
+#include "adas_haptics/evdev_wheel.h"
+#include "adas_haptics/wheel_model.h"
+
+namespace adas_haptics {
+
+namespace {
+struct WheelNodeParams {
+  WheelFeel feel;
+  double publish_rate = 200.0;  // [Hz]
+  double input_timeout = 0.2;   // [s] driver input older than that: hands off, pedal up
+};
+
+WheelNodeParams loadWheelParams(const std::string& path) {
+  WheelNodeParams p;
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw auriga_trailers::ConfigError(path + ": " + e.what());
+  }
+  if (n["wheel"]) n = n["wheel"];
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    double v;
+    try {
+      v = kv.second.as<double>();
+    } catch (const YAML::Exception&) {
+      throw auriga_trailers::ConfigError(path + ": 'wheel." + k + "' is not a number");
+    }
+    if (k == "inertia")
+      p.feel.inertia = v;
+    else if (k == "damping")
+      p.feel.damping = v;
+    else if (k == "stiffness")
+      p.feel.stiffness = v;
+    else if (k == "limit_deg")
+      p.feel.limit = v * M_PI / 180.0;
+    else if (k == "publish_rate")
+      p.publish_rate = v;
+    else if (k == "input_timeout")
+      p.input_timeout = v;
+    else
+      throw auriga_trailers::ConfigError(path + ": 'wheel." + k +
+                                         "' is not a known key (inertia, damping, stiffness, "
+                                         "limit_deg, publish_rate, input_timeout)");
+  }
+  validate(p.feel, path);
+  if (!(p.publish_rate >= 50 && p.publish_rate <= 1000))
+    throw auriga_trailers::ConfigError(path + ": 'wheel.publish_rate' = " +
+                                       std::to_string(p.publish_rate) + " outside [50, 1000] Hz");
+  if (!(p.input_timeout > 0 && p.input_timeout <= 2))
+    throw auriga_trailers::ConfigError(path + ": 'wheel.input_timeout' outside (0, 2] s");
+  return p;
+}
+}  // namespace
+
+class HapticWheelNodelet : public nodelet::Nodelet {
+ public:
+  ~HapticWheelNodelet() override {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    std::string wheel_file, backend = "sim";
+    pnh.param<std::string>("backend", backend, backend);
+    if (!pnh.getParam("wheel_file", wheel_file)) {
+      NODELET_FATAL("parameter ~wheel_file is required; not starting");
+      ros::shutdown();
+      return;
+    }
+    try {
+      params_ = loadWheelParams(wheel_file);
+      if (backend == "sim") {
+        sim_ = std::make_unique<SimulatedWheel>(params_.feel);
+      } else if (backend == "evdev") {
+        std::string device_file;
+        if (!pnh.getParam("device_file", device_file))
+          throw auriga_trailers::ConfigError("~device_file is required with backend 'evdev'");
+        mapping_ = loadEvdevMapping(device_file);
+        evdev_ = std::make_unique<EvdevWheel>(io_, mapping_, params_.feel);
+      } else {
+        throw auriga_trailers::ConfigError("~backend = '" + backend + "' is not one of sim, evdev");
+      }
+    } catch (const std::exception& e) {
+      NODELET_FATAL("invalid configuration, not starting: %s", e.what());
+      ros::shutdown();
+      return;
+    }
+    NODELET_INFO("haptic wheel (%s): J %.3g kg m^2, b %.3g, k %.3g, limit +-%.1f deg, %0.f Hz",
+                 backend.c_str(), params_.feel.inertia, params_.feel.damping,
+                 params_.feel.stiffness, params_.feel.limit * 180 / M_PI, params_.publish_rate);
+    pub_ = nh.advertise<DriverControls>("wheel/controls", 10);
+    limit_sub_ = nh.subscribe("adas/wheel_limit", 1, &HapticWheelNodelet::onLimit, this);
+    if (sim_) {
+      input_sub_ = nh.subscribe("wheel/driver_input", 10, &HapticWheelNodelet::onInput, this,
+                                ros::TransportHints().tcpNoDelay());
+    } else {
+      running_ = true;
+      thread_ = std::thread([this] { deviceLoop(); });
+    }
+    timer_ = nh.createTimer(ros::Duration(1.0 / params_.publish_rate), &HapticWheelNodelet::onTimer,
+                            this);
+  }
+
+  void onInput(const DriverInput::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    input_ = *m;
+    input_time_ = ros::Time::now();
+  }
+
+  void onLimit(const std_msgs::Float64::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    WheelFeel f = params_.feel;
+    f.limit = m->data;
+    try {
+      if (sim_) sim_->setFeel(f);
+      if (evdev_) evdev_->setFeel(f);
+      params_.feel = f;
+      NODELET_INFO("wheel limit now +-%.1f deg", f.limit * 180 / M_PI);
+    } catch (const std::exception& e) {
+      NODELET_ERROR("refused wheel limit %.3f rad: %s", m->data, e.what());
+    }
+  }
+
+  void onTimer(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ros::Time now = ros::Time::now();
+    DriverControls c;
+    c.header.stamp = now;
+    c.wheel_limit = params_.feel.limit;
+    if (sim_) {
+      const bool fresh =
+          !input_time_.isZero() && (now - input_time_).toSec() <= params_.input_timeout;
+      const double torque = fresh && std::isfinite(input_.torque) ? input_.torque : 0.0;
+      if (!last_.isZero() && now > last_)
+        sim_->advance(torque, std::min(0.1, (now - last_).toSec()));
+      last_ = now;
+      c.wheel_angle = sim_->angle();
+      c.wheel_rate = sim_->rate();
+      c.at_limit = sim_->atLimit();
+      // Pedal and lever pass through as the driver sets them (a bad value is the ADAS's to refuse).
+      c.pedal = fresh ? input_.pedal : 0.0;
+      c.lever = fresh ? input_.lever : lever_hold_;
+      if (fresh) lever_hold_ = input_.lever;
+    } else {
+      if (!device_ok_) return;  // nothing to report: the ADAS sees stale controls and stops
+      c.wheel_angle = reading_.angle;
+      c.wheel_rate = reading_.rate;
+      c.at_limit = reading_.at_limit;
+      c.pedal = reading_.pedal;
+      c.lever = static_cast<std::int8_t>(reading_.lever);
+    }
+    pub_.publish(c);
+  }
+
+  /// evdev: poll and render at update_rate in wall time, reopening the device when it fails.
+  void deviceLoop() {
+    using clock = std::chrono::steady_clock;
+    const auto period = std::chrono::duration<double>(1.0 / mapping_.update_rate);
+    auto next = clock::now();
+    while (running_) {
+      try {
+        if (!evdev_->isOpen()) {
+          evdev_->open();
+          NODELET_INFO("wheel device %s open, force mode %s", mapping_.device.c_str(),
+                       toString(evdev_->mode()));
+        }
+        const double t = std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+        std::lock_guard<std::mutex> lock(mutex_);
+        evdev_->poll(t);
+        evdev_->updateForce();
+        reading_ = evdev_->reading();
+        device_ok_ = true;
+      } catch (const std::exception& e) {
+        device_ok_ = false;
+        NODELET_ERROR_THROTTLE(5.0, "wheel device: %s (retrying every second)", e.what());
+        evdev_->close();
+        std::this_thread::sleep_for(std::chrono::seconds(1));
+        next = clock::now();
+        continue;
+      }
+      next += std::chrono::duration_cast<clock::duration>(period);
+      std::this_thread::sleep_until(next);
+    }
+  }
+
+  WheelNodeParams params_;
+  std::unique_ptr<SimulatedWheel> sim_;
+  LinuxEvdevIo io_;
+  EvdevMapping mapping_;
+  std::unique_ptr<EvdevWheel> evdev_;
+  WheelReading reading_;
+  std::atomic<bool> running_{false};
+  bool device_ok_ = false;
+  std::thread thread_;
+  std::mutex mutex_;
+  DriverInput input_;
+  ros::Time input_time_, last_;
+  std::int8_t lever_hold_ = 0;
+  ros::Publisher pub_;
+  ros::Subscriber input_sub_, limit_sub_;
+  ros::Timer timer_;
+};
+
+}  // namespace adas_haptics
+
+PLUGINLIB_EXPORT_CLASS(adas_haptics::HapticWheelNodelet, nodelet::Nodelet)

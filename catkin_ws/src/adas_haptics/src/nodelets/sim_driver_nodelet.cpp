@@ -1,0 +1,195 @@
+// Nodelet adas_haptics/SimDriver: a simulated driver at the wheel (driver_model.h).
+//
+// Subscribes wheel/controls (DriverControls: the wheel it holds), adas/state (AdasState: g_m and
+//            theta_m of the wheel's current mapping), ~lead_topic (nav_msgs/Odometry in `map`: the
+//            leading unit as the driver sees it through the camera; the simulator's ground truth)
+// Publishes  wheel/driver_input (DriverInput) at ~rate, driver/finished (std_msgs/Bool, latched)
+// Parameters ~mode (sim|unaided|constant), ~direction (forward|reverse), ~driver_file (YAML),
+//            ~world_file + ~lane (index) + ~path_reversed (lane centre line to follow),
+//            ~wheel_deg, ~pedal (constant mode), ~rate [Hz]
+#include <adas_haptics/AdasState.h>
+#include <adas_haptics/DriverControls.h>
+#include <adas_haptics/DriverInput.h>
+#include <auriga_trailers/sim/world.h>
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <std_msgs/Bool.h>
+#include <yaml-cpp/yaml.h>
+
+#include <mutex>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "adas_haptics/driver_model.h"
+#include "adas_haptics/wheel_model.h"
+
+namespace adas_haptics {
+
+namespace {
+DriverParams loadDriverParams(const std::string& path) {
+  DriverParams p;
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw auriga_trailers::ConfigError(path + ": " + e.what());
+  }
+  if (n["driver"]) n = n["driver"];
+  struct Key {
+    const char* name;
+    double* field;
+  };
+  const Key keys[] = {{"reaction_delay", &p.reaction_delay}, {"lookahead", &p.lookahead},
+                      {"max_torque", &p.max_torque},         {"torque_rate", &p.torque_rate},
+                      {"arm_stiffness", &p.arm_stiffness},   {"arm_damping", &p.arm_damping},
+                      {"cruise_pedal", &p.cruise_pedal},     {"turn_pedal", &p.turn_pedal},
+                      {"start_delay", &p.start_delay},       {"end_distance", &p.end_distance}};
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    const Key* key = nullptr;
+    for (const auto& c : keys)
+      if (k == c.name) key = &c;
+    if (!key) throw auriga_trailers::ConfigError(path + ": 'driver." + k + "' is not a known key");
+    try {
+      *key->field = kv.second.as<double>();
+    } catch (const YAML::Exception&) {
+      throw auriga_trailers::ConfigError(path + ": 'driver." + k + "' is not a number");
+    }
+  }
+  return p;
+}
+}  // namespace
+
+class SimDriverNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    try {
+      std::string driver_file, mode = "sim", direction = "reverse", world_file;
+      if (!pnh.getParam("driver_file", driver_file))
+        throw auriga_trailers::ConfigError("~driver_file is required");
+      DriverParams p = loadDriverParams(driver_file);
+      pnh.param<std::string>("mode", mode, mode);
+      pnh.param<std::string>("direction", direction, direction);
+      p.mode = parseDriverMode(mode);
+      if (direction != "forward" && direction != "reverse")
+        throw auriga_trailers::ConfigError("~direction = '" + direction +
+                                           "' is not one of forward, reverse");
+      p.lever = direction == "forward" ? 1 : -1;
+      double wheel_deg = 0.0;
+      pnh.param("wheel_deg", wheel_deg, 0.0);
+      pnh.param("pedal", p.constant_pedal, 0.0);
+      p.constant_wheel = wheel_deg * M_PI / 180.0;
+      double rate = 100.0;
+      pnh.param("rate", rate, rate);
+      if (!(rate >= 10 && rate <= 1000))
+        throw auriga_trailers::ConfigError("~rate must be in [10, 1000] Hz");
+
+      LanePath path;
+      if (p.mode != DriverMode::kConstant) {
+        if (!pnh.getParam("world_file", world_file))
+          throw auriga_trailers::ConfigError("~world_file is required with mode '" + mode + "'");
+        int lane = 0;
+        bool reversed = false;
+        pnh.param("lane", lane, 0);
+        pnh.param("path_reversed", reversed, false);
+        const auto world = auriga_trailers::sim::loadWorld(world_file);
+        if (lane < 0 || lane >= static_cast<int>(world.lanes.size()))
+          throw auriga_trailers::ConfigError(world_file + ": no lane " + std::to_string(lane));
+        // The centre line in `map`: the world seen from the tractor's start pose.
+        const auto& s = world.start;
+        const double c = std::cos(s.theta), sn = std::sin(s.theta);
+        for (const auto& q : world.lanes[lane].centre_line) {
+          const double dx = q.x - s.x, dy = q.y - s.y;
+          path.x.push_back(c * dx + sn * dy);
+          path.y.push_back(-sn * dx + c * dy);
+        }
+        if (reversed) {
+          std::reverse(path.x.begin(), path.x.end());
+          std::reverse(path.y.begin(), path.y.end());
+        }
+        NODELET_INFO("driver follows lane '%s' (%.1f m)%s", world.lanes[lane].name.c_str(),
+                     path.length(), reversed ? " from its end" : "");
+      }
+      WheelFeel feel;  // the stiffness the driver's arm holds against (paper value)
+      double k = feel.stiffness;
+      pnh.param("wheel_stiffness", k, k);
+      constant_mode_ = p.mode == DriverMode::kConstant;
+      driver_ = std::make_unique<SimDriver>(p, path, k);
+      NODELET_INFO("simulated driver: mode %s, %s, reaction %.2f s, max torque %.2f N m",
+                   mode.c_str(), direction.c_str(), p.reaction_delay, p.max_torque);
+      pub_ = nh.advertise<DriverInput>("wheel/driver_input", 10);
+      finished_pub_ = nh.advertise<std_msgs::Bool>("driver/finished", 1, true);
+      std_msgs::Bool f;
+      f.data = false;
+      finished_pub_.publish(f);
+      std::string lead_topic;
+      pnh.param<std::string>("lead_topic", lead_topic, "ground_truth/base_link");
+      controls_sub_ = nh.subscribe("wheel/controls", 10, &SimDriverNodelet::onControls, this);
+      state_sub_ = nh.subscribe("adas/state", 10, &SimDriverNodelet::onState, this);
+      lead_sub_ = nh.subscribe(lead_topic, 10, &SimDriverNodelet::onLead, this);
+      timer_ = nh.createTimer(ros::Duration(1.0 / rate), &SimDriverNodelet::onTimer, this);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("invalid configuration, not starting: %s", e.what());
+      ros::shutdown();
+    }
+  }
+
+  void onControls(const DriverControls::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    controls_ = *m;
+    have_controls_ = true;
+  }
+  void onState(const AdasState::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (m->g_m > 0) g_m_ = m->g_m;
+    if (m->wheel_limit > 0) theta_m_ = m->wheel_limit;
+  }
+  void onLead(const nav_msgs::Odometry::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto& q = m->pose.pose.orientation;
+    lead_ = {m->pose.pose.position.x, m->pose.pose.position.y,
+             std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))};
+    have_lead_ = true;
+  }
+
+  void onTimer(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ros::Time now = ros::Time::now();
+    DriverInput in;
+    in.header.stamp = now;
+    if (have_controls_ && (have_lead_ || constant())) {
+      const DriverCommand c = driver_->step(now.toSec(), lead_, controls_.wheel_angle,
+                                            controls_.wheel_rate, g_m_, theta_m_);
+      in.torque = c.torque;
+      in.pedal = c.pedal;
+      in.lever = static_cast<std::int8_t>(c.lever);
+      if (c.finished && !finished_) {
+        finished_ = true;
+        NODELET_INFO("driver: reached the end of the lane (%.1f m)", driver_->progress());
+        std_msgs::Bool f;
+        f.data = true;
+        finished_pub_.publish(f);
+      }
+    }
+    pub_.publish(in);
+  }
+
+  bool constant() const { return constant_mode_; }
+  bool constant_mode_ = false;
+
+  std::unique_ptr<SimDriver> driver_;
+  ros::Publisher pub_, finished_pub_;
+  ros::Subscriber controls_sub_, state_sub_, lead_sub_;
+  ros::Timer timer_;
+  std::mutex mutex_;
+  DriverControls controls_;
+  bool have_controls_ = false, have_lead_ = false, finished_ = false;
+  Pose2D lead_;
+  double g_m_ = 0.4, theta_m_ = 60 * M_PI / 180;
+};
+
+}  // namespace adas_haptics
+
+PLUGINLIB_EXPORT_CLASS(adas_haptics::SimDriverNodelet, nodelet::Nodelet)

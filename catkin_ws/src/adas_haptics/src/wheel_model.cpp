@@ -1,0 +1,74 @@
+#include "adas_haptics/wheel_model.h"
+
+#include <auriga_trailers/vehicle_config.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace adas_haptics {
+
+void validate(const WheelFeel& f, const std::string& src) {
+  auto check = [&](bool ok, const char* key, double v, const char* range) {
+    if (ok) return;
+    std::ostringstream s;
+    s << src << ": '" << key << "' = " << v << " is out of range: " << range;
+    throw auriga_trailers::ConfigError(s.str());
+  };
+  check(f.inertia > 0 && f.inertia < 1, "inertia", f.inertia, "(0, 1) kg m^2");
+  check(f.damping >= 0 && f.damping < 10, "damping", f.damping, "[0, 10) kg m^2/s");
+  check(f.stiffness >= 0 && f.stiffness < 100, "stiffness", f.stiffness, "[0, 100) kg m^2/s^2");
+  check(f.limit > 0 && f.limit <= M_PI, "limit", f.limit * 180 / M_PI, "(0, 180] deg");
+}
+
+SimulatedWheel::SimulatedWheel(const WheelFeel& feel, double step) : feel_(feel), step_(step) {
+  validate(feel_);
+  if (!(step_ > 0 && step_ <= 0.01))
+    throw auriga_trailers::ConfigError("simulated wheel: 'step' must be in (0, 0.01] s");
+}
+
+void SimulatedWheel::setFeel(const WheelFeel& feel) {
+  validate(feel);
+  feel_ = feel;
+  if (std::abs(angle_) > feel_.limit) {
+    angle_ = std::copysign(feel_.limit, angle_);
+    rate_ = 0.0;
+  }
+}
+
+void SimulatedWheel::reset(double angle, double rate) {
+  angle_ = std::clamp(angle, -feel_.limit, feel_.limit);
+  rate_ = rate;
+  carry_ = 0.0;
+  at_limit_ = false;
+  stop_torque_ = 0.0;
+}
+
+void SimulatedWheel::integrateStep(double torque) {
+  const double accel = (torque - feel_.damping * rate_ - feel_.stiffness * angle_) / feel_.inertia;
+  rate_ += step_ * accel;
+  angle_ += step_ * rate_;
+  at_limit_ = false;
+  stop_torque_ = 0.0;
+  if (std::abs(angle_) >= feel_.limit) {
+    const double side = angle_ > 0 ? 1.0 : -1.0;
+    angle_ = side * feel_.limit;
+    if (rate_ * side > 0) rate_ = 0.0;  // inelastic: the outward motion stops dead
+    // The stop holds whatever net torque pushes outward.
+    const double push = torque - feel_.stiffness * angle_;
+    if (push * side > 0) {
+      at_limit_ = true;
+      stop_torque_ = -push;
+    }
+  }
+}
+
+void SimulatedWheel::advance(double torque, double dt) {
+  carry_ += dt;
+  while (carry_ >= step_ - 1e-12) {
+    integrateStep(torque);
+    carry_ -= step_;
+  }
+}
+
+}  // namespace adas_haptics

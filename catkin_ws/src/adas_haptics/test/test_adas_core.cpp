@@ -1,0 +1,270 @@
+// ADAS transform core: no roscore.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "adas_haptics/adas_core.h"
+
+using namespace adas_haptics;
+using auriga_trailers::VehicleConfig;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+VehicleConfig vehicle(const char* name) {
+  return auriga_trailers::loadVehicleConfig(std::string(CONFIG_DIR) + "/vehicles/" + name +
+                                            ".yaml");
+}
+
+AdasParams fastParams() {
+  AdasParams p;
+  p.forward_limit = 0.44;
+  p.backward_limit = 0.40;
+  return p;
+}
+
+/// Feeds fresh, valid inputs at time t.
+void feed(AdasTransform& a, double t, double wheel, double pedal, int lever,
+          std::vector<double> beta = {0.0, 0.0}) {
+  a.setControls({t, wheel, pedal, lever});
+  a.setHitchAngles(t, beta);
+}
+
+/// Brings the ADAS from its start-up latch to running in `lever`'s direction at time ~0.5 s.
+double start(AdasTransform& a, int lever) {
+  double t = 0.0;
+  for (; t < 0.5; t += 0.01) {
+    feed(a, t, 0.0, 0.0, lever);
+    a.step(t);
+  }
+  return t;
+}
+}  // namespace
+
+TEST(AdasCore, ParamsFileLoadsAndBadValuesAreRefused) {
+  const AdasParams p = loadAdasParams(std::string(CONFIG_DIR) + "/adas/adas.yaml");
+  EXPECT_NEAR(p.wheel_limit, 60 * kDeg, 1e-9);
+  EXPECT_TRUE(p.assist);
+  EXPECT_THROW(parseAdasParams("adas: {max_speed: -1}"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseAdasParams("adas: {max_sped: 1}"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseAdasParams("adas: {controls_timeout: 0}"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseAdasParams("adas: {assist: maybe}"), auriga_trailers::ConfigError);
+  try {
+    parseAdasParams("adas: {wheel_limit_deg: 270}", "x.yaml");
+    FAIL();
+  } catch (const auriga_trailers::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("wheel_limit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("270"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AdasCore, LimitsAreComputedFromTheVehicleWhenNotGiven) {
+  AdasTransform a(vehicle("auriga_off_on"), AdasParams{});
+  EXPECT_NEAR(a.forwardLimit(), 0.46, 0.02);
+  EXPECT_NEAR(a.backwardLimit(), 0.40, 0.02);
+}
+
+TEST(AdasCore, WheelToCurvatureMapForward) {
+  AdasTransform a(vehicle("auriga_off_off"), fastParams());
+  double t = start(a, 1);
+  for (double wheel : {0.0, 20 * kDeg, -45 * kDeg, 60 * kDeg}) {
+    feed(a, t, wheel, 0.5, 1);
+    const AdasOutput& o = a.step(t);
+    ASSERT_FALSE(o.stopped) << toString(o.reason) << " " << o.detail;
+    EXPECT_DOUBLE_EQ(o.g_m, 0.44);
+    EXPECT_NEAR(o.g_s, 0.44 * wheel / (60 * kDeg), 1e-12);
+    EXPECT_NEAR(o.v_s, 0.25, 1e-12);
+    EXPECT_NEAR(o.cmd.v, 0.25, 1e-12);
+    EXPECT_NEAR(o.cmd.w, 0.25 * o.g_s, 1e-12);
+    t += 0.01;
+  }
+  // Within the tolerance past the stop: bounded at g_m, never beyond.
+  feed(a, t, 61 * kDeg, 0.5, 1);
+  EXPECT_NEAR(a.step(t).g_s, 0.44, 1e-12);
+  // Beyond it: an out-of-range input stops the vehicle in this very cycle.
+  feed(a, t + 0.01, 70 * kDeg, 0.5, 1);
+  const AdasOutput& o = a.step(t + 0.01);
+  EXPECT_TRUE(o.stopped);
+  EXPECT_EQ(o.reason, StopReason::kOutOfRangeInput);
+  EXPECT_EQ(o.cmd.v, 0.0);
+  EXPECT_EQ(o.cmd.w, 0.0);
+}
+
+TEST(AdasCore, ReverseSetpointIsTheLastTrailersAndPropagatesExactlyOffAxle) {
+  const VehicleConfig v = vehicle("auriga_off_off");
+  AdasTransform a(v, fastParams());
+  double t = start(a, -1);
+  const auriga_trailers::TrailerChain chain(v);
+  const std::vector<double> beta{10 * kDeg, -15 * kDeg};
+  feed(a, t, 30 * kDeg, 0.4, -1, beta);
+  const AdasOutput& o = a.step(t);
+  ASSERT_FALSE(o.stopped) << o.detail;
+  EXPECT_EQ(a.leadingUnit(-1), "sprayer");
+  std::vector<auriga_trailers::Twist2D> u(3);
+  chain.propagate({o.cmd.v / o.saturation, o.cmd.w / o.saturation}, beta.data(), u.data());
+  EXPECT_NEAR(u[2].v, -0.2, 1e-9);              // pushed backwards at v_s
+  EXPECT_NEAR(u[2].w, 0.2 * 0.40 * 0.5, 1e-9);  // + wheel = + yaw (the driver's left)
+}
+
+TEST(AdasCore, EveryFaultStopsWithinOneCycleAndSaysWhy) {
+  struct Fault {
+    const char* name;
+    std::function<void(AdasTransform&, double)> inject;
+    StopReason reason;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Fault> faults = {
+      {"stale controls",
+       [](AdasTransform& a, double t) {
+         a.setHitchAngles(t, {0, 0});
+         a.setControls({t - 0.2, 0, 0.5, 1});
+       },
+       StopReason::kWheelStale},
+      {"stale hitch",
+       [](AdasTransform& a, double t) {
+         a.setControls({t, 0, 0.5, 1});
+         a.setHitchAngles(t - 0.2, {0, 0});
+       },
+       StopReason::kHitchStale},
+      {"NaN hitch",
+       [nan](AdasTransform& a, double t) {
+         feed(a, t, 0, 0.5, 1, {0, nan});
+       },
+       StopReason::kNonFiniteInput},
+      {"NaN wheel", [nan](AdasTransform& a, double t) { feed(a, t, nan, 0.5, 1); },
+       StopReason::kNonFiniteInput},
+      {"inf pedal", [](AdasTransform& a, double t) { feed(a, t, 0, INFINITY, 1); },
+       StopReason::kNonFiniteInput},
+      {"pedal > 1", [](AdasTransform& a, double t) { feed(a, t, 0, 1.5, 1); },
+       StopReason::kOutOfRangeInput},
+      {"lever 3", [](AdasTransform& a, double t) { feed(a, t, 0, 0.5, 3); },
+       StopReason::kOutOfRangeInput},
+      {"one hitch missing", [](AdasTransform& a, double t) { feed(a, t, 0, 0.5, 1, {0.1}); },
+       StopReason::kOutOfRangeInput},
+      {"hitch beyond sensor",
+       [](AdasTransform& a, double t) {
+         feed(a, t, 0, 0.5, 1, {0, 2.0});
+       },
+       StopReason::kOutOfRangeInput},
+      {"hitch at limit",
+       [](AdasTransform& a, double t) {
+         feed(a, t, 0, 0.5, 1, {68.0 * kDeg, 0});
+       },
+       StopReason::kHitchAtLimit},
+      {"second publisher",
+       [](AdasTransform& a, double t) {
+         feed(a, t, 0, 0.5, 1);
+         a.setSecondPublisher(true, "/rogue");
+       },
+       StopReason::kSecondPublisher},
+  };
+  for (const auto& f : faults) {
+    AdasTransform a(vehicle("auriga_off_off"), fastParams());
+    double t = start(a, 1);
+    feed(a, t, 0.1, 0.5, 1);
+    ASSERT_FALSE(a.step(t).stopped) << f.name;
+    ASSERT_GT(a.output().cmd.v, 0.0);
+    t += 0.01;
+    f.inject(a, t);
+    const AdasOutput& o = a.step(t);
+    EXPECT_TRUE(o.stopped) << f.name;
+    EXPECT_EQ(o.reason, f.reason) << f.name << ": " << toString(o.reason);
+    EXPECT_EQ(o.cmd.v, 0.0) << f.name;
+    EXPECT_EQ(o.cmd.w, 0.0) << f.name;
+    EXPECT_FALSE(o.detail.empty()) << f.name;
+    // The fault clears: still stopped until the pedal is released, then it runs again.
+    a.setSecondPublisher(false);
+    t += 0.01;
+    feed(a, t, 0.1, 0.5, 1);
+    EXPECT_EQ(a.step(t).reason, StopReason::kWaitingPedalRelease) << f.name;
+    EXPECT_EQ(a.output().cmd.v, 0.0);
+    t += 0.01;
+    feed(a, t, 0.1, 0.0, 1);
+    a.step(t);
+    t += 0.01;
+    feed(a, t, 0.1, 0.5, 1);
+    EXPECT_FALSE(a.step(t).stopped) << f.name << " " << a.output().detail;
+  }
+}
+
+TEST(AdasCore, DirectionChangesOnlyAtStandstill) {
+  AdasTransform a(vehicle("auriga_off_off"), fastParams());
+  double t = start(a, 1);
+  feed(a, t, 0, 0.8, 1);
+  EXPECT_GT(a.step(t).cmd.v, 0);
+  // Lever to reverse while moving: zero speed, still forward.
+  t += 0.01;
+  feed(a, t, 0, 0.8, -1);
+  EXPECT_EQ(a.step(t).direction, 1);
+  EXPECT_EQ(a.output().cmd.v, 0.0);
+  // After standstill_time of zero command, reverse takes over.
+  for (int k = 0; k < 40; ++k) {
+    t += 0.01;
+    feed(a, t, 0, 0.8, -1);
+    a.step(t);
+  }
+  EXPECT_EQ(a.output().direction, -1);
+  EXPECT_LT(a.output().cmd.v, 0.0);
+  EXPECT_DOUBLE_EQ(a.output().g_m, 0.40);
+}
+
+TEST(AdasCore, SaturationKeepsCurvatureAndNoInputExceedsTheVehicle) {
+  const VehicleConfig v = vehicle("auriga_off_on");
+  AdasParams p = fastParams();
+  p.max_speed = 1.0;
+  AdasTransform a(v, p);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> wheel(-62 * kDeg, 62 * kDeg), pedal(0, 1), b1(-1.1, 1.1),
+      b2(-0.7, 0.7);
+  int lever = 1;
+  double t = start(a, 1);
+  const double half = 0.5 * v.tractor.track_width;
+  int moving = 0;
+  for (int k = 0; k < 20000; ++k) {
+    t += 0.01;
+    if (k % 500 == 0) lever = -lever;
+    feed(a, t, wheel(rng), k % 50 == 0 ? 0.0 : pedal(rng), lever, {b1(rng), b2(rng)});
+    const AdasOutput& o = a.step(t);
+    ASSERT_TRUE(std::isfinite(o.cmd.v) && std::isfinite(o.cmd.w));
+    ASSERT_LE(std::abs(o.cmd.v) + half * std::abs(o.cmd.w), v.tractor.max_track_speed + 1e-9);
+    ASSERT_LE(std::abs(o.g_s), o.g_m + 1e-12);
+    if (o.cmd.v != 0.0) {
+      ++moving;
+      if (o.direction > 0) {
+        ASSERT_NEAR(o.cmd.w / o.cmd.v, o.g_s, 1e-9);  // curvature kept
+      }
+    }
+  }
+  EXPECT_GT(moving, 1000);
+}
+
+TEST(AdasCore, ConstantReverseCommandGivesTheLastTrailerItsCurvature) {
+  // Closed loop with the plant of the core (motors with their lag, track saturation).
+  for (const char* name : {"auriga_off_off", "auriga_off_on"}) {
+    const VehicleConfig v = vehicle(name);
+    AdasTransform a(v, fastParams());
+    const auriga_trailers::TrailerChain chain(v);
+    auriga_trailers::ChainIntegrator integ(chain);
+    auriga_trailers::TractorActuator act(v.tractor);
+    auriga_trailers::ChainState s{{0, 0, 0}, {0, 0}};
+    double t = start(a, -1);
+    const double wheel = 30 * kDeg;
+    std::vector<auriga_trailers::Twist2D> u(3);
+    for (int k = 0; k < 6000; ++k) {  // 60 s
+      t += 0.01;
+      feed(a, t, wheel, 0.5, -1, s.beta);
+      const AdasOutput& o = a.step(t);
+      ASSERT_FALSE(o.stopped) << name << " " << o.detail;
+      for (int j = 0; j < 10; ++j) integ.step(s, act.step(o.cmd, 1e-3), 1e-3);
+    }
+    chain.propagate(act.output(), s.beta.data(), u.data());
+    const double wanted = -0.40 * 0.5;  // vehicle frame: the driver's left while pushing
+    EXPECT_NEAR(u[2].w / u[2].v, wanted, 0.02 * std::abs(wanted)) << name;
+  }
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
