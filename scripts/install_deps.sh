@@ -13,7 +13,7 @@ PACKAGES=(
   libmrpt-dev libmrpt-ros1bridge-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev
   # analysis, plots, headless rendering
-  python3-numpy python3-matplotlib python3-yaml python3-opencv xvfb imagemagick
+  python3-numpy python3-matplotlib python3-yaml python3-opencv python3-pyqt5 xvfb imagemagick
 )
 
 missing=()
