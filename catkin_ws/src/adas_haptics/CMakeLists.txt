@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib std_msgs geometry_msgs sensor_msgs nav_msgs message_generation
+  roscpp nodelet pluginlib std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs message_generation
   auriga_trailers)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
@@ -60,6 +60,7 @@ endif()
 # --- tests -----------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
   catkin_add_gtest(test_adas_core test/test_adas_core.cpp)
   target_link_libraries(test_adas_core adas_haptics_core)
   target_compile_definitions(test_adas_core PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
@@ -71,4 +72,12 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_driver_model test/test_driver_model.cpp)
   target_link_libraries(test_driver_model adas_haptics_core)
   target_compile_definitions(test_driver_model PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  add_rostest_gtest(test_adas_wiring test/adas_wiring.test test/test_adas_wiring.cpp)
+  target_link_libraries(test_adas_wiring ${catkin_LIBRARIES})
+  add_dependencies(test_adas_wiring ${PROJECT_NAME}_generate_messages_cpp)
+  roslaunch_add_file_check(launch/vehicle.launch)
+  roslaunch_add_file_check(launch/interface.launch)
 endif()

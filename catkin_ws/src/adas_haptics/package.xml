@@ -19,6 +19,7 @@
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>auriga_trailers</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>

@@ -145,6 +145,8 @@ class SimDriverNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     if (m->g_m > 0) g_m_ = m->g_m;
     if (m->wheel_limit > 0) theta_m_ = m->wheel_limit;
+    // A driver reads the dashboard: after a safety stop it releases the pedal to resume.
+    waiting_release_ = m->stop_reason == AdasState::WAITING_PEDAL_RELEASE;
   }
   void onLead(const nav_msgs::Odometry::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -163,7 +165,7 @@ class SimDriverNodelet : public nodelet::Nodelet {
       const DriverCommand c = driver_->step(now.toSec(), lead_, controls_.wheel_angle,
                                             controls_.wheel_rate, g_m_, theta_m_);
       in.torque = c.torque;
-      in.pedal = c.pedal;
+      in.pedal = waiting_release_ ? 0.0 : c.pedal;
       in.lever = static_cast<std::int8_t>(c.lever);
       if (c.finished && !finished_) {
         finished_ = true;
@@ -185,7 +187,7 @@ class SimDriverNodelet : public nodelet::Nodelet {
   ros::Timer timer_;
   std::mutex mutex_;
   DriverControls controls_;
-  bool have_controls_ = false, have_lead_ = false, finished_ = false;
+  bool have_controls_ = false, have_lead_ = false, finished_ = false, waiting_release_ = false;
   Pose2D lead_;
   double g_m_ = 0.4, theta_m_ = 60 * M_PI / 180;
 };

@@ -1,0 +1,42 @@
+<!-- Interface PC (paper Figure 4): the driver's wheel, lever and pedal, and a simulated driver
+     when there is no person at the wheel.
+     roslaunch adas_haptics interface.launch wheel:=sim driver:=sim direction:=reverse
+     roslaunch adas_haptics interface.launch wheel:=evdev device:=logitech_g29 driver:=none -->
+<launch>
+  <arg name="config_dir" default="$(find auriga_trailers)/../../../config"/>
+  <arg name="wheel" default="sim" doc="sim (simulated wheel) | evdev (a real device)"/>
+  <arg name="device" default="logitech_g29" doc="mapping in config/adas/devices (evdev only)"/>
+  <arg name="wheel_file" default="$(arg config_dir)/adas/wheel.yaml"/>
+  <arg name="driver" default="sim" doc="sim | unaided | constant | none (a person drives)"/>
+  <arg name="direction" default="reverse" doc="forward | reverse"/>
+  <arg name="wheel_deg" default="0.0" doc="constant driver: wheel angle [deg]"/>
+  <arg name="pedal" default="0.0" doc="constant driver: pedal [0..1]"/>
+  <arg name="world" default="lane"/>
+  <arg name="world_file" default="$(arg config_dir)/worlds/$(arg world).yaml"/>
+  <arg name="path_reversed" default="$(eval direction == 'forward')"/>
+  <arg name="lead_topic" default="ground_truth/base_link" doc="the leading unit as the driver sees it"/>
+  <arg name="manager" default="" doc="load into this running nodelet manager; empty: own manager"/>
+
+  <arg name="mgr" value="$(eval manager if manager != '' else 'interface_manager')"/>
+  <node if="$(eval manager == '')" pkg="nodelet" type="nodelet" name="interface_manager"
+        args="manager" output="screen" required="true"/>
+
+  <node pkg="nodelet" type="nodelet" name="haptic_wheel" args="load adas_haptics/HapticWheel $(arg mgr)"
+        output="screen" required="true">
+    <param name="backend" value="$(arg wheel)"/>
+    <param name="wheel_file" value="$(arg wheel_file)"/>
+    <param name="device_file" value="$(arg config_dir)/adas/devices/$(arg device).yaml"/>
+  </node>
+
+  <node unless="$(eval driver == 'none')" pkg="nodelet" type="nodelet" name="sim_driver"
+        args="load adas_haptics/SimDriver $(arg mgr)" output="screen" required="true">
+    <param name="mode" value="$(arg driver)"/>
+    <param name="direction" value="$(arg direction)"/>
+    <param name="driver_file" value="$(arg config_dir)/adas/driver.yaml"/>
+    <param name="world_file" value="$(arg world_file)"/>
+    <param name="path_reversed" value="$(arg path_reversed)"/>
+    <param name="wheel_deg" value="$(arg wheel_deg)"/>
+    <param name="pedal" value="$(arg pedal)"/>
+    <param name="lead_topic" value="$(arg lead_topic)"/>
+  </node>
+</launch>
