@@ -128,20 +128,32 @@ Bounds boundsOf(const Box& b) {
           b.base,
           b.base + b.height};
 }
-Box boxOf(const Wall& w) {
+/// A wall as boxes of at most kWallPiece [m]: ordering solids by their closest distance works for
+/// pieces of the size of the other objects, not for a 50 m wall running past a cone.
+constexpr double kWallPiece = 2.0;
+void appendWallBoxes(const Wall& w, std::vector<Box>& out) {
   const V2 d = w.b - w.a;
   const double len = d.norm();
-  const V2 m = 0.5 * (w.a + w.b);
-  Box b;
-  b.x = m.x();
-  b.y = m.y();
-  b.yaw = std::atan2(d.y(), d.x());
-  b.front = b.rear = 0.5 * len + 0.5 * w.thickness;
-  b.width = w.thickness;
-  b.height = w.height;
-  b.base = 0.0;
-  b.color = w.color;
-  return b;
+  if (!(len > 0.0) || !std::isfinite(len)) return;
+  const V2 u = d / len;
+  const int n = std::max(1, static_cast<int>(std::ceil(len / kWallPiece)));
+  for (int i = 0; i < n; ++i) {
+    // Piece [s0, s1] along the wall; the end pieces are lengthened by half the thickness so that
+    // walls meeting at a corner close it.
+    const double s0 = len * i / n - (i == 0 ? 0.5 * w.thickness : 0.0);
+    const double s1 = len * (i + 1) / n + (i == n - 1 ? 0.5 * w.thickness : 0.0);
+    const V2 m = w.a + u * (0.5 * (s0 + s1));
+    Box b;
+    b.x = m.x();
+    b.y = m.y();
+    b.yaw = std::atan2(d.y(), d.x());
+    b.front = b.rear = 0.5 * (s1 - s0);
+    b.width = w.thickness;
+    b.height = w.height;
+    b.base = 0.0;
+    b.color = w.color;
+    out.push_back(b);
+  }
 }
 
 struct SolidRef {
@@ -549,7 +561,7 @@ Scene exampleLaneScene(double cone_spacing) {
     t.x = xy[0];
     t.y = xy[1];
     t.height = 4.0 + 3.0 * trng.next();
-    t.crown_radius = 1.2 + 1.0 * trng.next();
+    t.crown_radius = std::min(1.2 + 1.0 * trng.next(), 0.3 * t.height);
     t.trunk_radius = 0.12 + 0.1 * trng.next();
     sc.trees.push_back(t);
   }
@@ -847,7 +859,7 @@ void CameraRenderer::render(const Scene& scene, const std::vector<Box>& extra_bo
 
   // Solids, from far to near.
   S.wall_boxes.clear();
-  for (const Wall& w : scene.walls) S.wall_boxes.push_back(boxOf(w));
+  for (const Wall& w : scene.walls) appendWallBoxes(w, S.wall_boxes);
   S.solids.clear();
   const double far = params_.far_clip;
   auto consider = [&](SolidRef::Kind kind, int index, const Bounds& b) {

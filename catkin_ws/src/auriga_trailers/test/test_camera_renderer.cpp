@@ -383,6 +383,23 @@ TEST(CameraRenderer, NearerObjectsHideFartherOnes) {
   EXPECT_EQ(magentaMask(img).at<uchar>(static_cast<int>(cone.v), static_cast<int>(cone.u)), 0);
 }
 
+TEST(CameraRenderer, ConeInFrontOfALongWallStaysVisible) {
+  // A 70 m wall running past the camera on its left is closer to the camera (3 m) than the cone
+  // standing in front of its far part (20 m): the wall is ordered piece by piece, not as a whole.
+  cam::CameraRenderer r(levelCamera());
+  cam::Scene scene;
+  scene.cones.push_back(coneAt(20.0, 2.3));
+  cv::Mat img;
+  r.render(scene, {}, Pose2D{0, 0, 0}, cam::PtzState{}, img);
+  const Blob alone = blobOf(redMask(img));
+  ASSERT_GT(alone.count, 40);
+  EXPECT_NEAR(alone.u, 319.5 - fx0() * 2.3 / 20.0, 3.0);
+  scene.walls.push_back({{-10.0, 3.0}, {60.0, 3.0}, 3.0, 0.2, {90, 90, 200}});
+  r.render(scene, {}, Pose2D{0, 0, 0}, cam::PtzState{}, img);
+  const Blob with_wall = blobOf(redMask(img));
+  EXPECT_EQ(with_wall.count, alone.count);  // not a pixel of the cone hidden by the wall
+}
+
 TEST(CameraRenderer, FarObjectsAreSkipped) {
   cam::CameraParams p = levelCamera();
   p.far_clip = 50.0;

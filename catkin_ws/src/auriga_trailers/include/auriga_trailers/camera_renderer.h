@@ -238,8 +238,9 @@ struct RenderStats {
 /// beside the camera are never rasterised. Sub-pixel vertex precision, no anti-aliasing:
 /// deterministic, the same inputs give the same image bit for bit.
 /// Limitation of the painter's algorithm: objects are ordered by their closest distance to the
-/// camera, so two objects that interpenetrate or overlap in a cycle may be drawn in the wrong
-/// order; the scenes here (separate cones, trees, walls and vehicle boxes) do not do that.
+/// camera (walls cut into pieces of at most 2 m for that), so two objects that interpenetrate or
+/// overlap in a cycle may be drawn in the wrong order; the scenes here (separate cones, trees,
+/// walls and vehicle boxes) do not do that.
 /// Not thread-safe (holds scratch buffers); one renderer per camera.
 class CameraRenderer {
  public:
