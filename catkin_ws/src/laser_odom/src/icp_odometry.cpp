@@ -142,7 +142,9 @@ void IcpOdometry::reset()
 Eigen::Matrix3d IcpOdometry::odomIncrementCovariance(const Pose2D& d) const
 {
   const double dist = d.norm();
-  const double st = std::max(params_.odom_sigma_trans_min, params_.odom_sigma_trans_per_m * dist);
+  const double st = std::max(params_.odom_sigma_trans_min, params_.odom_sigma_trans_per_m * dist +
+                                                               params_.odom_sigma_trans_per_rad *
+                                                                   std::abs(d.yaw));
   const double sr = std::max(params_.odom_sigma_rot_min, params_.odom_sigma_rot_per_rad *
                                                                  std::abs(d.yaw) +
                                                              params_.odom_sigma_rot_per_m * dist);
@@ -309,12 +311,18 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
       else
       {
         x = ref.x;
-        const double inv_var = 1.0 / (params_.point_sigma * params_.point_sigma);
-        cov = (ref.laser_info * inv_var + prior_info).inverse();
-        cov = 0.5 * (cov + cov.transpose());
+        Eigen::Matrix3d info = ref.laser_info;
         if (e.weakest_constraints < params_.degenerate_min_constraints)
         {
+          // Too little information along `dir`: treat it as none (what there is comes from noise
+          // in the normals) and let the odometry prior alone place the pose along it.
           const Eigen::Vector2d dir = es.eigenvectors().col(0);
+          Eigen::Matrix3d proj = Eigen::Matrix3d::Identity();
+          proj.topLeftCorner<2, 2>() -= dir * dir.transpose();
+          info = proj * info * proj;
+          const Eigen::Vector2d t_ref(x.x, x.y);
+          const Eigen::Vector2d t = t_ref + dir * dir.dot(Eigen::Vector2d(x_pred.x, x_pred.y) - t_ref);
+          x = Pose2D(t.x(), t.y(), x.yaw);
           std::ostringstream os;
           os << "weak along (" << dir.x() << ", " << dir.y() << ") of the robot: "
              << e.weakest_constraints << " < degenerate_min_constraints "
@@ -322,6 +330,9 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
           e.status = MatchStatus::kDegenerate;
           e.detail = os.str();
         }
+        const double inv_var = 1.0 / (params_.point_sigma * params_.point_sigma);
+        cov = (info * inv_var + prior_info).inverse();
+        cov = 0.5 * (cov + cov.transpose());
       }
     }
   }

@@ -72,6 +72,8 @@ const std::vector<ParamSpec>& paramSpecs()
        "keyframe when the paired fraction drops below"},
       {"odom_sigma_trans_per_m", "m/m", 1, 0.0, 1.0, &P::odom_sigma_trans_per_m,
        "odometry translation noise per metre"},
+      {"odom_sigma_trans_per_rad", "m/rad", 1, 0.0, 1.0, &P::odom_sigma_trans_per_rad,
+       "odometry translation noise per radian turned"},
       {"odom_sigma_rot_per_rad", "rad/rad", 1, 0.0, 1.0, &P::odom_sigma_rot_per_rad,
        "odometry rotation noise per radian"},
       {"odom_sigma_rot_per_m", "deg/m", kDeg, 0.0, 90.0, &P::odom_sigma_rot_per_m,
@@ -83,6 +85,15 @@ const std::vector<ParamSpec>& paramSpecs()
       {"record_period", "s", 1, 0.001, 3600.0, &P::record_period, "period of /recorded_pose"},
   };
   return specs;
+}
+
+const std::vector<std::string>& adapterKeys()
+{
+  static const std::vector<std::string> keys{"map_frame",           "odom_frame",
+                                             "base_frame",          "publish_tf",
+                                             "transform_tolerance", "odom_buffer_duration",
+                                             "max_scan_wait"};
+  return keys;
 }
 
 std::vector<std::string> validate(const IcpOdometryParams& p)
@@ -124,6 +135,7 @@ IcpOdometryParams loadParams(const ParamSource& src)
 {
   IcpOdometryParams p;
   std::set<std::string> known{"icp_algorithm"};
+  for (const auto& k : adapterKeys()) known.insert(k);
   for (const auto& s : paramSpecs())
   {
     known.insert(s.key);

@@ -44,9 +44,6 @@ std::vector<std::string> validate(const AdapterParams& p)
 void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core, AdapterParams& adapter)
 {
   const std::string ns = pnh.getNamespace() + "/";
-  static const std::set<std::string> adapter_keys{
-      "map_frame",           "odom_frame",           "base_frame",   "publish_tf",
-      "transform_tolerance", "odom_buffer_duration", "max_scan_wait"};
   ParamSource src;
   src.number = [&](const std::string& key, double& v, bool& is_int) {
     XmlRpc::XmlRpcValue x;
@@ -80,7 +77,7 @@ void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core, Adap
     {
       if (n.compare(0, ns.size(), ns) != 0) continue;
       const std::string k = n.substr(ns.size());
-      if (k.find('/') != std::string::npos || adapter_keys.count(k)) continue;
+      if (k.find('/') != std::string::npos) continue;
       keys.push_back(k);
     }
     return keys;

@@ -1,0 +1,105 @@
+// Parameter validation: defaults and the shipped YAML are valid; every bad value is refused with a
+// message naming the parameter, its value and the allowed range.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "laser_odom/icp_odometry.h"
+#include "laser_odom/params.h"
+
+using laser_odom::IcpOdometryParams;
+using laser_odom::ParamError;
+
+namespace
+{
+std::string writeTemp(const std::string& text)
+{
+  char name[] = "/tmp/laser_odom_paramsXXXXXX";
+  const int fd = mkstemp(name);
+  close(fd);
+  std::ofstream(name) << text;
+  return name;
+}
+}  // namespace
+
+TEST(Params, DefaultsAndShippedYamlAreValid)
+{
+  EXPECT_TRUE(laser_odom::validate(IcpOdometryParams()).empty());
+  const auto p = laser_odom::loadParamsYaml(std::string(CONFIG_DIR) + "/laser_odom.yaml");
+  EXPECT_TRUE(laser_odom::validate(p).empty());
+  EXPECT_NEAR(p.record_period, 0.27, 1e-12);
+  EXPECT_FALSE(laser_odom::describe(p).empty());
+}
+
+TEST(Params, EveryOutOfRangeValueIsRefusedWithItsName)
+{
+  for (const auto& s : laser_odom::paramSpecs())
+  {
+    for (const double yaml_value : {s.min - 1.0 - std::abs(s.min), s.max + 1.0 + std::abs(s.max)})
+    {
+      IcpOdometryParams p;
+      if (auto d = std::get_if<double IcpOdometryParams::*>(&s.member))
+        p.**d = yaml_value * s.scale;
+      else
+        p.*std::get<int IcpOdometryParams::*>(s.member) = static_cast<int>(yaml_value);
+      const auto errors = laser_odom::validate(p);
+      ASSERT_FALSE(errors.empty()) << s.key << " = " << yaml_value;
+      bool named = false;
+      for (const auto& e : errors)
+        named |= e.find(std::string("'") + s.key + "'") != std::string::npos &&
+                 e.find("allowed range") != std::string::npos;
+      EXPECT_TRUE(named) << s.key << ": " << errors.front();
+      EXPECT_THROW(laser_odom::IcpOdometry{p}, ParamError) << s.key;
+    }
+  }
+  IcpOdometryParams p;
+  p.point_sigma = std::nan("");
+  EXPECT_FALSE(laser_odom::validate(p).empty());
+}
+
+TEST(Params, InconsistentCombinationsAndBadAlgorithmAreRefused)
+{
+  IcpOdometryParams p;
+  p.icp_algorithm = "gicp";
+  ASSERT_EQ(laser_odom::validate(p).size(), 1u);
+  EXPECT_NE(laser_odom::validate(p)[0].find("icp_algorithm"), std::string::npos);
+  p = IcpOdometryParams();
+  p.icp_smallest_threshold_dist = 0.6;
+  p.icp_threshold_dist = 0.5;
+  EXPECT_FALSE(laser_odom::validate(p).empty());
+  p = IcpOdometryParams();
+  p.min_correspondences = p.min_points + 1;
+  EXPECT_FALSE(laser_odom::validate(p).empty());
+}
+
+TEST(Params, YamlRefusesUnknownKeysNonIntegersAndNonNumbers)
+{
+  auto expectRefused = [](const std::string& yaml, const std::string& needle) {
+    const std::string f = writeTemp(yaml);
+    try
+    {
+      laser_odom::loadParamsYaml(f);
+      ADD_FAILURE() << "accepted: " << yaml;
+    }
+    catch (const ParamError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+    std::remove(f.c_str());
+  };
+  expectRefused("icp_threshold_distance: 0.5\n", "icp_threshold_distance");
+  expectRefused("icp_max_iterations: 2.5\n", "must be an integer");
+  expectRefused("icp_max_iterations: 1e12\n", "icp_max_iterations");
+  expectRefused("point_sigma: abc\n", "not a number");
+  expectRefused("record_period: -0.27\n", "record_period");
+  expectRefused("keyframe_rot: 120\n", "keyframe_rot");  // deg
+  expectRefused("- a list\n", "not a YAML map");
+  EXPECT_THROW(laser_odom::loadParamsYaml("/nonexistent/laser_odom.yaml"), ParamError);
+  // degrees at the edge, radians inside
+  const std::string f = writeTemp("keyframe_rot: 20\nicp_algorithm: lm\n");
+  const auto p = laser_odom::loadParamsYaml(f);
+  EXPECT_NEAR(p.keyframe_rot, 20.0 * M_PI / 180.0, 1e-12);
+  EXPECT_EQ(p.icp_algorithm, "lm");
+  std::remove(f.c_str());
+}

@@ -2,6 +2,7 @@
 // with its YAML key, unit, default and allowed range, and a pure validation function.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -25,11 +26,11 @@ struct IcpOdometryParams
   std::string icp_algorithm{"classic"};  ///< "classic" (icpClassic) or "lm" (Levenberg-Marquardt)
   int icp_max_iterations{40};            ///< [-] per alignment
   double icp_threshold_dist{0.5};        ///< [m] initial correspondence distance
-  double icp_threshold_ang{0.0026};      ///< [rad] growth of the distance threshold with range
+  double icp_threshold_ang{0.15 * M_PI / 180.0};      ///< [rad] growth of the distance threshold with range
   double icp_alfa{0.5};                  ///< [-] threshold shrink factor at each convergence
   double icp_smallest_threshold_dist{0.05};  ///< [m] final correspondence distance
   double icp_min_abs_step_trans{1e-6};       ///< [m] convergence step
-  double icp_min_abs_step_rot{1.7e-5};       ///< [rad] convergence step
+  double icp_min_abs_step_rot{0.001 * M_PI / 180.0};       ///< [rad] convergence step
   int icp_corresponding_points_decimation{5};  ///< [-] CICP's own kd-tree query decimation
   // --- scan conversion ---------------------------------------------------------------------------
   int scan_decimation{1};                ///< [-] keep every n-th valid beam of the current scan
@@ -45,20 +46,21 @@ struct IcpOdometryParams
   int min_points{40};               ///< [-] valid points a scan needs to be matched
   int min_correspondences{40};      ///< [-] paired points an alignment needs to be accepted
   double min_goodness{0.3};         ///< [-] CICP goodness (fraction of paired points) to accept
-  double degenerate_min_constraints{8.0};  ///< [-] weakest translational information, in points
+  double degenerate_min_constraints{20.0};  ///< [-] weakest translational information, in points
   double max_correction_trans{0.10};  ///< [m] largest departure from the odometry guess per scan
-  double max_correction_rot{0.0873};  ///< [rad] largest departure from the odometry guess per scan
+  double max_correction_rot{5.0 * M_PI / 180.0};  ///< [rad] largest departure from the odometry guess per scan
   double fallback_cov_inflation{10.0};  ///< [-] odometry covariance factor while falling back
   // --- keyframe policy ------------------------------------------------------------------------------
   double keyframe_trans{0.30};        ///< [m] new keyframe after this translation
-  double keyframe_rot{0.1745};        ///< [rad] new keyframe after this rotation
+  double keyframe_rot{10.0 * M_PI / 180.0};        ///< [rad] new keyframe after this rotation
   double keyframe_min_overlap{0.50};  ///< [-] new keyframe when fewer points pair
   // --- odometry noise model (per increment) ---------------------------------------------------------
   double odom_sigma_trans_per_m{0.05};    ///< [m/m] translation noise per metre
+  double odom_sigma_trans_per_rad{0.05};  ///< [m/rad] translation noise per radian turned (slip)
   double odom_sigma_rot_per_rad{0.05};    ///< [rad/rad] rotation noise per radian turned
-  double odom_sigma_rot_per_m{0.0175};    ///< [rad/m] rotation noise per metre travelled
+  double odom_sigma_rot_per_m{1.0 * M_PI / 180.0};    ///< [rad/m] rotation noise per metre travelled
   double odom_sigma_trans_min{0.0005};    ///< [m] floor per increment
-  double odom_sigma_rot_min{0.00035};     ///< [rad] floor per increment
+  double odom_sigma_rot_min{0.02 * M_PI / 180.0};     ///< [rad] floor per increment
   // --- pose record --------------------------------------------------------------------------------
   double record_period{0.27};  ///< [s] period of /recorded_pose (the paper's 270 ms)
 };
@@ -95,6 +97,9 @@ struct ParamSource
 /// Reads every parameter present in `src` (absent ones keep their defaults), rejects unknown
 /// keys and non-integers for integer parameters, then validates. Throws ParamError.
 IcpOdometryParams loadParams(const ParamSource& src);
+
+/// Keys of the ROS adapter (frames, timing) that may share the YAML file; ignored by the core.
+const std::vector<std::string>& adapterKeys();
 
 /// Reads the YAML file `path` (a map of key: value, angles in deg). Throws ParamError.
 IcpOdometryParams loadParamsYaml(const std::string& path);

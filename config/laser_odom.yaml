@@ -1,0 +1,61 @@
+# laser_odom: MRPT ICP laser odometry fused with wheel odometry (catkin_ws/src/laser_odom).
+# Loaded into the nodelet's private namespace by launch/laser_odom.launch, and by
+# `rosrun laser_odom offline --params config/laser_odom.yaml`. Unknown keys are refused.
+# Units in the comments; angles in deg (radians inside). [default] and (allowed range) given.
+
+# --- MRPT CICP (mrpt::slam::CICP::TConfigParams) --------------------------------------------------
+icp_algorithm: classic                # classic | lm (Levenberg-Marquardt)          [classic]
+icp_max_iterations: 40                # [-] per alignment                  (1..1000) [40]
+icp_threshold_dist: 0.5               # [m] initial pairing distance       (0.01..5) [0.5]
+icp_threshold_ang: 0.15               # [deg] growth of that distance with range (0..5) [0.15]
+icp_alfa: 0.5                         # [-] threshold shrink at convergence (0.01..0.99) [0.5]
+icp_smallest_threshold_dist: 0.05     # [m] final pairing distance (0.001..1, <= threshold) [0.05]
+icp_min_abs_step_trans: 1.0e-6        # [m] convergence step              (1e-9..0.01) [1e-6]
+icp_min_abs_step_rot: 0.001           # [deg] convergence step            (1e-7..1) [0.001]
+icp_corresponding_points_decimation: 5  # [-] CICP kd-tree query decimation  (1..100) [5]
+
+# --- scan conversion ---------------------------------------------------------------------------------
+scan_decimation: 1                    # [-] keep every n-th valid beam       (1..20) [1]
+min_point_distance: 0.0               # [m] drop a point this close to the previous (0..1) [0]
+
+# --- point-to-line refinement (Gauss-Newton, fused with the odometry prior) ---------------------------
+refine_iterations: 5                  # [-] steps after CICP, 0 = none        (0..50) [5]
+max_correspondence_dist: 0.15         # [m] pairing distance                (0.005..2) [0.15]
+normal_window: 2                      # [-] keyframe neighbours each side for normals (1..10) [2]
+normal_max_gap: 0.25                  # [m] neighbours further apart are not used (0.01..5) [0.25]
+point_sigma: 0.01                     # [m] std of one range point (LMS 200: ~1 cm) (1e-4..1) [0.01]
+robust_kernel: 0.05                   # [m] Cauchy kernel width on residuals  (1e-4..5) [0.05]
+
+# --- failure / degeneracy detection ------------------------------------------------------------------
+min_points: 40                        # [-] valid points a scan needs       (3..100000) [40]
+min_correspondences: 40               # [-] paired points needed (<= min_points) [40]
+min_goodness: 0.3                     # [-] CICP goodness (paired fraction)   (0..1) [0.3]
+degenerate_min_constraints: 20.0      # [-] weakest translational information, in points (0..1e6) [20]
+max_correction_trans: 0.10            # [m] largest correction of the odometry guess per scan (0.001..10) [0.1]
+max_correction_rot: 5.0               # [deg] same for heading              (0.01..90) [5]
+fallback_cov_inflation: 10.0          # [-] odometry covariance factor while falling back (1..1e6) [10]
+
+# --- keyframe policy (scan-to-keyframe; keyframe_trans 0 = scan-to-scan) ------------------------------
+keyframe_trans: 0.30                  # [m] new keyframe after this translation (0..10) [0.3]
+keyframe_rot: 10.0                    # [deg] or this rotation                (0..90) [10]
+keyframe_min_overlap: 0.5             # [-] or when fewer points pair         (0..1) [0.5]
+
+# --- odometry noise model (prior of each increment) --------------------------------------------------
+odom_sigma_trans_per_m: 0.05          # [m/m] translation std per metre       (0..1) [0.05]
+odom_sigma_trans_per_rad: 0.05        # [m/rad] translation std per radian turned (0..1) [0.05]
+odom_sigma_rot_per_rad: 0.05          # [rad/rad] rotation std per radian     (0..1) [0.05]
+odom_sigma_rot_per_m: 1.0             # [deg/m] rotation std per metre        (0..90) [1.0]
+odom_sigma_trans_min: 0.0005          # [m] floor per increment               (1e-6..1) [0.0005]
+odom_sigma_rot_min: 0.02              # [deg] floor per increment             (1e-6..10) [0.02]
+
+# --- the paper's pose record ------------------------------------------------------------------------
+record_period: 0.27                   # [s] /recorded_pose period           (0.001..3600) [0.27]
+
+# --- ROS adapter -------------------------------------------------------------------------------------
+map_frame: map
+odom_frame: odom
+base_frame: base_link
+publish_tf: true                      # broadcast map -> odom (REP-105)
+transform_tolerance: 0.1              # [s] map->odom stamped scan time + this (0..10) [0.1]
+odom_buffer_duration: 5.0             # [s] odometry history for interpolation (0.1..600) [5]
+max_scan_wait: 0.5                    # [s] a scan waits this long for odometry (0..10) [0.5]
