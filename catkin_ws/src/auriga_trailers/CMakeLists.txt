@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  rosgraph_msgs image_transport)
+  rosgraph_msgs image_transport tf2_msgs)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
 
@@ -20,7 +20,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES auriga_trailers_core auriga_trailers_sim
   CATKIN_DEPENDS roscpp nodelet pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs
-    visualization_msgs rosgraph_msgs image_transport
+    visualization_msgs rosgraph_msgs image_transport tf2_msgs
   DEPENDS YAML_CPP
 )
 
@@ -52,14 +52,30 @@ add_library(auriga_trailers_sim
 target_include_directories(auriga_trailers_sim PUBLIC include)
 target_link_libraries(auriga_trailers_sim PUBLIC auriga_trailers_core yaml-cpp)
 
+# --- thin ROS adapter and the nodelet auriga_trailers/Simulator (+ its node loader) ------------------
+add_library(auriga_trailers_sim_ros src/sim_ros/conversions.cpp)
+target_include_directories(auriga_trailers_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(auriga_trailers_sim_ros PUBLIC auriga_trailers_sim ${catkin_LIBRARIES})
+add_dependencies(auriga_trailers_sim_ros ${catkin_EXPORTED_TARGETS})
+
+add_library(auriga_trailers_simulator_nodelet src/sim_ros/simulator_nodelet.cpp)
+target_link_libraries(auriga_trailers_simulator_nodelet auriga_trailers_sim_ros ${catkin_LIBRARIES})
+
+add_executable(simulator_node src/sim_ros/simulator_node.cpp)
+target_include_directories(simulator_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(simulator_node ${catkin_LIBRARIES})
+
 add_executable(make_urdf src/make_urdf_main.cpp)
 target_link_libraries(make_urdf auriga_trailers_sim)
 
-install(TARGETS auriga_trailers_core auriga_trailers_sim compute_limits identify_lengths make_urdf
+install(TARGETS auriga_trailers_core auriga_trailers_sim auriga_trailers_sim_ros
+  auriga_trailers_simulator_nodelet simulator_node compute_limits identify_lengths make_urdf
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- benchmarks (make bench) -----------------------------------------------------------------------
 if(benchmark_FOUND)
@@ -85,6 +101,19 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_core auriga_trailers_sim)
   target_compile_definitions(test_sim_core PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
 
+  # rostests under simulated time (simulation.launch), and the launch files themselves
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch/simulation.launch)
+  add_rostest_gtest(test_simulator_ros test/sim_off_on.test test/test_simulator_ros.cpp)
+  target_link_libraries(test_simulator_ros ${catkin_LIBRARIES})
+  target_include_directories(test_simulator_ros PRIVATE ${catkin_INCLUDE_DIRS})
+  if(AURIGA_WITH_CAMERA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
+    target_compile_definitions(test_simulator_ros PRIVATE EXPECT_CAMERAS=1)
+  endif()
+  add_rostest(test/sim_off_off.test DEPENDENCIES test_simulator_ros)
+  add_rostest(test/sim_bad_files.test)
+
   catkin_add_gtest(test_curvature_limits test/test_curvature_limits.cpp)
   target_link_libraries(test_curvature_limits auriga_trailers_core)
   target_compile_definitions(test_curvature_limits PRIVATE
@@ -95,4 +124,12 @@ endif()
 option(AURIGA_WITH_CAMERA "Build the camera renderer (camera.cmake) and the simulator's cameras" ON)
 if(AURIGA_WITH_CAMERA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
+  # the simulator's cameras: world -> scene bridge, rendering in the nodelet
+  add_library(auriga_trailers_sim_camera src/sim/camera_bridge.cpp)
+  target_link_libraries(auriga_trailers_sim_camera PUBLIC auriga_trailers_sim auriga_trailers_camera)
+  target_link_libraries(auriga_trailers_simulator_nodelet auriga_trailers_sim_camera)
+  target_compile_definitions(auriga_trailers_simulator_nodelet PRIVATE AURIGA_WITH_CAMERA=1)
+  install(TARGETS auriga_trailers_sim_camera
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 endif()

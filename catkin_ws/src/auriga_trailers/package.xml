@@ -24,6 +24,7 @@
   <depend>visualization_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>image_transport</depend>
+  <depend>tf2_msgs</depend>
   <build_depend>yaml-cpp</build_depend>
   <exec_depend>yaml-cpp</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>

@@ -23,12 +23,12 @@ void readCamera(YamlReader& top, const std::string& k, CameraParams& c) {
   c.yaw = s.number("yaw", c.yaw / kDeg, -360, 360, "deg", false, false, kDeg);
   c.pan = s.number("pan", c.pan / kDeg, -360, 360, "deg", false, false, kDeg);
   c.tilt = s.number("tilt", c.tilt / kDeg, -90, 90, "deg", false, false, kDeg);
+  c.zoom = s.number("zoom", c.zoom, 1, 100, "(focal-length factor)");
   c.hfov = s.number("hfov", c.hfov / kDeg, 1, 170, "deg", false, false, kDeg);
   c.pan_limit = s.number("pan_limit", c.pan_limit / kDeg, 0, 360, "deg", false, false, kDeg);
   c.tilt_min = s.number("tilt_min", c.tilt_min / kDeg, -90, 90, "deg", false, false, kDeg);
   c.tilt_max = s.number("tilt_max", c.tilt_max / kDeg, -90, 90, "deg", false, false, kDeg);
-  c.hfov_min = s.number("hfov_min", c.hfov_min / kDeg, 1, 170, "deg", false, false, kDeg);
-  c.hfov_max = s.number("hfov_max", c.hfov_max / kDeg, 1, 170, "deg", false, false, kDeg);
+  c.zoom_max = s.number("zoom_max", c.zoom_max, 1, 100, "(focal-length factor)");
   c.width = static_cast<int>(s.number("width", c.width, 16, 4096, "px"));
   c.height = static_cast<int>(s.number("height", c.height, 16, 4096, "px"));
   c.rate = s.number("rate", c.rate, 0, 60, "Hz", false, true);
@@ -165,10 +165,8 @@ void validateSimParams(const SimParams& p, const VehicleConfig& v, const std::st
     if (!(std::abs(cam->pan) <= cam->pan_limit))
       fail(n + ".pan", cam->pan / kDeg,
            "allowed |pan| <= pan_limit = " + fmt(cam->pan_limit / kDeg) + " deg");
-    if (!(cam->hfov_min <= cam->hfov && cam->hfov <= cam->hfov_max))
-      fail(n + ".hfov", cam->hfov / kDeg,
-           "allowed [hfov_min, hfov_max] = [" + fmt(cam->hfov_min / kDeg) + ", " +
-               fmt(cam->hfov_max / kDeg) + "] deg");
+    if (!(cam->zoom >= 1 && cam->zoom <= cam->zoom_max))
+      fail(n + ".zoom", cam->zoom, "allowed [1, zoom_max = " + fmt(cam->zoom_max) + "]");
     if (!(1.0 / cam->rate >= s.step))
       fail(n + ".rate", cam->rate, "its period must be >= the step");
   }

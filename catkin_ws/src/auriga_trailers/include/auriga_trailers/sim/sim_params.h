@@ -70,17 +70,20 @@ struct LaserParams {
 
 /// A PTZ camera (sections `front_camera`, `rear_camera`). Mount pose of the PTZ base in the
 /// unit's frame (tractor for the front, last trailer for the rear), then pan (about z, left
-/// positive) and tilt (about y, down positive) of the optical axis, and the zoom as field of view.
+/// positive) and tilt (about the new y, down positive) of the head, and an optical zoom factor
+/// that multiplies the focal length (tan(hfov_eff / 2) = tan(hfov / 2) / zoom). Same model as the
+/// renderer (camera_renderer.h); commands outside the limits are refused, never clamped.
 struct CameraParams {
   bool enabled = true;
   double x = 0.0, y = 0.0, z = 1.0;        ///< [m] PTZ base in the unit's frame
   double yaw = 0.0;                        ///< [rad] base orientation (pi: looking backwards)
   double pan = 0.0;                        ///< [rad] initial pan
   double tilt = 0.0;                       ///< [rad] initial tilt, positive down
-  double hfov = 1.0;                       ///< [rad] initial horizontal field of view (zoom)
+  double zoom = 1.0;                       ///< initial zoom factor, >= 1
+  double hfov = 1.0;                       ///< [rad] horizontal field of view at zoom 1
   double pan_limit = 3.0;                  ///< [rad] |pan| allowed by the PTZ head
   double tilt_min = -0.5, tilt_max = 1.5;  ///< [rad]
-  double hfov_min = 0.1, hfov_max = 1.6;   ///< [rad] zoom range
+  double zoom_max = 10.0;                  ///< zoom range [1, zoom_max]
   int width = 640, height = 480;           ///< [px]
   double rate = 12.0;                      ///< [Hz] 10-15 Hz like the IP cameras
 };

@@ -1,0 +1,56 @@
+<!-- The simulated Auriga-alpha with its trailers in a world (issue 3).
+     roslaunch auriga_trailers simulation.launch vehicle:=auriga_off_on [world:=lane] [rviz:=true]
+       [rate:=1.0] [seed:=1] [sim:=default] [manager:=NAME] [map_odom:=true]
+     vehicle/world/sim: a name in config/vehicles|worlds|sim, or a path to a YAML file.
+     rate: real-time factor (simulated s per wall s), 0 = as fast as possible (headless).
+     Every node here runs on /clock (use_sim_time), which the simulator drives. -->
+<launch>
+  <arg name="vehicle" default="auriga_off_on"/>
+  <arg name="world" default="lane"/>
+  <arg name="sim" default="default"/>
+  <arg name="rviz" default="false"/>
+  <arg name="rate" default="1.0"/>
+  <arg name="seed" default="1"/>
+  <!-- empty: standalone node; otherwise load the nodelet into this manager -->
+  <arg name="manager" default=""/>
+  <!-- identity map -> odom while laser_odom is not running (set false when it runs) -->
+  <arg name="map_odom" default="true"/>
+
+  <arg name="config" value="$(find auriga_trailers)/../../../config"/>
+  <arg name="vehicle_file" value="$(eval vehicle if '/' in vehicle else config + '/vehicles/' + vehicle + '.yaml')"/>
+  <arg name="world_file" value="$(eval world if '/' in world else config + '/worlds/' + world + '.yaml')"/>
+  <arg name="sim_file" value="$(eval sim if '/' in sim else config + '/sim/' + sim + '.yaml')"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <param name="robot_description"
+         command="rosrun auriga_trailers make_urdf $(arg vehicle_file) $(arg sim_file)"/>
+
+  <node if="$(eval manager == '')" pkg="auriga_trailers" type="simulator_node" name="simulator"
+        output="screen" required="true">
+    <param name="vehicle_file" value="$(arg vehicle_file)"/>
+    <param name="world_file" value="$(arg world_file)"/>
+    <param name="sim_file" value="$(arg sim_file)"/>
+    <param name="real_time_factor" value="$(arg rate)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+  <node unless="$(eval manager == '')" pkg="nodelet" type="nodelet" name="simulator"
+        args="load auriga_trailers/Simulator $(arg manager)" output="screen" required="true">
+    <param name="vehicle_file" value="$(arg vehicle_file)"/>
+    <param name="world_file" value="$(arg world_file)"/>
+    <param name="sim_file" value="$(arg sim_file)"/>
+    <param name="real_time_factor" value="$(arg rate)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+
+  <!-- trailer transforms from the hitch angles (hitch_i revolute about -z: position = beta_i) -->
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <remap from="joint_states" to="hitch_angles"/>
+    <param name="publish_frequency" value="100.0"/>
+  </node>
+
+  <node if="$(arg map_odom)" pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom"
+        args="0 0 0 0 0 0 map odom"/>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(arg config)/rviz/simulation.rviz"/>
+</launch>

@@ -1,0 +1,311 @@
+// Nodelet auriga_trailers/Simulator: runs sim::Simulation in its own thread at a fixed step, drives
+// /clock, and publishes what a real Auriga-alpha's computer would see (docs/architecture.md).
+//
+// Private parameters:
+//   ~vehicle_file (string, required)  vehicle YAML (config/vehicles/*.yaml)
+//   ~world_file   (string, required)  world YAML (config/worlds/*.yaml)
+//   ~sim_file     (string, required)  simulator parameters (config/sim/*.yaml)
+//   ~real_time_factor (double, optional) overrides simulation.real_time_factor (0 = fastest)
+//   ~seed         (int, optional)     overrides simulation.seed
+// Subscribes: /cmd_vel (geometry_msgs/Twist: tractor v [m/s], yaw rate [rad/s]; stale after
+//   simulation.cmd_timeout of simulated time), /front_camera/ptz_cmd and /rear_camera/ptz_cmd
+//   (geometry_msgs/Vector3: x = pan [rad], y = tilt [rad, down positive], z = zoom factor).
+// Publishes: /clock, /odom + TF odom->base_link, /hitch_angles, /scan, /ground_truth/<unit>,
+//   /world_markers (latched), static TF world->map, PTZ joint TF, camera images + camera_info.
+// Threads: the simulation thread owns the Simulation; ROS callbacks only write the latest command
+//   and PTZ requests under mutex_.
+#include <geometry_msgs/Twist.h>
+#include <geometry_msgs/Vector3.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <pluginlib/class_list_macros.hpp>
+#include <thread>
+
+#include "auriga_trailers/sim/simulation.h"
+#include "auriga_trailers/sim_ros/conversions.h"
+
+#ifdef AURIGA_WITH_CAMERA
+#include <image_transport/image_transport.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+
+#include "auriga_trailers/camera_renderer.h"
+#include "auriga_trailers/sim/camera_bridge.h"
+#endif
+
+namespace auriga_trailers {
+
+class SimulatorNodelet : public nodelet::Nodelet {
+ public:
+  ~SimulatorNodelet() override {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    try {
+      auto required = [&](const std::string& name) {
+        std::string v;
+        if (!pnh.getParam(name, v) || v.empty())
+          throw ConfigError("parameter '" + pnh.resolveName(name) +
+                            "' is required (path of a YAML file)");
+        return v;
+      };
+      const std::string vehicle_file = required("vehicle_file");
+      const std::string world_file = required("world_file");
+      const std::string sim_file = required("sim_file");
+      const VehicleConfig vehicle = loadVehicleConfig(vehicle_file);
+      const sim::World world = sim::loadWorld(world_file);
+      sim::SimParams params = sim::loadSimParams(sim_file, vehicle);
+      double rtf;
+      if (pnh.getParam("real_time_factor", rtf)) params.simulation.real_time_factor = rtf;
+      int seed;
+      if (pnh.getParam("seed", seed)) {
+        if (seed < 0)
+          throw ConfigError("parameter '" + pnh.resolveName("seed") +
+                            "' = " + std::to_string(seed) + " is invalid: allowed >= 0");
+        params.simulation.seed = static_cast<std::uint64_t>(seed);
+      }
+      sim::validateSimParams(params, vehicle, "simulator parameters (" + sim_file + " + ROS)");
+      sim_ = std::make_unique<sim::Simulation>(vehicle, world, params);
+#ifdef AURIGA_WITH_CAMERA
+      scene_ = sim::sceneFromWorld(world);
+      for (int c = 0; c < 2; ++c) {
+        const auto& cp = c == 0 ? params.front_camera : params.rear_camera;
+        cams_[c].renderer = std::make_unique<camera::CameraRenderer>(sim::rendererParams(cp));
+        cams_[c].ptz = {cp.pan, cp.tilt, cp.zoom};
+      }
+#endif
+      NODELET_INFO_STREAM("simulator: vehicle '"
+                          << vehicle.name << "' (" << vehicle_file << "), world '" << world.name
+                          << "' (" << world_file << "), parameters " << sim_file << "; step "
+                          << params.simulation.step << " s, real-time factor "
+                          << params.simulation.real_time_factor << ", seed "
+                          << params.simulation.seed);
+    } catch (const std::exception& e) {
+      NODELET_FATAL_STREAM("simulator refused to start: " << e.what());
+      throw;  // the loader reports the failure; nothing was advertised
+    }
+
+    const auto& p = sim_->params();
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("clock", 10);
+    odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
+    hitch_pub_ = nh.advertise<sensor_msgs::JointState>("hitch_angles", 100);
+    scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 20);
+    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
+    for (std::size_t u = 0; u <= sim_->vehicle().numTrailers(); ++u)
+      gt_pubs_.push_back(
+          nh.advertise<nav_msgs::Odometry>("ground_truth/" + sim_ros::unitFrame(u), 100));
+    cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCmd, this,
+                            ros::TransportHints().tcpNoDelay());
+#ifdef AURIGA_WITH_CAMERA
+    image_transport::ImageTransport it(nh);
+    const char* names[2] = {"front_camera", "rear_camera"};
+    for (int c = 0; c < 2; ++c) {
+      cams_[c].pub = it.advertiseCamera(std::string(names[c]) + "/image_raw", 2);
+      ptz_subs_[c] = nh.subscribe<geometry_msgs::Vector3>(
+          std::string(names[c]) + "/ptz_cmd", 5,
+          [this, c](const geometry_msgs::Vector3::ConstPtr& m) { onPtz(c, *m); });
+    }
+#endif
+    markers_pub_.publish(sim_ros::worldMarkers(sim_->world()));
+    // world -> map: the tractor's start pose (the paper's global frame starts at the robot).
+    static_tf_.sendTransform(
+        sim_ros::planarTransform(sim_->world().start, "world", "map", ros::Time(0)));
+    (void)p;
+    running_ = true;
+    thread_ = std::thread(&SimulatorNodelet::run, this);
+  }
+
+  void onCmd(const geometry_msgs::Twist::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const Twist2D c{m->linear.x, m->angular.z};
+    if (!std::isfinite(c.v) || !std::isfinite(c.w)) {
+      NODELET_WARN_THROTTLE(1.0, "simulator: non-finite /cmd_vel (%g, %g) refused", c.v, c.w);
+      return;
+    }
+    pending_cmd_ = c;
+    pending_stamp_ = sim_time_.load();
+    has_cmd_ = true;
+  }
+
+#ifdef AURIGA_WITH_CAMERA
+  void onPtz(int c, const geometry_msgs::Vector3& m) {
+    const camera::PtzState s{m.x, m.y, m.z};
+    try {
+      camera::validatePtz(s, cams_[c].renderer->params().ptz_limits);
+    } catch (const std::exception& e) {
+      NODELET_WARN_STREAM("simulator: PTZ command refused: " << e.what());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    cams_[c].ptz = s;
+  }
+#endif
+
+  void run() {
+    const auto& p = sim_->params();
+    const double rtf = p.simulation.real_time_factor;
+    const auto wall0 = std::chrono::steady_clock::now();
+    const std::size_t n_units = sim_->vehicle().numTrailers() + 1;
+    std::vector<Pose2D> map_poses(n_units);
+    while (running_ && ros::ok()) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (has_cmd_) {
+          sim_->setCommand(pending_cmd_, pending_stamp_);
+          has_cmd_ = false;
+        }
+      }
+      const sim::StepEvents& e = sim_->step();
+      const double t = sim_->time();
+      sim_time_.store(t);
+      const ros::Time stamp(t);
+      if (e.clock) {
+        rosgraph_msgs::Clock c;
+        c.clock = stamp;
+        clock_pub_.publish(c);
+      }
+      if (e.odom) {
+        odom_pub_.publish(sim_ros::toOdometry(sim_->odometry(), p.odometry, stamp));
+        tf_.sendTransform(sim_ros::odomTransform(sim_->odometry(), stamp));
+        publishPtzTf(stamp);
+      }
+      if (e.hitch) hitch_pub_.publish(sim_ros::toHitchAngles(sim_->hitchAngles(), stamp));
+      if (e.scan)
+        scan_pub_.publish(sim_ros::toScan(sim_->scan(), sim_->laser().fan(), p.laser, stamp));
+      if (e.ground_truth) {
+        const auto& poses = sim_->plant().poses();
+        const auto& twists = sim_->plant().twists();
+        for (std::size_t u = 0; u < n_units; ++u)
+          gt_pubs_[u].publish(sim_ros::toGroundTruth(
+              sim_ros::worldToMap(sim_->world().start, poses[u]), twists[u], u, stamp));
+      }
+#ifdef AURIGA_WITH_CAMERA
+      if (e.front_camera) renderCamera(0, stamp);
+      if (e.rear_camera) renderCamera(1, stamp);
+#endif
+      if (p.simulation.duration > 0 && t >= p.simulation.duration) {
+        NODELET_INFO(
+            "simulator: simulated %.3f s (duration reached), %llu hitch-stop contacts; "
+            "shutting down",
+            t, static_cast<unsigned long long>(sim_->plant().hitchContacts()));
+        ros::requestShutdown();
+        break;
+      }
+      if (rtf > 0) {
+        const auto target = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(t / rtf));
+        std::this_thread::sleep_until(target);
+      }
+    }
+  }
+
+  void publishPtzTf(const ros::Time& stamp) {
+#ifdef AURIGA_WITH_CAMERA
+    const char* names[2] = {"front_camera", "rear_camera"};
+    std::vector<geometry_msgs::TransformStamped> ts;
+    for (int c = 0; c < 2; ++c) {
+      camera::PtzState s;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        s = cams_[c].ptz;
+      }
+      const std::string n = names[c];
+      ts.push_back(sim_ros::jointTransform(s.pan, true, n + "_mount", n + "_pan_link", stamp));
+      ts.push_back(sim_ros::jointTransform(s.tilt, false, n + "_pan_link", n + "_link", stamp));
+    }
+    tf_.sendTransform(ts);
+#else
+    const auto& p = sim_->params();
+    std::vector<geometry_msgs::TransformStamped> ts;
+    for (const auto* cam : {&p.front_camera, &p.rear_camera}) {
+      const std::string n = cam == &p.front_camera ? "front_camera" : "rear_camera";
+      ts.push_back(sim_ros::jointTransform(cam->pan, true, n + "_mount", n + "_pan_link", stamp));
+      ts.push_back(sim_ros::jointTransform(cam->tilt, false, n + "_pan_link", n + "_link", stamp));
+    }
+    tf_.sendTransform(ts);
+#endif
+  }
+
+#ifdef AURIGA_WITH_CAMERA
+  void renderCamera(int c, const ros::Time& stamp) {
+    auto& cam = cams_[c];
+    if (cam.pub.getNumSubscribers() == 0) return;  // render only for someone
+    camera::PtzState ptz;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ptz = cam.ptz;
+    }
+    const auto& poses = sim_->plant().poses();
+    const auto boxes = camera::vehicleBoxes(sim_->vehicle(), poses);
+    const std::size_t unit = c == 0 ? 0 : poses.size() - 1;
+    cam.renderer->render(scene_, boxes, poses[unit], ptz, cam.image);
+    const std::string optical = c == 0 ? "front_camera_optical" : "rear_camera_optical";
+    auto img = boost::make_shared<sensor_msgs::Image>();
+    img->header.stamp = stamp;
+    img->header.frame_id = optical;
+    img->height = static_cast<std::uint32_t>(cam.image.rows);
+    img->width = static_cast<std::uint32_t>(cam.image.cols);
+    img->encoding = "bgr8";
+    img->is_bigendian = 0;
+    img->step = static_cast<std::uint32_t>(cam.image.cols * 3);
+    img->data.resize(img->step * img->height);
+    for (int r = 0; r < cam.image.rows; ++r)
+      std::memcpy(&img->data[r * img->step], cam.image.ptr(r), img->step);
+    auto info = boost::make_shared<sensor_msgs::CameraInfo>();
+    info->header = img->header;
+    info->width = img->width;
+    info->height = img->height;
+    info->distortion_model = "plumb_bob";
+    info->D.assign(5, 0.0);
+    const auto k = camera::intrinsicsFor(cam.renderer->params(), ptz.zoom);
+    const auto K = k.K();
+    const auto P = k.P();
+    for (int i = 0; i < 9; ++i) info->K[i] = K[i];
+    for (int i = 0; i < 12; ++i) info->P[i] = P[i];
+    info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    cam.pub.publish(img, info);
+  }
+
+  struct Camera {
+    std::unique_ptr<camera::CameraRenderer> renderer;
+    camera::PtzState ptz;  // guarded by mutex_
+    image_transport::CameraPublisher pub;
+    cv::Mat image;
+  };
+  camera::Scene scene_;
+  Camera cams_[2];
+  ros::Subscriber ptz_subs_[2];
+#endif
+
+  std::unique_ptr<sim::Simulation> sim_;
+  ros::Publisher clock_pub_, odom_pub_, hitch_pub_, scan_pub_, markers_pub_;
+  std::vector<ros::Publisher> gt_pubs_;
+  ros::Subscriber cmd_sub_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  std::mutex mutex_;
+  Twist2D pending_cmd_;
+  double pending_stamp_ = 0.0;
+  bool has_cmd_ = false;
+  std::atomic<double> sim_time_{0.0};
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+}  // namespace auriga_trailers
+
+PLUGINLIB_EXPORT_CLASS(auriga_trailers::SimulatorNodelet, nodelet::Nodelet)

@@ -1,0 +1,52 @@
+# Test parameters: the default ones with ideal draw-wire hitch sensors, so that the comparison of
+# TF trailer poses with the ground truth measures the URDF + robot_state_publisher pipeline alone.
+simulation:
+  step: 0.001               # [s] fixed plant step (RK4 of the chain; DSP period a multiple)
+  real_time_factor: 1.0     # simulated s per wall s; 0 = as fast as possible (launch arg rate:=)
+  clock_period: 0.001       # [s] /clock every simulated millisecond
+  seed: 1                   # every random stream (terrain, sensors, faults); launch arg seed:=
+  cmd_timeout: 0.2          # [s] a /cmd_vel older than this is treated as zero (watchdog)
+  ground_truth_period: 0.01 # [s] /ground_truth/* at 100 Hz
+  duration: 0.0             # [s] simulated time before the simulator stops; 0 = forever
+  # initial_hitch_angles: [0.0, 0.0]   # [deg] beta_1..beta_N at start
+
+odometry:                   # the DSP's odometry from the track encoders
+  period: 0.03              # [s] every 30 ms (paper)
+  tick_distance: 0.0005     # [m] of track per encoder tick
+  scale_error_std: 0.005    # per-track scale error, drawn once per run
+  track_width_error_std: 0.01  # relative error of the track width the DSP assumes
+  speed_noise_std: 0.005    # [m/s] white noise on each track speed
+  reported_v_std: 0.02      # [m/s] written into the twist covariance
+  reported_w_std: 0.05      # [rad/s]
+
+hitch_sensors:              # draw-wire displacement sensors, one per hitch
+  period: 0.01              # [s] /hitch_angles at 100 Hz
+  front_arm: 0.15           # [m] wire anchor on the front unit, ahead of the hitch
+  rear_arm: 0.15            # [m] wire end on the trailer, behind the hitch
+  lateral: 0.15             # [m] both to the left; lateral^2 = front*rear: monotonic on +-90 deg
+  length_noise_std: 0.0       # ideal wires: the test checks the TF pipeline, not the sensor
+  resolution: 0.0
+
+laser:                      # SICK LMS 200 at the tractor's front
+  mount_forward: 0.0        # [m] ahead of the tractor body's front face
+  mount_height: 0.35        # [m] beam plane above the ground (below the cones' tips)
+  resolution: 0.5           # [deg] 0.5 (361 beams, <= 37.5 Hz) or 1 (181 beams, <= 75 Hz)
+  rate: 37.5                # [Hz]
+  range_min: 0.05           # [m] closer: -inf (REP-117)
+  range_max: 80.0           # [m] nothing hit: +inf
+  range_noise_std: 0.01     # [m] cm-level noise
+  range_resolution: 0.01    # [m]
+  invalid_probability: 0.0005  # per beam, reported NaN
+  see_vehicle: true         # the trailers' bodies are obstacles too
+
+# Cameras: mounts default to the tractor's top (front) and a mast over the last trailer (rear);
+# any key here overrides (x, y, z [m] in the unit's frame; yaw, pan, tilt, hfov in deg).
+front_camera:
+  rate: 12.0                # [Hz]
+rear_camera:
+  rate: 12.0
+
+faults:                     # for the reliability tests
+  noise_scale: 1.0          # multiplies every sensor noise std (0 = ideal sensors)
+  dropout: {odom: 0.0, hitch_angles: 0.0, scan: 0.0, cameras: 0.0}   # probability per message
+  hitch_sensors: []         # e.g. [{hitch: 2, mode: stuck, start: 10.0}] or mode: nan
