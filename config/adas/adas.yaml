@@ -7,8 +7,8 @@ adas:
   forward_limit: 0.0           # [1/m] g_m forward; 0 = computed from the vehicle file at start-up
   backward_limit: 0.0          # [1/m] g_m backward; 0 = computed likewise
   unaided_max_curvature: 1.0   # [1/m] tractor curvature at full lock without assistance
-  controls_timeout: 0.1        # [s] older wheel/pedal data stops the vehicle
-  hitch_timeout: 0.1           # [s] older hitch angles stop the vehicle
+  controls_timeout: 0.2        # [s] older wheel/pedal data stops the vehicle (link loss: < 0.3 s)
+  hitch_timeout: 0.2           # [s] older hitch angles stop the vehicle
   hitch_stop_margin_deg: 0.0   # [deg] stop when |beta_i| >= limit_i - margin
   hitch_sensor_range_deg: 90.0 # [deg] a reading beyond it is a sensor fault
   wheel_tolerance_deg: 2.0     # [deg] accepted overshoot of the wheel past theta_m

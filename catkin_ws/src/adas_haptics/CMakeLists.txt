@@ -29,6 +29,7 @@ add_library(adas_haptics_core
   src/wheel_model.cpp
   src/evdev_wheel.cpp
   src/driver_model.cpp
+  src/experiment_monitor.cpp
 )
 target_link_libraries(adas_haptics_core ${catkin_LIBRARIES} yaml-cpp)
 
@@ -37,6 +38,7 @@ add_library(adas_haptics_nodelets
   src/nodelets/adas_transform_nodelet.cpp
   src/nodelets/haptic_wheel_nodelet.cpp
   src/nodelets/sim_driver_nodelet.cpp
+  src/nodelets/experiment_monitor_nodelet.cpp
 )
 target_link_libraries(adas_haptics_nodelets adas_haptics_core ${catkin_LIBRARIES})
 add_dependencies(adas_haptics_nodelets ${PROJECT_NAME}_generate_messages_cpp)

@@ -1,0 +1,50 @@
+<!-- Everything with the simulator, headless, under simulated time, in one nodelet manager:
+     simulator + haptic wheel (sim) + simulated driver + ADAS transform.
+     roslaunch adas_haptics sim_drive.launch vehicle:=auriga_off_on direction:=reverse
+               driver:=constant wheel_deg:=30 pedal:=0.5      (or driver:=sim, driver:=unaided) -->
+<launch>
+  <arg name="vehicle" default="auriga_off_on"/>
+  <arg name="world" default="lane"/>
+  <arg name="direction" default="reverse" doc="forward | reverse"/>
+  <arg name="driver" default="sim" doc="sim | unaided | constant"/>
+  <arg name="assist" default="$(eval driver != 'unaided')"/>
+  <arg name="wheel_deg" default="0.0"/>
+  <arg name="pedal" default="0.5"/>
+  <arg name="rate" default="3.0" doc="real-time factor of the simulation"/>
+  <arg name="seed" default="1"/>
+  <arg name="rviz" default="false"/>
+  <arg name="trailers" default="2" doc="number of trailers: the last one leads in reverse"/>
+  <arg name="map_odom" default="true" doc="identity map->odom (false when laser_odom runs)"/>
+  <arg name="lead_topic" default="$(eval 'ground_truth/trailer_' + str(trailers) if direction == 'reverse' else 'ground_truth/base_link')"/>
+
+  <node pkg="nodelet" type="nodelet" name="sim_manager" args="manager" output="screen" required="true">
+    <param name="num_worker_threads" value="4"/>
+  </node>
+
+  <include file="$(find auriga_trailers)/launch/simulation.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="manager" value="sim_manager"/>
+    <arg name="map_odom" value="$(arg map_odom)"/>
+  </include>
+
+  <include file="$(find adas_haptics)/launch/vehicle.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="assist" value="$(arg assist)"/>
+    <arg name="manager" value="sim_manager"/>
+  </include>
+
+  <include file="$(find adas_haptics)/launch/interface.launch">
+    <arg name="manager" value="sim_manager"/>
+    <arg name="wheel" value="sim"/>
+    <arg name="driver" value="$(arg driver)"/>
+    <arg name="direction" value="$(arg direction)"/>
+    <arg name="wheel_deg" value="$(arg wheel_deg)"/>
+    <arg name="pedal" value="$(arg pedal)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="lead_topic" value="$(arg lead_topic)"/>
+  </include>
+</launch>

@@ -1,0 +1,59 @@
+<!-- One lane experiment, headless, under simulated time, faster than real time (issue 6):
+     simulator, haptic wheel, simulated driver, ADAS transform, laser_odom, recorder, referee.
+     roslaunch auriga_trailers lane_experiment.launch vehicle:=auriga_off_on direction:=reverse
+               driver:=sim assist:=true [rate:=3] [name:=...]
+     Ends by itself (the referee exits): end of the lane, jackknife, inter-unit collision,
+     leaving the lane, a safety stop or the time limit; it says which and writes
+     bags/<name>/run.bag and bags/<name>/outcome.json. -->
+<launch>
+  <arg name="vehicle" default="auriga_off_on"/>
+  <arg name="direction" default="reverse" doc="forward | reverse"/>
+  <arg name="driver" default="sim" doc="sim | unaided | constant"/>
+  <arg name="assist" default="$(eval driver != 'unaided')"/>
+  <arg name="world" default="lane"/>
+  <arg name="rate" default="3.0" doc="real-time factor"/>
+  <arg name="seed" default="1"/>
+  <arg name="max_duration" default="400" doc="[s] of simulated time"/>
+  <arg name="laser_odom" default="true" doc="run the MRPT laser odometry and record /recorded_pose"/>
+  <arg name="name" default="$(arg vehicle)_$(arg direction)_$(eval 'assisted' if assist else 'unaided')"/>
+  <arg name="bag_dir" default="$(find auriga_trailers)/../../../bags/$(arg name)"/>
+  <arg name="record" default="true"/>
+  <arg name="wheel_deg" default="0.0"/>
+  <arg name="pedal" default="0.5"/>
+
+  <arg name="config" value="$(find auriga_trailers)/../../../config"/>
+
+  <include file="$(find adas_haptics)/launch/sim_drive.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="direction" value="$(arg direction)"/>
+    <arg name="driver" value="$(arg driver)"/>
+    <arg name="assist" value="$(arg assist)"/>
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="wheel_deg" value="$(arg wheel_deg)"/>
+    <arg name="pedal" value="$(arg pedal)"/>
+    <arg name="map_odom" value="$(eval not laser_odom)"/>
+  </include>
+
+  <include if="$(arg laser_odom)" file="$(find laser_odom)/launch/laser_odom.launch"/>
+
+  <!-- the referee also creates the bag folder (rosbag opens its file at the first message) -->
+  <node pkg="nodelet" type="nodelet" name="experiment_monitor" required="true" output="screen"
+        args="standalone adas_haptics/ExperimentMonitor">
+    <param name="vehicle_file" value="$(arg config)/vehicles/$(arg vehicle).yaml"/>
+    <param name="world_file" value="$(arg config)/worlds/$(arg world).yaml"/>
+    <param name="direction" value="$(arg direction)"/>
+    <param name="max_duration" value="$(arg max_duration)"/>
+    <param name="outcome_file" value="$(arg bag_dir)/outcome.json"/>
+  </node>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder" output="log"
+        args="-O $(arg bag_dir)/run.bag --lz4
+              /tf /tf_static /clock /hitch_angles /odom /scan /cmd_vel
+              /recorded_pose /laser_odom/odom /laser_odom/pose /laser_odom/status
+              /adas/state /wheel/controls /wheel/driver_input /driver/finished
+              /ground_truth/base_link /ground_truth/trailer_1 /ground_truth/trailer_2
+              /world_markers /experiment/outcome
+              /rear_camera/image_raw/compressed /front_camera/image_raw/compressed"/>
+</launch>
