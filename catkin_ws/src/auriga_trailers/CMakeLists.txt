@@ -84,6 +84,11 @@ if(benchmark_FOUND)
   target_compile_definitions(bench_kinematics PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
   set_target_properties(bench_kinematics PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_executable(bench_sim bench/bench_sim.cpp)
+  target_link_libraries(bench_sim auriga_trailers_sim benchmark::benchmark)
+  target_compile_definitions(bench_sim PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
+  set_target_properties(bench_sim PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 # --- tests ---------------------------------------------------------------------------------------
@@ -100,6 +105,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sim_core test/test_sim_core.cpp)
   target_link_libraries(test_sim_core auriga_trailers_sim)
   target_compile_definitions(test_sim_core PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
+
+  catkin_add_gtest(test_sim_ros_conversions test/test_sim_ros_conversions.cpp)
+  target_link_libraries(test_sim_ros_conversions auriga_trailers_sim_ros)
 
   # rostests under simulated time (simulation.launch), and the launch files themselves
   find_package(rostest REQUIRED)

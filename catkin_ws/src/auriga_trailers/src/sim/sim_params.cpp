@@ -48,11 +48,11 @@ std::size_t stepsIn(double period, double step) {
 void defaultCameraMounts(const VehicleConfig& v, SimParams& p) {
   // Front: on the tractor's top, looking ahead and slightly down.
   auto& f = p.front_camera;
-  f.x = 0.5 * v.tractor.body.front;
+  f.x = v.tractor.body.front - 0.05;
   f.y = 0.0;
-  f.z = v.tractor.body.height + 0.15;
+  f.z = v.tractor.body.height + 0.2;
   f.yaw = 0.0;
-  f.tilt = 15 * kDeg;
+  f.tilt = 10 * kDeg;
   f.hfov = 60 * kDeg;
   // Rear: on a mast over the last trailer, looking back and down, the trailer's rear in view.
   const auto& last = v.trailers.back();
