@@ -90,6 +90,41 @@ void clipPolygon(const std::vector<V3>& in, const Plane& pl, std::vector<V3>& ou
   }
 }
 
+/// The view volume in camera coordinates: near plane and four side planes with a guard band.
+std::array<Plane, 5> viewPlanes(const Intrinsics& k, double near_clip) {
+  const double left = k.cx + kGuard, right = (k.width - 1) - k.cx + kGuard;
+  const double top = k.cy + kGuard, bottom = (k.height - 1) - k.cy + kGuard;
+  return {Plane{V3(0, 0, 1), -near_clip}, Plane{V3(k.fx, 0, left).normalized(), 0.0},
+          Plane{V3(-k.fx, 0, right).normalized(), 0.0}, Plane{V3(0, k.fy, top).normalized(), 0.0},
+          Plane{V3(0, -k.fy, bottom).normalized(), 0.0}};
+}
+
+/// Clips polygon `a` (camera coordinates; `b` is scratch) to `planes`, projects and fills it.
+/// Returns false when nothing of it is in view.
+bool clipAndFill(cv::Mat& image, const Intrinsics& k, const std::array<Plane, 5>& planes,
+                 std::vector<V3>& a, std::vector<V3>& b, std::vector<cv::Point>& pts,
+                 const cv::Scalar& color, bool convex) {
+  for (const Plane& pl : planes) {
+    clipPolygon(a, pl, b);
+    std::swap(a, b);
+    if (a.size() < 3) return false;
+  }
+  pts.clear();
+  for (const V3& p : a) {
+    const double u = k.fx * p.x() / p.z() + k.cx, w = k.fy * p.y() / p.z() + k.cy;
+    pts.emplace_back(static_cast<int>(std::lround(u * kScale)),
+                     static_cast<int>(std::lround(w * kScale)));
+  }
+  if (convex) {
+    cv::fillConvexPoly(image, pts.data(), static_cast<int>(pts.size()), color, cv::LINE_8, kShift);
+  } else {
+    const cv::Point* ptr = pts.data();
+    const int npts = static_cast<int>(pts.size());
+    cv::fillPoly(image, &ptr, &npts, 1, color, cv::LINE_8, kShift);
+  }
+  return true;
+}
+
 /// Bounding volume of a solid for ordering and culling: an oriented box on the ground plane.
 struct Bounds {
   double cx, cy, yaw, hx, hy, z0, z1;
@@ -359,6 +394,40 @@ std::optional<Eigen::Vector3d> pixelToGround(const Intrinsics& k,
   return V3(o + s * d);
 }
 
+int drawGroundPolyline(cv::Mat& image, const Intrinsics& k,
+                       const Eigen::Isometry3d& optical_in_world,
+                       const std::vector<Eigen::Vector2d>& points, double width, Rgb color,
+                       double near_clip) {
+  if (image.rows != k.height || image.cols != k.width || image.type() != CV_8UC3)
+    throw CameraError("drawGroundPolyline: the image is " + std::to_string(image.cols) + "x" +
+                      std::to_string(image.rows) + " (type " + std::to_string(image.type()) +
+                      "), the intrinsics " + std::to_string(k.width) + "x" +
+                      std::to_string(k.height) + " CV_8UC3");
+  requirePositive("width", width);
+  requirePositive("near_clip", near_clip);
+  if (!optical_in_world.matrix().allFinite())
+    throw CameraError("optical_in_world: the camera pose is not finite");
+  const Eigen::Matrix3d r_cw = optical_in_world.linear().transpose();
+  const V3 t_cw = -(r_cw * optical_in_world.translation());
+  const auto planes = viewPlanes(k, near_clip);
+  std::vector<V3> a, b;
+  std::vector<cv::Point> pts;
+  int drawn = 0;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const V2& p = points[i];
+    const V2& q = points[i + 1];
+    const V2 d = q - p;
+    const double len = d.norm();
+    if (!std::isfinite(len) || !(len > 1e-9)) continue;
+    const V2 n = V2(-d.y(), d.x()) * (0.5 * width / len);
+    a.clear();
+    for (const V2& c : {V2(p + n), V2(q + n), V2(q - n), V2(p - n)})
+      a.push_back(r_cw * V3(c.x(), c.y(), 0.0) + t_cw);
+    if (clipAndFill(image, k, planes, a, b, pts, bgr(color), true)) ++drawn;
+  }
+  return drawn;
+}
+
 // ------------------------------------------------------------------------------------------------
 // Scene helpers
 // ------------------------------------------------------------------------------------------------
@@ -602,29 +671,11 @@ struct CameraRenderer::Scratch {
 
   /// Clips `a` (camera coordinates) to the view volume and fills it.
   void fillCamera(const cv::Scalar& color, bool convex) {
-    for (const Plane& pl : planes) {
-      clipPolygon(a, pl, b);
-      std::swap(a, b);
-      if (a.size() < 3) {
-        ++stats->polygons_clipped;
-        return;
-      }
-    }
-    pts.clear();
-    for (const V3& p : a) {
-      const double u = k.fx * p.x() / p.z() + k.cx, w = k.fy * p.y() / p.z() + k.cy;
-      pts.emplace_back(static_cast<int>(std::lround(u * kScale)),
-                       static_cast<int>(std::lround(w * kScale)));
-    }
-    if (convex) {
-      cv::fillConvexPoly(*image, pts.data(), static_cast<int>(pts.size()), color, cv::LINE_8,
-                         kShift);
+    if (clipAndFill(*image, k, planes, a, b, pts, color, convex)) {
+      ++stats->polygons_drawn;
     } else {
-      const cv::Point* ptr = pts.data();
-      const int npts = static_cast<int>(pts.size());
-      cv::fillPoly(*image, &ptr, &npts, 1, color, cv::LINE_8, kShift);
+      ++stats->polygons_clipped;
     }
-    ++stats->polygons_drawn;
   }
 
   /// A face of a convex solid with interior point `inside`: culled when it faces away from the
@@ -788,14 +839,7 @@ void CameraRenderer::render(const Scene& scene, const std::vector<Box>& extra_bo
   S.sun_c = S.r_cw * sunDirection();
   image.create(params_.height, params_.width, CV_8UC3);
 
-  // View volume in camera coordinates: near plane and four side planes with a guard band.
-  const double left = k.cx + kGuard, right = (k.width - 1) - k.cx + kGuard;
-  const double top = k.cy + kGuard, bottom = (k.height - 1) - k.cy + kGuard;
-  S.planes[0] = {V3(0, 0, 1), -params_.near_clip};
-  S.planes[1] = {V3(k.fx, 0, left).normalized(), 0.0};
-  S.planes[2] = {V3(-k.fx, 0, right).normalized(), 0.0};
-  S.planes[3] = {V3(0, k.fy, top).normalized(), 0.0};
-  S.planes[4] = {V3(0, -k.fy, bottom).normalized(), 0.0};
+  S.planes = viewPlanes(k, params_.near_clip);
 
   // Sky: vertical gradient by the elevation of the ray through the image's central column.
   for (int v = 0; v < k.height; ++v) {

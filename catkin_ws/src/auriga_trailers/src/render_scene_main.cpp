@@ -7,6 +7,8 @@
 //     --pan DEG --tilt DEG --zoom Z   PTZ state of the rear camera (default 0, 0, 1)
 //     --hitch DEG,DEG,...             hitch angles beta_1..beta_N (default 6,-10)
 //     --spacing M                     cone spacing along the lane (default 3)
+//     --overlay                       draw the lane's centre line over the rear image, as a
+//                                     dashboard would draw a predicted path (drawGroundPolyline)
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -30,8 +32,8 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 int usage(const std::string& why) {
   std::cerr << "render_scene: " << why << "\n"
             << "usage: render_scene [--vehicle FILE.yaml] [--pan DEG] [--tilt DEG] [--zoom Z]\n"
-            << "                    [--hitch DEG,DEG,...] [--spacing M] REAR.png [FRONT.png "
-               "[OVERVIEW.png]]\n";
+            << "                    [--hitch DEG,DEG,...] [--spacing M] [--overlay] REAR.png "
+               "[FRONT.png [OVERVIEW.png]]\n";
   return 2;
 }
 
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   cam::PtzState ptz;
   std::vector<double> hitch_deg{6.0, -10.0};
   double spacing = 3.0;
+  bool overlay = false;
   std::vector<std::string> outputs;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -84,6 +87,8 @@ int main(int argc, char** argv) {
         ptz.zoom = number(a, value());
       } else if (a == "--spacing") {
         spacing = number(a, value());
+      } else if (a == "--overlay") {
+        overlay = true;
       } else if (a == "--hitch") {
         hitch_deg.clear();
         std::stringstream ss(value());
@@ -164,8 +169,13 @@ int main(int argc, char** argv) {
       renderer.render(scene, bodies, jobs[j].pose, jobs[j].ptz, image);
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      if (!save(outputs[j], image)) return 1;
       const cam::Intrinsics k = cam::intrinsicsFor(jobs[j].params, jobs[j].ptz.zoom);
+      if (overlay && j == 0) {
+        cam::drawGroundPolyline(
+            image, k, cam::opticalInWorld(jobs[j].pose, jobs[j].params.mount, jobs[j].ptz),
+            cam::exampleLaneCentreLine(), 0.08, {250, 220, 40});
+      }
+      if (!save(outputs[j], image)) return 1;
       const auto& st = renderer.lastStats();
       std::cout << outputs[j] << ": " << image.cols << "x" << image.rows << ", fx " << k.fx
                 << " px, hfov " << k.hfov() / kDeg << " deg, " << st.polygons_drawn << " polygons, "

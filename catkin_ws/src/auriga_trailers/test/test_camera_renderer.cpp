@@ -449,6 +449,41 @@ TEST(CameraRenderer, NonFiniteInputsAreRefusedOrSkipped) {
   }
 }
 
+TEST(CameraOverlay, GroundPathAheadIsDrawnWhereTheModelSays) {
+  const cam::CameraParams p = levelCamera();
+  const cam::Intrinsics k = cam::intrinsicsFor(p, 1.0);
+  const auto t = cam::opticalInWorld({0, 0, 0}, p.mount, cam::PtzState{});
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
+  // From 4 m to 20 m straight ahead, 0.2 m wide, in red.
+  const int n = cam::drawGroundPolyline(img, k, t, {{4.0, 0.0}, {20.0, 0.0}}, 0.2, {255, 0, 0});
+  EXPECT_EQ(n, 1);
+  const Blob b = blobOf(redMask(img));
+  ASSERT_GT(b.count, 100);
+  EXPECT_NEAR(b.u, 319.5, 0.5);
+  EXPECT_NEAR(b.v_min, 239.5 + fx0() / 20.0, 1.0);  // far end, 1 m below the camera
+  EXPECT_NEAR(b.v_max, 239.5 + fx0() / 4.0, 1.0);   // near end
+  EXPECT_NEAR(b.width(), 0.2 * fx0() / 4.0, 1.5);
+}
+
+TEST(CameraOverlay, GroundPathBehindTheCameraIsClipped) {
+  const cam::CameraParams p = levelCamera();
+  const cam::Intrinsics k = cam::intrinsicsFor(p, 1.0);
+  const auto t = cam::opticalInWorld({0, 0, 0}, p.mount, cam::PtzState{});
+  cv::Mat img(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
+  // Entirely behind: nothing drawn.
+  EXPECT_EQ(cam::drawGroundPolyline(img, k, t, {{-1.0, 0.0}, {-30.0, 2.0}}, 0.3, {255, 0, 0}), 0);
+  EXPECT_EQ(cv::countNonZero(redMask(img)), 0);
+  // From 10 m behind to 10 m ahead: only the part ahead, reaching the bottom of the image.
+  EXPECT_EQ(cam::drawGroundPolyline(img, k, t, {{-10.0, 0.0}, {10.0, 0.0}}, 0.3, {255, 0, 0}), 1);
+  const Blob b = blobOf(redMask(img));
+  EXPECT_EQ(b.v_max, 479);
+  EXPECT_NEAR(b.v_min, 239.5 + fx0() / 10.0, 1.0);
+  // A wrong image size is refused.
+  cv::Mat small(10, 10, CV_8UC3);
+  EXPECT_THROW(cam::drawGroundPolyline(small, k, t, {{1, 0}, {2, 0}}, 0.3, {}), cam::CameraError);
+  EXPECT_THROW(cam::drawGroundPolyline(img, k, t, {{1, 0}, {2, 0}}, 0.0, {}), cam::CameraError);
+}
+
 // ---- validation --------------------------------------------------------------------------------
 
 TEST(CameraValidation, ParametersNameTheOffendingValue) {

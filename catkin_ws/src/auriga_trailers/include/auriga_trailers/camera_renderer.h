@@ -218,6 +218,17 @@ std::optional<Eigen::Vector3d> pixelToGround(const Intrinsics& k,
                                              const Eigen::Isometry3d& optical_in_world,
                                              const Eigen::Vector2d& pixel, double ground_z = 0.0);
 
+/// Overlay for a dashboard: paints a polyline lying on the ground (e.g. the predicted path of the
+/// last trailer, map frame [m]) as a strip `width` [m] wide into `image` (BGR, k.width x
+/// k.height), seen through the same model as the renderer. Each strip piece is clipped against
+/// the near plane (`near_clip` [m]) and the view frustum, so a path passing beside or behind the
+/// camera is drawn only where it is in view. Non-finite points are skipped. Returns the number
+/// of pieces drawn. Throws CameraError if the image size does not match k or width <= 0.
+int drawGroundPolyline(cv::Mat& image, const Intrinsics& k,
+                       const Eigen::Isometry3d& optical_in_world,
+                       const std::vector<Eigen::Vector2d>& points, double width, Rgb color,
+                       double near_clip = 0.05);
+
 // ------------------------------------------------------------------------------------------------
 // Renderer
 // ------------------------------------------------------------------------------------------------
