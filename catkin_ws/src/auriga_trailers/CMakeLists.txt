@@ -137,6 +137,18 @@ if(AURIGA_WITH_CAMERA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
   target_link_libraries(auriga_trailers_sim_camera PUBLIC auriga_trailers_sim auriga_trailers_camera)
   target_link_libraries(auriga_trailers_simulator_nodelet auriga_trailers_sim_camera)
   target_compile_definitions(auriga_trailers_simulator_nodelet PRIVATE AURIGA_WITH_CAMERA=1)
+  if(benchmark_FOUND)
+    add_executable(bench_sim_camera bench/bench_sim_camera.cpp)
+    target_link_libraries(bench_sim_camera auriga_trailers_sim_camera benchmark::benchmark)
+    target_compile_definitions(bench_sim_camera PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
+    set_target_properties(bench_sim_camera PROPERTIES
+      RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  endif()
+  if(CATKIN_ENABLE_TESTING)
+    catkin_add_gtest(test_sim_camera test/test_sim_camera.cpp)
+    target_link_libraries(test_sim_camera auriga_trailers_sim_camera opencv_imgcodecs)
+    target_compile_definitions(test_sim_camera PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
+  endif()
   install(TARGETS auriga_trailers_sim_camera
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -1,6 +1,6 @@
 <!-- The simulated Auriga-alpha with its trailers in a world (issue 3).
      roslaunch auriga_trailers simulation.launch vehicle:=auriga_off_on [world:=lane] [rviz:=true]
-       [rate:=1.0] [seed:=1] [sim:=default] [manager:=NAME] [map_odom:=true]
+       [rate:=1.0] [seed:=1] [duration:=0] [sim:=default] [manager:=NAME] [map_odom:=true]
      vehicle/world/sim: a name in config/vehicles|worlds|sim, or a path to a YAML file.
      rate: real-time factor (simulated s per wall s), 0 = as fast as possible (headless).
      Every node here runs on /clock (use_sim_time), which the simulator drives. -->
@@ -11,6 +11,8 @@
   <arg name="rviz" default="false"/>
   <arg name="rate" default="1.0"/>
   <arg name="seed" default="1"/>
+  <!-- simulated seconds before the simulator stops (and the launch with it); 0 = forever -->
+  <arg name="duration" default="0"/>
   <!-- empty: standalone node; otherwise load the nodelet into this manager -->
   <arg name="manager" default=""/>
   <!-- identity map -> odom while laser_odom is not running (set false when it runs) -->
@@ -32,6 +34,7 @@
     <param name="sim_file" value="$(arg sim_file)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="duration" value="$(arg duration)"/>
   </node>
   <node unless="$(eval manager == '')" pkg="nodelet" type="nodelet" name="simulator"
         args="load auriga_trailers/Simulator $(arg manager)" output="screen" required="true">
@@ -40,6 +43,7 @@
     <param name="sim_file" value="$(arg sim_file)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="duration" value="$(arg duration)"/>
   </node>
 
   <!-- trailer transforms from the hitch angles (hitch_i revolute about -z: position = beta_i) -->

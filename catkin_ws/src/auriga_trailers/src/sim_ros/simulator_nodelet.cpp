@@ -7,6 +7,7 @@
 //   ~sim_file     (string, required)  simulator parameters (config/sim/*.yaml)
 //   ~real_time_factor (double, optional) overrides simulation.real_time_factor (0 = fastest)
 //   ~seed         (int, optional)     overrides simulation.seed
+//   ~duration     (double, optional)  overrides simulation.duration [s] (0 = forever)
 // Subscribes: /cmd_vel (geometry_msgs/Twist: tractor v [m/s], yaw rate [rad/s]; stale after
 //   simulation.cmd_timeout of simulated time), /front_camera/ptz_cmd and /rear_camera/ptz_cmd
 //   (geometry_msgs/Vector3: x = pan [rad], y = tilt [rad, down positive], z = zoom factor).
@@ -71,6 +72,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
       sim::SimParams params = sim::loadSimParams(sim_file, vehicle);
       double rtf;
       if (pnh.getParam("real_time_factor", rtf)) params.simulation.real_time_factor = rtf;
+      double duration;
+      if (pnh.getParam("duration", duration)) params.simulation.duration = duration;
       int seed;
       if (pnh.getParam("seed", seed)) {
         if (seed < 0)
