@@ -5,6 +5,7 @@
 <launch>
   <arg name="vehicle" default="auriga_off_on"/>
   <arg name="world" default="lane"/>
+  <arg name="sim" default="default" doc="simulator parameters in config/sim, or a path"/>
   <arg name="direction" default="reverse" doc="forward | reverse"/>
   <arg name="driver" default="sim" doc="sim | unaided | constant"/>
   <arg name="assist" default="$(eval driver != 'unaided')"/>
@@ -24,6 +25,7 @@
   <include file="$(find auriga_trailers)/launch/simulation.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="world" value="$(arg world)"/>
+    <arg name="sim" value="$(arg sim)"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rviz" value="$(arg rviz)"/>

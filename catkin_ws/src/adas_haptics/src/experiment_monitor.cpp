@@ -7,13 +7,20 @@ namespace adas_haptics {
 
 const char* toString(Outcome o) {
   switch (o) {
-    case Outcome::kRunning: return "running";
-    case Outcome::kCompleted: return "completed";
-    case Outcome::kJackknife: return "jackknife";
-    case Outcome::kInterUnitCollision: return "inter_unit_collision";
-    case Outcome::kLeftLane: return "left_lane";
-    case Outcome::kSafetyStop: return "safety_stop";
-    case Outcome::kTimeout: return "timeout";
+    case Outcome::kRunning:
+      return "running";
+    case Outcome::kCompleted:
+      return "completed";
+    case Outcome::kJackknife:
+      return "jackknife";
+    case Outcome::kInterUnitCollision:
+      return "inter_unit_collision";
+    case Outcome::kLeftLane:
+      return "left_lane";
+    case Outcome::kSafetyStop:
+      return "safety_stop";
+    case Outcome::kTimeout:
+      return "timeout";
   }
   return "?";
 }
@@ -64,8 +71,8 @@ void ExperimentMonitor::updatePoses(double t, const std::vector<auriga_trailers:
     if (d > p_.lane_half_width + p_.lane_tolerance) {
       std::ostringstream s;
       s << (i == 0 ? std::string("tractor") : vehicle_.trailers[i - 1].name) << " is " << d
-        << " m from the lane centre (half width " << p_.lane_half_width << " m) at t = " << t - start_
-        << " s";
+        << " m from the lane centre (half width " << p_.lane_half_width
+        << " m) at t = " << t - start_ << " s";
       decide(Outcome::kLeftLane, s.str());
     }
   }

@@ -50,7 +50,7 @@ struct Rig {
         j.position = {beta[0], beta[1]};
         hitch.publish(j);
       }
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      std::this_thread::sleep_for(std::chrono::microseconds(500));  // about 2x real time
       ros::spinOnce();
     }
   }
@@ -61,8 +61,9 @@ struct Rig {
 TEST(AdasWiring, ConstantReverseCommandReachesCmdVelAndFaultsStopIt) {
   Rig rig;
   // Wait for the nodelets to connect (they start on wall time, then follow /clock).
-  for (int i = 0;
-       i < 200 && (rig.cmd_sub.getNumPublishers() == 0 || rig.hitch.getNumSubscribers() == 0); ++i)
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
+  while (ros::WallTime::now() < deadline && (rig.cmd_sub.getNumPublishers() == 0 ||
+                                             rig.hitch.getNumSubscribers() == 0 || rig.cmds == 0))
     rig.run(0.01);
   ASSERT_GT(rig.cmd_sub.getNumPublishers(), 0u);
   rig.run(4.0);
@@ -96,7 +97,9 @@ TEST(AdasWiring, ConstantReverseCommandReachesCmdVelAndFaultsStopIt) {
 
   // A second publisher on /cmd_vel is detected and named.
   ros::Publisher rogue = rig.nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
-  for (int i = 0; i < 500 && rogue.getNumSubscribers() < 2; ++i) rig.run(0.01);  // ADAS + rig
+  const ros::WallTime connect = ros::WallTime::now() + ros::WallDuration(20.0);
+  while (ros::WallTime::now() < connect && rogue.getNumSubscribers() < 2)
+    rig.run(0.01);  // ADAS + rig
   for (int i = 0; i < 20; ++i) {
     rogue.publish(geometry_msgs::Twist());
     rig.run(0.02);

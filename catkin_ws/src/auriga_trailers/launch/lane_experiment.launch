@@ -15,7 +15,7 @@
   <arg name="seed" default="1"/>
   <arg name="max_duration" default="400" doc="[s] of simulated time"/>
   <arg name="laser_odom" default="true" doc="run the MRPT laser odometry and record /recorded_pose"/>
-  <arg name="name" default="$(arg vehicle)_$(arg direction)_$(eval 'assisted' if assist else 'unaided')"/>
+  <arg name="name" default="$(eval vehicle + '_' + direction + ('_assisted' if str(assist).lower() == 'true' else '_unaided'))"/>
   <arg name="bag_dir" default="$(find auriga_trailers)/../../../bags/$(arg name)"/>
   <arg name="record" default="true"/>
   <arg name="wheel_deg" default="0.0"/>

@@ -19,16 +19,24 @@
 
 namespace adas_haptics {
 
-enum class Outcome { kRunning, kCompleted, kJackknife, kInterUnitCollision, kLeftLane, kSafetyStop, kTimeout };
+enum class Outcome {
+  kRunning,
+  kCompleted,
+  kJackknife,
+  kInterUnitCollision,
+  kLeftLane,
+  kSafetyStop,
+  kTimeout
+};
 const char* toString(Outcome o);
 
 struct MonitorParams {
-  int direction = -1;              ///< +1 forward, -1 reverse
-  double lane_half_width = 1.5;    ///< [m]
-  double lane_tolerance = 0.0;     ///< [m] extra allowed beyond the half width
-  double max_duration = 600.0;     ///< [s]
-  double stop_grace = 1.0;         ///< [s] a safety stop lasting longer ends the run
-  double settle_time = 2.0;        ///< [s] after the driver finished, for the vehicle to stop
+  int direction = -1;            ///< +1 forward, -1 reverse
+  double lane_half_width = 1.5;  ///< [m]
+  double lane_tolerance = 0.0;   ///< [m] extra allowed beyond the half width
+  double max_duration = 600.0;   ///< [s]
+  double stop_grace = 1.0;       ///< [s] a safety stop lasting longer ends the run
+  double settle_time = 2.0;      ///< [s] after the driver finished, for the vehicle to stop
 };
 
 class ExperimentMonitor {

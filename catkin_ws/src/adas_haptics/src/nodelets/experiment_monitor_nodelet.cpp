@@ -45,7 +45,8 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
         const auto dir = std::filesystem::path(outcome_file_).parent_path();
         std::error_code ec;
         std::filesystem::create_directories(dir, ec);
-        if (ec) throw auriga_trailers::ConfigError("cannot create " + dir.string() + ": " + ec.message());
+        if (ec)
+          throw auriga_trailers::ConfigError("cannot create " + dir.string() + ": " + ec.message());
       }
       int lane = 0;
       bool reversed = false;
@@ -66,11 +67,14 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
       poses_.resize(vehicle.trailers.size() + 1);
       seen_.assign(poses_.size(), false);
       for (std::size_t u = 0; u < poses_.size(); ++u) {
-        const std::string topic = u == 0 ? "ground_truth/base_link" : "ground_truth/trailer_" + std::to_string(u);
-        subs_.push_back(nh.subscribe<nav_msgs::Odometry>(topic, 20, [this, u](const nav_msgs::Odometry::ConstPtr& m) { onPose(u, m); }));
+        const std::string topic =
+            u == 0 ? "ground_truth/base_link" : "ground_truth/trailer_" + std::to_string(u);
+        subs_.push_back(nh.subscribe<nav_msgs::Odometry>(
+            topic, 20, [this, u](const nav_msgs::Odometry::ConstPtr& m) { onPose(u, m); }));
       }
       NODELET_INFO("experiment monitor: %s, lane '%s' half width %.2f m, max %.0f s",
-                   direction.c_str(), world.lanes[lane].name.c_str(), p.lane_half_width, p.max_duration);
+                   direction.c_str(), world.lanes[lane].name.c_str(), p.lane_half_width,
+                   p.max_duration);
     } catch (const std::exception& e) {
       NODELET_FATAL("invalid configuration, not starting: %s", e.what());
       ros::shutdown();
@@ -108,8 +112,8 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
     if (start_ < 0) start_ = t;
     if (t - last_progress_ >= 10.0) {
       last_progress_ = t;
-      NODELET_INFO("experiment: t = %.0f s, largest distance from the lane centre %.2f m", t - start_,
-                   monitor_->largestLaneDistance());
+      NODELET_INFO("experiment: t = %.0f s, largest distance from the lane centre %.2f m",
+                   t - start_, monitor_->largestLaneDistance());
     }
     if (done_ || monitor_->evaluate(t) == Outcome::kRunning) return;
     done_ = true;
@@ -122,11 +126,12 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
       NODELET_WARN("EXPERIMENT OUTCOME: %s", s.data.c_str());
     if (!outcome_file_.empty()) {
       std::ofstream f(outcome_file_);
-      f << "{\"outcome\": \"" << toString(monitor_->outcome()) << "\", \"detail\": \"" << monitor_->detail()
-        << "\", \"duration\": " << t - start_ << "}\n";
+      f << "{\"outcome\": \"" << toString(monitor_->outcome()) << "\", \"detail\": \""
+        << monitor_->detail() << "\", \"duration\": " << t - start_ << "}\n";
     }
     // Give the recorder a moment (wall time) to store the outcome, then end the launch.
-    shutdown_timer_ = getNodeHandle().createWallTimer(ros::WallDuration(1.5), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
+    shutdown_timer_ = getNodeHandle().createWallTimer(
+        ros::WallDuration(1.5), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
   }
 
   std::unique_ptr<ExperimentMonitor> monitor_;
