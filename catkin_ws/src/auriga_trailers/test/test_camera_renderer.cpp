@@ -484,6 +484,36 @@ TEST(CameraOverlay, GroundPathBehindTheCameraIsClipped) {
   EXPECT_THROW(cam::drawGroundPolyline(img, k, t, {{1, 0}, {2, 0}}, 0.0, {}), cam::CameraError);
 }
 
+TEST(CameraRenderer, AnyPoseInTheLaneRendersWithoutTrouble) {
+  // Deterministic sweep of poses, including cameras inside cones, walls and trees, below the
+  // ground, looking straight up or down, at every zoom: a valid image every time.
+  const cam::Scene scene = cam::exampleLaneScene(2.0);
+  cam::CameraParams p;
+  p.ptz_limits.zoom_max = 10.0;
+  cam::CameraRenderer r(p);
+  std::uint64_t state = 12345;
+  auto uni = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  cv::Mat img;
+  for (int i = 0; i < 300; ++i) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    const auto& c = scene.cones[static_cast<std::size_t>(i) % scene.cones.size()];
+    const Vector3d pos = i % 3 == 0 ? Vector3d(c.x, c.y, uni(0.0, 0.6))
+                                    : Vector3d(uni(-20, 65), uni(-15, 40), uni(-1.0, 30.0));
+    t.translate(pos);
+    t.rotate(Eigen::AngleAxisd(uni(-kPi, kPi), Vector3d::UnitZ()));
+    t.rotate(Eigen::AngleAxisd(uni(-kPi / 2, kPi / 2), Vector3d::UnitY()));
+    t.rotate(Eigen::AngleAxisd(uni(-0.3, 0.3), Vector3d::UnitX()));
+    t.rotate(cam::opticalInLinkRotation());
+    ASSERT_NO_THROW(r.render(scene, {}, t, uni(1.0, 10.0), img)) << "pose " << i;
+    ASSERT_EQ(img.rows, 480);
+    ASSERT_EQ(img.cols, 640);
+    ASSERT_EQ(img.type(), CV_8UC3);
+  }
+}
+
 // ---- validation --------------------------------------------------------------------------------
 
 TEST(CameraValidation, ParametersNameTheOffendingValue) {
