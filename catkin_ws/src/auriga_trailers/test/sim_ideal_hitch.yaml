@@ -18,6 +18,8 @@ odometry:                   # the DSP's odometry from the track encoders
   speed_noise_std: 0.005    # [m/s] white noise on each track speed
   reported_v_std: 0.02      # [m/s] written into the twist covariance
   reported_w_std: 0.05      # [rad/s]
+  reported_position_drift: 0.05  # pose covariance: std of x, y = 5 % of the distance travelled
+  reported_heading_drift: 0.1    # std of yaw = 10 % of the angle turned
 
 hitch_sensors:              # draw-wire displacement sensors, one per hitch
   period: 0.01              # [s] /hitch_angles at 100 Hz

@@ -131,6 +131,29 @@ TEST(Plant, TrackSaturationKeepsCurvatureAndSpeedLoopRunsAtControlPeriod) {
   EXPECT_NEAR(lag.leftTrack() / 0.5, 1.0 - std::exp(-1.0), 0.01);
 }
 
+TEST(Plant, AckermannTractorIsBoundedByItsSteeringAndFollowsItsCircle) {
+  const auto v = at::parseVehicleConfig(R"(
+tractor: {type: ackermann, max_curvature: 0.5, hitch_offset: 0.8, wheelbase: 1.2,
+          max_track_speed: 2.0}
+trailers:
+  - {name: cart, length: 1.5, hitch_offset: 0.0, hitch_limit: 80.0}
+)",
+                                        "ackermann.yaml");
+  const sim::World w = flatWorld();
+  sim::Plant plant(v, w, 1);
+  const at::Twist2D cmd{0.5, 0.5};  // asks for 1 1/m, the steering allows 0.5 1/m
+  for (int i = 0; i < 20000; ++i) plant.step(cmd, 0.001);
+  const auto& t = plant.twists()[0];
+  EXPECT_NEAR(t.v, 0.5, 1e-6);
+  EXPECT_NEAR(t.w / t.v, 0.5, 1e-6);
+  // on its circle of radius 2 m: the trailer settles on the steady state of the core
+  const at::TrailerChain chain(v);
+  const auto ss = chain.steadyStateFromTractor(0.5);
+  ASSERT_TRUE(ss.exists);
+  for (int i = 0; i < 40000; ++i) plant.step(cmd, 0.001);
+  EXPECT_NEAR(plant.state().beta[0], ss.beta[0], 1e-3);
+}
+
 TEST(Plant, SlipReducesTheTrueTwistAndIrregularSoilShakesTheHitches) {
   const auto v = vehicle("auriga_off_off");
   const sim::World w = flatWorld(0.1, 0.2);
@@ -569,6 +592,8 @@ TEST(SimParamsLoader, InvalidValuesAreRefusedWithNameValueAndRange) {
       {"faults.hitch_sensors[0].hitch", "3", "1..2"});
   bad("faults: {hitch_sensors: [{hitch: 1, mode: wobbly}]}\n", {"mode", "wobbly", "stuck, nan"});
   bad("faults: {dropout: {scan: 1.5}}\n", {"faults.dropout.scan", "1.5"});
+  bad("faults: {hitch_sensors: [{hitch: 1.5, mode: nan}]}\n", {"hitch", "1.5", "integer"});
+  bad("simulation: {seed: -3}\n", {"simulation.seed", "-3", "out of range"});
   bad("hitch_sensors: {lateral: 0.02}\n", {"hitch_sensors.lateral", "not invertible"});
   bad("front_camera: {tilt: 89}\n", {"front_camera.tilt", "89", "tilt_max"});
   bad("odometry: {period: -1}\n", {"odometry.period", "-1", "out of range"});

@@ -32,12 +32,16 @@ TEST(Conversions, OdometryHitchScanGroundTruth) {
   sim::OdometrySensor::Reading r;
   r.pose = {1.0, 2.0, 0.5};
   r.twist = {0.3, -0.1};
+  r.distance = 10.0;
+  r.rotation = 1.0;
   const auto o = sr::toOdometry(r, sim::OdometryParams{}, ros::Time(3.0));
   EXPECT_EQ(o.header.frame_id, "odom");
   EXPECT_EQ(o.child_frame_id, "base_link");
   EXPECT_NEAR(yawOf(o.pose.pose.orientation), 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(o.twist.twist.angular.z, -0.1);
   EXPECT_GT(o.twist.covariance[0], 0.0);
+  EXPECT_NEAR(o.pose.covariance[0], 0.0001 + 0.25, 1e-12);  // (5 % of 10 m)^2 + (1 cm)^2
+  EXPECT_NEAR(o.pose.covariance[35], 0.0001 + 0.01, 1e-12);
   const auto tf = sr::odomTransform(r, ros::Time(3.0));
   EXPECT_EQ(tf.header.frame_id, "odom");
   EXPECT_EQ(tf.child_frame_id, "base_link");

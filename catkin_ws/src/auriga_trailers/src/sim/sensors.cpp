@@ -50,11 +50,15 @@ OdometrySensor::Reading OdometrySensor::sample(double time) {
     pose_.y += ds * std::sin(pose_.theta + 0.5 * dth);
   }
   pose_.theta = std::remainder(pose_.theta + dth, 2.0 * M_PI);
+  distance_ += std::abs(ds);
+  rotation_ += std::abs(dth);
   const double period = time - last_time_;
   last_time_ = time;
   Reading r;
   r.time = time;
   r.pose = pose_;
+  r.distance = distance_;
+  r.rotation = rotation_;
   if (period > 0) r.twist = {ds / period, dth / period};
   return r;
 }

@@ -29,8 +29,8 @@ void readCamera(YamlReader& top, const std::string& k, CameraParams& c) {
   c.tilt_min = s.number("tilt_min", c.tilt_min / kDeg, -90, 90, "deg", false, false, kDeg);
   c.tilt_max = s.number("tilt_max", c.tilt_max / kDeg, -90, 90, "deg", false, false, kDeg);
   c.zoom_max = s.number("zoom_max", c.zoom_max, 1, 100, "(focal-length factor)");
-  c.width = static_cast<int>(s.number("width", c.width, 16, 4096, "px"));
-  c.height = static_cast<int>(s.number("height", c.height, 16, 4096, "px"));
+  c.width = static_cast<int>(s.integer("width", c.width, 16, 4096));
+  c.height = static_cast<int>(s.integer("height", c.height, 16, 4096));
   c.rate = s.number("rate", c.rate, 0, 60, "Hz", false, true);
   s.rejectUnknown();
 }
@@ -204,7 +204,7 @@ SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
     q.step = s.number("step", q.step, 0, 0.01, "s", false, true);
     q.real_time_factor = s.number("real_time_factor", q.real_time_factor, 0, 1000, "(0 = fastest)");
     q.clock_period = s.number("clock_period", q.clock_period, 0, 0.1, "s", false, true);
-    q.seed = static_cast<std::uint64_t>(s.number("seed", 1, 0, 4294967295.0, "(integer)"));
+    q.seed = static_cast<std::uint64_t>(s.integer("seed", 1, 0, 4294967295L));
     q.cmd_timeout = s.number("cmd_timeout", q.cmd_timeout, 0, 10, "s", false, true);
     q.ground_truth_period =
         s.number("ground_truth_period", q.ground_truth_period, 0, 1, "s", false, true);
@@ -233,6 +233,10 @@ SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
     o.speed_noise_std = s.number("speed_noise_std", o.speed_noise_std, 0, 1, "m/s");
     o.reported_v_std = s.number("reported_v_std", o.reported_v_std, 0, 10, "m/s", false, true);
     o.reported_w_std = s.number("reported_w_std", o.reported_w_std, 0, 10, "rad/s", false, true);
+    o.reported_position_drift =
+        s.number("reported_position_drift", o.reported_position_drift, 0, 1, "(fraction)");
+    o.reported_heading_drift =
+        s.number("reported_heading_drift", o.reported_heading_drift, 0, 1, "(fraction)");
     s.rejectUnknown();
   }
   top.markSeen("hitch_sensors");
@@ -287,7 +291,7 @@ SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
       const std::string k = "faults.hitch_sensors[" + std::to_string(i) + "]";
       YamlReader h(hs[i], k, source);
       HitchFault hf;
-      hf.hitch = static_cast<std::size_t>(h.number("hitch", 1, 1, 100, "(1..N)", true));
+      hf.hitch = static_cast<std::size_t>(h.integer("hitch", 1, 1, 100, true));
       const std::string mode = h.text("mode", "", true);
       if (mode == "stuck") {
         hf.mode = HitchFaultMode::kStuck;

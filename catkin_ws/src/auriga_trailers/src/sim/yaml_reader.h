@@ -68,6 +68,14 @@ class YamlReader {
     return v;
   }
 
+  /// An integer in [lo, hi].
+  long integer(const std::string& k, long def, long lo, long hi, bool required = false) {
+    const double v = number(k, static_cast<double>(def), static_cast<double>(lo),
+                            static_cast<double>(hi), "(integer)", required);
+    if (v != std::floor(v)) fail(key(k), "= " + fmt(v) + " must be an integer");
+    return static_cast<long>(v);
+  }
+
   std::string text(const std::string& k, const std::string& def, bool required = false) {
     seen_.insert(k);
     if (!has(k)) {

@@ -44,10 +44,12 @@ nav_msgs::Odometry toOdometry(const sim::OdometrySensor::Reading& r, const sim::
   setYaw(o.pose.pose.orientation, r.pose.theta);
   o.twist.twist.linear.x = r.twist.v;
   o.twist.twist.angular.z = r.twist.w;
-  // Dead reckoning: the pose covariance is not bounded; report a growing-free nominal value and
-  // leave the unobservable axes (z, roll, pitch) large.
+  // Dead reckoning: the pose uncertainty grows with the distance travelled and the angle turned
+  // (1 cm and 0.01 rad at the start); the unobservable axes (z, roll, pitch) are left large.
   const double big = 1e6;
-  const double pose_var[6] = {0.01, 0.01, big, big, big, 0.01};
+  const double sp = std::hypot(0.01, p.reported_position_drift * r.distance);
+  const double sy = std::hypot(0.01, p.reported_heading_drift * r.rotation);
+  const double pose_var[6] = {sp * sp, sp * sp, big, big, big, sy * sy};
   const double vv = p.reported_v_std * p.reported_v_std, wv = p.reported_w_std * p.reported_w_std;
   const double twist_var[6] = {vv, 1e-6, big, big, big, wv};
   for (int i = 0; i < 6; ++i) {

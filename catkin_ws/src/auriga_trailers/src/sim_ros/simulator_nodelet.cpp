@@ -12,11 +12,13 @@
 //   simulation.cmd_timeout of simulated time), /front_camera/ptz_cmd and /rear_camera/ptz_cmd
 //   (geometry_msgs/Vector3: x = pan [rad], y = tilt [rad, down positive], z = zoom factor).
 // Publishes: /clock, /odom + TF odom->base_link, /hitch_angles, /scan, /ground_truth/<unit>,
-//   /world_markers (latched), static TF world->map, PTZ joint TF, camera images + camera_info.
+//   /ground_truth/path (tractor trail, 1 Hz), /world_markers (latched), static TF world->map, PTZ
+//   joint TF, camera images + camera_info.
 // Threads: the simulation thread owns the Simulation; ROS callbacks only write the latest command
 //   and PTZ requests under mutex_.
 #include <geometry_msgs/Twist.h>
 #include <geometry_msgs/Vector3.h>
+#include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -108,6 +110,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     hitch_pub_ = nh.advertise<sensor_msgs::JointState>("hitch_angles", 100);
     scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 20);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
+    path_pub_ = nh.advertise<nav_msgs::Path>("ground_truth/path", 1, true);
+    path_.header.frame_id = "map";
     for (std::size_t u = 0; u <= sim_->vehicle().numTrailers(); ++u)
       gt_pubs_.push_back(
           nh.advertise<nav_msgs::Odometry>("ground_truth/" + sim_ros::unitFrame(u), 100));
@@ -192,9 +196,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
       if (e.ground_truth) {
         const auto& poses = sim_->plant().poses();
         const auto& twists = sim_->plant().twists();
-        for (std::size_t u = 0; u < n_units; ++u)
-          gt_pubs_[u].publish(sim_ros::toGroundTruth(
-              sim_ros::worldToMap(sim_->world().start, poses[u]), twists[u], u, stamp));
+        for (std::size_t u = 0; u < n_units; ++u) {
+          const Pose2D pm = sim_ros::worldToMap(sim_->world().start, poses[u]);
+          gt_pubs_[u].publish(sim_ros::toGroundTruth(pm, twists[u], u, stamp));
+          if (u == 0) appendPath(pm, stamp);
+        }
       }
 #ifdef AURIGA_WITH_CAMERA
       if (e.front_camera) renderCamera(0, stamp);
@@ -213,6 +219,25 @@ class SimulatorNodelet : public nodelet::Nodelet {
                                         std::chrono::duration<double>(t / rtf));
         std::this_thread::sleep_until(target);
       }
+    }
+  }
+
+  /// Trail of the tractor's true axle midpoint in `map` (RViz), a pose every 0.1 s, published
+  /// every second, the last 6000 poses (10 min).
+  void appendPath(const Pose2D& p, const ros::Time& stamp) {
+    if (!path_.poses.empty() && (stamp - path_.poses.back().header.stamp).toSec() < 0.1) return;
+    geometry_msgs::PoseStamped ps;
+    ps.header.stamp = stamp;
+    ps.header.frame_id = "map";
+    ps.pose.position.x = p.x;
+    ps.pose.position.y = p.y;
+    ps.pose.orientation.z = std::sin(0.5 * p.theta);
+    ps.pose.orientation.w = std::cos(0.5 * p.theta);
+    path_.poses.push_back(ps);
+    if (path_.poses.size() > 6000) path_.poses.erase(path_.poses.begin());
+    if (path_.poses.size() % 10 == 1) {
+      path_.header.stamp = stamp;
+      path_pub_.publish(path_);
     }
   }
 
@@ -295,7 +320,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
 #endif
 
   std::unique_ptr<sim::Simulation> sim_;
-  ros::Publisher clock_pub_, odom_pub_, hitch_pub_, scan_pub_, markers_pub_;
+  ros::Publisher clock_pub_, odom_pub_, hitch_pub_, scan_pub_, markers_pub_, path_pub_;
+  nav_msgs::Path path_;
   std::vector<ros::Publisher> gt_pubs_;
   ros::Subscriber cmd_sub_;
   tf2_ros::TransformBroadcaster tf_;

@@ -19,9 +19,11 @@ namespace sim {
 class OdometrySensor {
  public:
   struct Reading {
-    double time = 0.0;  ///< [s]
-    Pose2D pose;        ///< in `odom` (identity at start)
-    Twist2D twist;      ///< in base_link, averaged over the last period
+    double time = 0.0;      ///< [s]
+    Pose2D pose;            ///< in `odom` (identity at start)
+    Twist2D twist;          ///< in base_link, averaged over the last period
+    double distance = 0.0;  ///< [m] travelled since the start (sum of |ds|), for the covariance
+    double rotation = 0.0;  ///< [rad] turned since the start (sum of |dtheta|)
   };
 
   OdometrySensor(const OdometryParams& params, double track_width, double noise_scale,
@@ -43,6 +45,7 @@ class OdometrySensor {
   double dist_l_ = 0.0, dist_r_ = 0.0;      // [m] encoder travel, continuous
   std::int64_t ticks_l_ = 0, ticks_r_ = 0;  // consumed ticks
   double last_time_ = 0.0;
+  double distance_ = 0.0, rotation_ = 0.0;
   Pose2D pose_;
 };
 

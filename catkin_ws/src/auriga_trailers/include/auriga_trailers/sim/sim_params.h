@@ -39,6 +39,10 @@ struct OdometryParams {
   /// Standard deviations written into the message covariance (not used to make noise).
   double reported_v_std = 0.02;  ///< [m/s]
   double reported_w_std = 0.05;  ///< [rad/s]
+  /// Pose covariance of dead reckoning, growing with the motion: std of x and y = this fraction
+  /// of the distance travelled, std of yaw = reported_heading_drift of the angle turned.
+  double reported_position_drift = 0.05;
+  double reported_heading_drift = 0.1;
 };
 
 /// Draw-wire hitch-angle sensors (section `hitch_sensors`). The wire runs from a point on the
