@@ -6,9 +6,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs message_generation
+  roscpp nodelet pluginlib std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs cv_bridge message_generation
   auriga_trailers)
 find_package(yaml-cpp REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(benchmark QUIET)
 
 add_message_files(FILES DriverControls.msg DriverInput.msg AdasState.msg)
@@ -21,7 +22,7 @@ catkin_package(
                  auriga_trailers
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS})
+include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # --- ROS-free core ---------------------------------------------------------------------------------
 add_library(adas_haptics_core
@@ -39,8 +40,9 @@ add_library(adas_haptics_nodelets
   src/nodelets/haptic_wheel_nodelet.cpp
   src/nodelets/sim_driver_nodelet.cpp
   src/nodelets/experiment_monitor_nodelet.cpp
+  src/nodelets/image_compressor_nodelet.cpp
 )
-target_link_libraries(adas_haptics_nodelets adas_haptics_core ${catkin_LIBRARIES})
+target_link_libraries(adas_haptics_nodelets adas_haptics_core ${catkin_LIBRARIES} ${OpenCV_LIBS})
 add_dependencies(adas_haptics_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
 install(TARGETS adas_haptics_core adas_haptics_nodelets

@@ -20,6 +20,7 @@
   <depend>sensor_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>cv_bridge</depend>
   <depend>auriga_trailers</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>

@@ -36,6 +36,20 @@
     <arg name="map_odom" value="$(eval not laser_odom)"/>
   </include>
 
+  <!-- JPEG copies of both cameras at 2 Hz, half size, for the bag -->
+  <node pkg="nodelet" type="nodelet" name="rear_camera_jpeg" args="load adas_haptics/ImageCompressor sim_manager">
+    <remap from="image" to="rear_camera/image_raw"/>
+    <param name="rate" value="2.0"/>
+    <param name="scale" value="0.5"/>
+    <param name="quality" value="75"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="front_camera_jpeg" args="load adas_haptics/ImageCompressor sim_manager">
+    <remap from="image" to="front_camera/image_raw"/>
+    <param name="rate" value="2.0"/>
+    <param name="scale" value="0.5"/>
+    <param name="quality" value="75"/>
+  </node>
+
   <include if="$(arg laser_odom)" file="$(find laser_odom)/launch/laser_odom.launch"/>
 
   <!-- the referee also creates the bag folder (rosbag opens its file at the first message) -->
