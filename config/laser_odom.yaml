@@ -36,8 +36,10 @@ max_correction_rot: 5.0               # [deg] same for heading              (0.0
 fallback_cov_inflation: 10.0          # [-] odometry covariance factor while falling back (1..1e6) [10]
 
 # --- keyframe policy (scan-to-keyframe; keyframe_trans 0 = scan-to-scan) ------------------------------
-keyframe_trans: 0.30                  # [m] new keyframe after this translation (0..10) [0.3]
-keyframe_rot: 10.0                    # [deg] or this rotation                (0..90) [10]
+# Chosen by measurement (bench_icp, README): on the lane and on the Intel slice, 2 m / 30 deg beat
+# 1 m / 20 deg and 0.3 m / 10 deg (fewer keyframes, less chained error); scan-to-scan drifts 10x.
+keyframe_trans: 2.0                   # [m] new keyframe after this translation (0..10) [2.0]
+keyframe_rot: 30.0                    # [deg] or this rotation                (0..90) [30]
 keyframe_min_overlap: 0.5             # [-] or when fewer points pair         (0..1) [0.5]
 
 # --- odometry noise model (prior of each increment) --------------------------------------------------

@@ -72,6 +72,10 @@ laser_odom::IcpOdometryParams variant(int v)
       p.icp_corresponding_points_decimation = 1;
       break;
     case 6:
+      p.keyframe_trans = 0.3;
+      p.keyframe_rot = 10.0 * M_PI / 180.0;
+      break;
+    case 8:
       p.keyframe_trans = 1.0;
       p.keyframe_rot = 20.0 * M_PI / 180.0;
       break;
@@ -85,9 +89,11 @@ laser_odom::IcpOdometryParams variant(int v)
   return p;
 }
 
-const char* kNames[] = {"classic_keyframe0.3m", "lm_keyframe0.3m",        "classic_scan_to_scan",
-                        "classic_decimation2",  "classic_no_refinement", "classic_cicp_decimation1",
-                        "classic_keyframe1.0m", "lm_scan_to_scan"};
+const char* kNames[] = {"classic_keyframe2m (default)", "lm_keyframe2m",
+                        "classic_scan_to_scan",         "classic_decimation2",
+                        "classic_no_refinement",        "classic_cicp_decimation1",
+                        "classic_keyframe0.3m",         "lm_scan_to_scan",
+                        "classic_keyframe1m"};
 
 void BM_Icp(benchmark::State& state)
 {
@@ -136,7 +142,7 @@ void BM_Icp(benchmark::State& state)
     ++k;
   }
 }
-BENCHMARK(BM_Icp)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Icp)->DenseRange(0, 8)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

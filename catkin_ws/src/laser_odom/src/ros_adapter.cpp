@@ -265,7 +265,9 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e)
   if (prev_ && e.stamp > prev_->stamp)
   {
     const double dt = e.stamp - prev_->stamp;
-    const Pose2D d = between(prev_->pose, e.pose);  // in the previous base frame
+    // twist of base_link from the odometry increment: the laser corrects the pose, and
+    // differentiating its sub-millimetre corrections at 75 Hz would only add noise
+    const Pose2D d = between(prev_->odom, e.odom);  // in the previous base frame
     o.odom.twist.twist.linear.x = d.x / dt;
     o.odom.twist.twist.linear.y = d.y / dt;
     o.odom.twist.twist.angular.z = d.yaw / dt;

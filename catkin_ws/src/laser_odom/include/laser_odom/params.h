@@ -51,8 +51,8 @@ struct IcpOdometryParams
   double max_correction_rot{5.0 * M_PI / 180.0};  ///< [rad] largest departure from the odometry guess per scan
   double fallback_cov_inflation{10.0};  ///< [-] odometry covariance factor while falling back
   // --- keyframe policy ------------------------------------------------------------------------------
-  double keyframe_trans{0.30};        ///< [m] new keyframe after this translation
-  double keyframe_rot{10.0 * M_PI / 180.0};        ///< [rad] new keyframe after this rotation
+  double keyframe_trans{2.0};        ///< [m] new keyframe after this translation
+  double keyframe_rot{30.0 * M_PI / 180.0};        ///< [rad] new keyframe after this rotation
   double keyframe_min_overlap{0.50};  ///< [-] new keyframe when fewer points pair
   // --- odometry noise model (per increment) ---------------------------------------------------------
   double odom_sigma_trans_per_m{0.05};    ///< [m/m] translation noise per metre
