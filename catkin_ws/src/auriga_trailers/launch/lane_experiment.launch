@@ -64,7 +64,7 @@
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder" output="log"
         args="-O $(arg bag_dir)/run.bag --lz4
-              /tf /tf_static /clock /hitch_angles /odom /scan /cmd_vel
+              /tf /tf_static /hitch_angles /odom /scan /cmd_vel
               /recorded_pose /laser_odom/odom /laser_odom/pose /laser_odom/status
               /adas/state /wheel/controls /wheel/driver_input /driver/finished
               /ground_truth/base_link /ground_truth/trailer_1 /ground_truth/trailer_2
