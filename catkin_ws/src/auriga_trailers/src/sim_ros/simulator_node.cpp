@@ -6,7 +6,7 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "simulator");
   nodelet::Loader loader;
   nodelet::M_string remap(ros::names::getRemappings());
-  nodelet::V_string nargv;
+  nodelet::V_string nargv{"--standalone"};  // the nodelet may end this process (duration)
   bool ok = false;
   try {
     ok = loader.load(ros::this_node::getName(), "auriga_trailers/Simulator", remap, nargv);

@@ -25,6 +25,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -207,11 +208,16 @@ class SimulatorNodelet : public nodelet::Nodelet {
       if (e.rear_camera) renderCamera(1, stamp);
 #endif
       if (p.simulation.duration > 0 && t >= p.simulation.duration) {
-        NODELET_INFO(
-            "simulator: simulated %.3f s (duration reached), %llu hitch-stop contacts; "
-            "shutting down",
-            t, static_cast<unsigned long long>(sim_->plant().hitchContacts()));
-        ros::requestShutdown();
+        // Standalone (simulator_node passes --standalone): the process ends, and a launch with
+        // required="true" with it. In a shared manager the other nodelets keep running (and a
+        // shutdown requested from here crashed the manager): the simulator only stops stepping,
+        // so /clock stops too.
+        const auto& argv = getMyArgv();
+        const bool standalone = std::find(argv.begin(), argv.end(), "--standalone") != argv.end();
+        NODELET_INFO("simulator: simulated %.3f s (duration reached), %llu hitch-stop contacts; %s",
+                     t, static_cast<unsigned long long>(sim_->plant().hitchContacts()),
+                     standalone ? "shutting down" : "stopped stepping");
+        if (standalone) ros::requestShutdown();
         break;
       }
       if (rtf > 0) {
