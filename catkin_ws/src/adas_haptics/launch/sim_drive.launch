@@ -13,6 +13,7 @@
   <arg name="pedal" default="0.5"/>
   <arg name="rate" default="3.0" doc="real-time factor of the simulation"/>
   <arg name="seed" default="1"/>
+  <arg name="cmd_sync" default="0.03" doc="[s] lockstep of the simulator with /cmd_vel (0 = off)"/>
   <arg name="rviz" default="false"/>
   <arg name="trailers" default="2" doc="number of trailers: the last one leads in reverse"/>
   <arg name="map_odom" default="true" doc="identity map->odom (false when laser_odom runs)"/>
@@ -28,6 +29,7 @@
     <arg name="sim" value="$(arg sim)"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="cmd_sync" value="$(arg cmd_sync)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="manager" value="sim_manager"/>
     <arg name="map_odom" value="$(arg map_odom)"/>

@@ -52,7 +52,6 @@
 
   <include if="$(arg laser_odom)" file="$(find laser_odom)/launch/laser_odom.launch"/>
 
-  <!-- the referee also creates the bag folder (rosbag opens its file at the first message) -->
   <node pkg="nodelet" type="nodelet" name="experiment_monitor" required="true" output="screen"
         args="standalone adas_haptics/ExperimentMonitor">
     <param name="vehicle_file" value="$(arg config)/vehicles/$(arg vehicle).yaml"/>
@@ -62,8 +61,8 @@
     <param name="outcome_file" value="$(arg bag_dir)/outcome.json"/>
   </node>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="recorder" output="log"
-        args="-O $(arg bag_dir)/run.bag --lz4
+  <node if="$(arg record)" pkg="auriga_trailers" type="record_experiment" name="recorder" output="log"
+        args="$(arg bag_dir) -O $(arg bag_dir)/run.bag --lz4
               /tf /tf_static /hitch_angles /odom /scan /cmd_vel
               /recorded_pose /laser_odom/odom /laser_odom/pose /laser_odom/status
               /adas/state /wheel/controls /wheel/driver_input /driver/finished

@@ -11,6 +11,8 @@
   <arg name="rviz" default="false"/>
   <arg name="rate" default="1.0"/>
   <arg name="seed" default="1"/>
+  <!-- lockstep with the controller on /cmd_vel: at most this far ahead [s]; 0 = off -->
+  <arg name="cmd_sync" default="0.0"/>
   <!-- simulated seconds before the simulator stops (and the launch with it); 0 = forever -->
   <arg name="duration" default="0"/>
   <!-- empty: standalone node; otherwise load the nodelet into this manager -->
@@ -34,6 +36,7 @@
     <param name="sim_file" value="$(arg sim_file)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="cmd_sync" value="$(arg cmd_sync)"/>
     <param name="duration" value="$(arg duration)"/>
   </node>
   <node unless="$(eval manager == '')" pkg="nodelet" type="nodelet" name="simulator"
@@ -43,6 +46,7 @@
     <param name="sim_file" value="$(arg sim_file)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="cmd_sync" value="$(arg cmd_sync)"/>
     <param name="duration" value="$(arg duration)"/>
   </node>
 

@@ -7,6 +7,11 @@
 //   ~sim_file     (string, required)  simulator parameters (config/sim/*.yaml)
 //   ~real_time_factor (double, optional) overrides simulation.real_time_factor (0 = fastest)
 //   ~seed         (int, optional)     overrides simulation.seed
+//   ~cmd_sync     (double, optional)  [s] lockstep with the controller: simulated time does not run
+//                 more than this ahead of the last /cmd_vel received (0 = off, the default), so a
+//                 controller slowed by a loaded machine is waited for instead of seeing stale data
+//   ~cmd_sync_timeout (double, optional) [s of wall time] longest wait per step (default 0.5); past
+//                 it the simulation goes on, so a real loss of commands is simulated as such
 //   ~duration     (double, optional)  overrides simulation.duration [s] (0 = forever)
 // Subscribes: /cmd_vel (geometry_msgs/Twist: tractor v [m/s], yaw rate [rad/s]; stale after
 //   simulation.cmd_timeout of simulated time), /front_camera/ptz_cmd and /rear_camera/ptz_cmd
@@ -29,6 +34,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <pluginlib/class_list_macros.hpp>
@@ -52,6 +58,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
  public:
   ~SimulatorNodelet() override {
     running_ = false;
+    cmd_cv_.notify_all();
     if (thread_.joinable()) thread_.join();
   }
 
@@ -77,6 +84,13 @@ class SimulatorNodelet : public nodelet::Nodelet {
       if (pnh.getParam("real_time_factor", rtf)) params.simulation.real_time_factor = rtf;
       double duration;
       if (pnh.getParam("duration", duration)) params.simulation.duration = duration;
+      pnh.param("cmd_sync", cmd_sync_, 0.0);
+      pnh.param("cmd_sync_timeout", cmd_sync_timeout_, 0.5);
+      if (!(cmd_sync_ >= 0 && cmd_sync_ <= 1) ||
+          !(cmd_sync_timeout_ > 0 && cmd_sync_timeout_ <= 10))
+        throw ConfigError("parameters '~cmd_sync' = " + std::to_string(cmd_sync_) +
+                          " (allowed [0, 1] s) / '~cmd_sync_timeout' = " +
+                          std::to_string(cmd_sync_timeout_) + " (allowed (0, 10] s)");
       int seed;
       if (pnh.getParam("seed", seed)) {
         if (seed < 0)
@@ -147,6 +161,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     pending_cmd_ = c;
     pending_stamp_ = sim_time_.load();
     has_cmd_ = true;
+    ever_cmd_ = true;
+    cmd_cv_.notify_all();
   }
 
 #ifdef AURIGA_WITH_CAMERA
@@ -166,7 +182,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   void run() {
     const auto& p = sim_->params();
     const double rtf = p.simulation.real_time_factor;
-    const auto wall0 = std::chrono::steady_clock::now();
+    auto wall0 = std::chrono::steady_clock::now();
     const std::size_t n_units = sim_->vehicle().numTrailers() + 1;
     std::vector<Pose2D> map_poses(n_units);
     while (running_ && ros::ok()) {
@@ -220,10 +236,27 @@ class SimulatorNodelet : public nodelet::Nodelet {
         if (standalone) ros::requestShutdown();
         break;
       }
+      if (cmd_sync_ > 0) {
+        // Lockstep: wait (wall time, bounded) for the controller to catch up with the clock.
+        std::unique_lock<std::mutex> lock(mutex_);
+        if (ever_cmd_ && t - pending_stamp_ > cmd_sync_) {
+          cmd_cv_.wait_for(lock, std::chrono::duration<double>(cmd_sync_timeout_), [&] {
+            return !running_ || sim_time_.load() - pending_stamp_ <= 0.0 || has_cmd_;
+          });
+        }
+      }
       if (rtf > 0) {
         const auto target = wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                         std::chrono::duration<double>(t / rtf));
-        std::this_thread::sleep_until(target);
+        const auto now = std::chrono::steady_clock::now();
+        if (now - target > std::chrono::milliseconds(100)) {
+          // Fell behind (a loaded machine): go on from here rather than catch up in a burst
+          // that would starve the nodes that run on /clock.
+          wall0 = now - std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(t / rtf));
+        } else {
+          std::this_thread::sleep_until(target);
+        }
       }
     }
   }
@@ -335,7 +368,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   Twist2D pending_cmd_;
   double pending_stamp_ = 0.0;
-  bool has_cmd_ = false;
+  bool has_cmd_ = false, ever_cmd_ = false;
+  std::condition_variable cmd_cv_;
+  double cmd_sync_ = 0.0, cmd_sync_timeout_ = 0.5;
   std::atomic<double> sim_time_{0.0};
   std::atomic<bool> running_{false};
   std::thread thread_;
