@@ -3,10 +3,12 @@
 // deduces from /hitch_angles agree with the simulator's ground truth (1 cm, 0.5 deg).
 // Private parameters: ~num_trailers (int), ~observe (simulated s, default 8).
 #include <geometry_msgs/Twist.h>
+#include <geometry_msgs/Vector3.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
@@ -230,6 +232,57 @@ TEST_F(SimulatorRos, TopicsRatesTfTreeAndTrailerPosesFromHitchAngles) {
   std::cout << "[tf vs ground truth] " << compared << " poses (robot_state_publisher published "
             << rsp_stamps_c.size() << " of " << count("hitch") << " hitch messages), worst "
             << worst_pos * 1000 << " mm, " << worst_yaw * 180 / M_PI << " deg\n";
+
+#ifdef EXPECT_CAMERAS
+  // PTZ: a valid command moves the head (TF of the pan and tilt joints) and zooms (CameraInfo);
+  // a command outside the limits is refused, not clamped.
+  double fx = 0.0;
+  std::mutex im;
+  ros::Subscriber info_sub = nh.subscribe<sensor_msgs::CameraInfo>(
+      "front_camera/camera_info", 10, [&](const sensor_msgs::CameraInfo::ConstPtr& c) {
+        std::lock_guard<std::mutex> l(im);
+        fx = c->K[0];
+      });
+  ros::Publisher ptz = nh.advertise<geometry_msgs::Vector3>("front_camera/ptz_cmd", 1, true);
+  auto wait_sim = [&](double s) {
+    const ros::Time t1 = ros::Time::now();
+    const ros::WallTime dl = ros::WallTime::now() + ros::WallDuration(20.0);
+    while ((ros::Time::now() - t1).toSec() < s && ros::WallTime::now() < dl)
+      ros::WallDuration(0.01).sleep();
+  };
+  wait_sim(1.0);
+  double fx1;
+  {
+    std::lock_guard<std::mutex> l(im);
+    fx1 = fx;
+  }
+  ASSERT_GT(fx1, 0.0);
+  geometry_msgs::Vector3 c;
+  c.x = 0.5;  // pan [rad]
+  c.y = 0.2;  // tilt [rad]
+  c.z = 2.0;  // zoom
+  ptz.publish(c);
+  wait_sim(1.0);
+  {
+    std::lock_guard<std::mutex> l(im);
+    EXPECT_NEAR(fx, 2.0 * fx1, 1e-6 * fx1);
+  }
+  auto pan = buffer.lookupTransform("front_camera_mount", "front_camera_pan_link", ros::Time(0));
+  auto tilt = buffer.lookupTransform("front_camera_pan_link", "front_camera_link", ros::Time(0));
+  EXPECT_NEAR(tf2::getYaw(pan.transform.rotation), 0.5, 1e-6);
+  double roll, pitch, yaw;
+  tf2::Matrix3x3(tf2::Quaternion(tilt.transform.rotation.x, tilt.transform.rotation.y,
+                                 tilt.transform.rotation.z, tilt.transform.rotation.w))
+      .getRPY(roll, pitch, yaw);
+  EXPECT_NEAR(pitch, 0.2, 1e-6);
+  c.z = 1000.0;  // beyond the zoom range: refused
+  ptz.publish(c);
+  wait_sim(1.0);
+  {
+    std::lock_guard<std::mutex> l(im);
+    EXPECT_NEAR(fx, 2.0 * fx1, 1e-6 * fx1);
+  }
+#endif
   spinner.stop();
 }
 
