@@ -21,7 +21,7 @@ constexpr double kScale = 1 << kShift;  // fixed-point scale
 constexpr double kGuard = 16.0;         // [px] guard band of the side clipping planes
 constexpr int kConeFacets = 16;
 constexpr int kTrunkFacets = 8;
-constexpr int kCrownFacets = 10;
+constexpr int kCrownFacets = 8;
 constexpr double kAmbient = 0.6;  // share of the light that does not depend on orientation
 
 std::string fmt(double v) {
