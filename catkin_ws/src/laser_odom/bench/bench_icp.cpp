@@ -10,27 +10,24 @@
 #include "laser_odom/ros_adapter.h"
 #include "synthetic_world.h"
 
-namespace
-{
-struct Sequence
-{
+namespace {
+struct Sequence {
   std::vector<sensor_msgs::LaserScan> scans;
   std::vector<laser_odom::Pose2D> odom, truth;
   mrpt::poses::CPose3D mount;
 };
 
-const Sequence& sequence()
-{
+const Sequence& sequence() {
   static Sequence seq = [] {
     Sequence s;
     const synth::World world = synth::laneWorld();
     synth::LaserModel m;
     std::mt19937 rng(21);
-    const auto samples = synth::simulateMotion(synth::LaneMotion(), synth::DriftingOdometry(), 0.001, rng);
+    const auto samples =
+        synth::simulateMotion(synth::LaneMotion(), synth::DriftingOdometry(), 0.001, rng);
     s.mount = mrpt::poses::CPose3D(m.mount.x, m.mount.y, 0, m.mount.yaw, 0, 0);
     double next = 0.0;
-    for (const auto& smp : samples)
-    {
+    for (const auto& smp : samples) {
       if (smp.t + 1e-9 < next) continue;
       next += 1.0 / 75.0;
       sensor_msgs::LaserScan msg;
@@ -51,11 +48,9 @@ const Sequence& sequence()
   return seq;
 }
 
-laser_odom::IcpOdometryParams variant(int v)
-{
+laser_odom::IcpOdometryParams variant(int v) {
   laser_odom::IcpOdometryParams p;  // defaults = config/laser_odom.yaml
-  switch (v)
-  {
+  switch (v) {
     case 1:
       p.icp_algorithm = "lm";
       break;
@@ -89,14 +84,12 @@ laser_odom::IcpOdometryParams variant(int v)
   return p;
 }
 
-const char* kNames[] = {"classic_keyframe2m (default)", "lm_keyframe2m",
-                        "classic_scan_to_scan",         "classic_decimation2",
-                        "classic_no_refinement",        "classic_cicp_decimation1",
-                        "classic_keyframe0.3m",         "lm_scan_to_scan",
-                        "classic_keyframe1m"};
+const char* kNames[] = {
+    "classic_keyframe2m (default)", "lm_keyframe2m",         "classic_scan_to_scan",
+    "classic_decimation2",          "classic_no_refinement", "classic_cicp_decimation1",
+    "classic_keyframe0.3m",         "lm_scan_to_scan",       "classic_keyframe1m"};
 
-void BM_Icp(benchmark::State& state)
-{
+void BM_Icp(benchmark::State& state) {
   const Sequence& seq = sequence();
   const auto params = variant(static_cast<int>(state.range(0)));
   state.SetLabel(kNames[state.range(0)]);
@@ -107,12 +100,12 @@ void BM_Icp(benchmark::State& state)
     std::vector<double> ms;
     double se_t = 0, se_a = 0;
     int fallbacks = 0;
-    for (size_t k = 0; k < seq.scans.size(); ++k)
-    {
+    for (size_t k = 0; k < seq.scans.size(); ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       laser_odom::convertScan(seq.scans[k], seq.mount, obs);
       const auto e = lo.process(seq.scans[k].header.stamp.toSec(), obs, seq.odom[k]);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       se_t += std::pow(std::hypot(e.pose.x - seq.truth[k].x, e.pose.y - seq.truth[k].y), 2);
       se_a += std::pow(laser_odom::wrapAngle(e.pose.yaw - seq.truth[k].yaw), 2);
       fallbacks += e.status == laser_odom::MatchStatus::kFallback;
@@ -128,10 +121,8 @@ void BM_Icp(benchmark::State& state)
   auto lo = std::make_unique<laser_odom::IcpOdometry>(params);
   mrpt::obs::CObservation2DRangeScan obs;
   size_t k = 0;
-  for (auto _ : state)
-  {
-    if (k == seq.scans.size())
-    {
+  for (auto _ : state) {
+    if (k == seq.scans.size()) {
       state.PauseTiming();
       lo = std::make_unique<laser_odom::IcpOdometry>(params);
       k = 0;

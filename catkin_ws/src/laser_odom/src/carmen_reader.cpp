@@ -7,24 +7,20 @@
 #include <fstream>
 #include <sstream>
 
-namespace laser_odom
-{
-CarmenLog readCarmenLog(const std::string& path)
-{
+namespace laser_odom {
+CarmenLog readCarmenLog(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw CarmenError("cannot open CARMEN log '" + path + "'");
   CarmenLog log;
   std::string line;
   int lineno = 0;
   double last_stamp = -1e300;
-  while (std::getline(in, line))
-  {
+  while (std::getline(in, line)) {
     ++lineno;
     std::istringstream is(line);
     std::string tag;
     if (!(is >> tag)) continue;
-    if (tag != "FLASER")
-    {
+    if (tag != "FLASER") {
       ++log.other_lines;
       continue;
     }
@@ -37,8 +33,8 @@ CarmenLog readCarmenLog(const std::string& path)
     s.line = lineno;
     s.ranges.resize(n);
     for (int i = 0; i < n; ++i)
-      if (!(is >> s.ranges[i])) throw fail("expected " + std::to_string(n) + " ranges, got " +
-                                           std::to_string(i));
+      if (!(is >> s.ranges[i]))
+        throw fail("expected " + std::to_string(n) + " ranges, got " + std::to_string(i));
     double x, y, th, ox, oy, oth, ipc_ts, logger_ts;
     std::string host;
     if (!(is >> x >> y >> th >> ox >> oy >> oth >> ipc_ts >> host >> logger_ts))
@@ -56,10 +52,8 @@ CarmenLog readCarmenLog(const std::string& path)
                    [](const CarmenScan& a, const CarmenScan& b) { return a.stamp < b.stamp; });
   std::vector<CarmenScan> unique;
   unique.reserve(log.scans.size());
-  for (auto& s : log.scans)
-  {
-    if (!unique.empty() && s.stamp <= unique.back().stamp)
-    {
+  for (auto& s : log.scans) {
+    if (!unique.empty() && s.stamp <= unique.back().stamp) {
       ++log.duplicates;
       continue;
     }
@@ -70,8 +64,7 @@ CarmenLog readCarmenLog(const std::string& path)
 }
 
 void toObservation(const CarmenScan& s, double no_return_range,
-                   mrpt::obs::CObservation2DRangeScan& obs)
-{
+                   mrpt::obs::CObservation2DRangeScan& obs) {
   const size_t n = s.ranges.size();
   const double inc = M_PI / static_cast<double>(n);  // 180 deg over n beams
   obs.aperture = static_cast<float>(inc * static_cast<double>(n - 1));
@@ -80,8 +73,7 @@ void toObservation(const CarmenScan& s, double no_return_range,
   // first beam at -90 deg: the centre of the aperture is at -90 + aperture/2
   obs.sensorPose = mrpt::poses::CPose3D(0, 0, 0, -0.5 * M_PI + 0.5 * obs.aperture, 0, 0);
   obs.resizeScan(n);
-  for (size_t i = 0; i < n; ++i)
-  {
+  for (size_t i = 0; i < n; ++i) {
     const float r = s.ranges[i];
     obs.setScanRange(i, r);
     obs.setScanRangeValidity(i, std::isfinite(r) && r > 0.f && r < no_return_range);

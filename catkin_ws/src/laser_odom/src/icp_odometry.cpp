@@ -10,12 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace laser_odom
-{
-const char* toString(MatchStatus s)
-{
-  switch (s)
-  {
+namespace laser_odom {
+const char* toString(MatchStatus s) {
+  switch (s) {
     case MatchStatus::kInitialised:
       return "INITIALISED";
     case MatchStatus::kOk:
@@ -29,21 +26,18 @@ const char* toString(MatchStatus s)
 }
 
 void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation,
-                  double min_point_distance, ScanPoints& out)
-{
+                  double min_point_distance, ScanPoints& out) {
   const size_t n = scan.getScanSize();
   std::vector<float> xs, ys;
   xs.reserve(n);
   ys.reserve(n);
-  if (n >= 2)
-  {
+  if (n >= 2) {
     const double sx = scan.sensorPose.x(), sy = scan.sensorPose.y();
     const double syaw = scan.sensorPose.yaw();
     const double step = scan.aperture / static_cast<double>(n - 1);
     const double min_d2 = min_point_distance * min_point_distance;
     int valid_count = 0;
-    for (size_t k = 0; k < n; ++k)
-    {
+    for (size_t k = 0; k < n; ++k) {
       if (!scan.getScanRangeValidity(k)) continue;
       const double r = scan.getScanRange(k);
       if (!std::isfinite(r) || r <= 0.0) continue;
@@ -51,8 +45,7 @@ void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation
       const double a_local = -0.5 * scan.aperture + step * static_cast<double>(k);
       const double a = syaw + (scan.rightToLeft ? a_local : -a_local);
       const double x = sx + r * std::cos(a), y = sy + r * std::sin(a);
-      if (min_d2 > 0.0 && !xs.empty())
-      {
+      if (min_d2 > 0.0 && !xs.empty()) {
         const double dx = x - xs.back(), dy = y - ys.back();
         if (dx * dx + dy * dy < min_d2) continue;
       }
@@ -64,34 +57,29 @@ void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation
   out.normals.assign(xs.size(), Eigen::Vector2d::Zero());
 }
 
-void computeNormals(ScanPoints& pts, int window, double max_gap)
-{
+void computeNormals(ScanPoints& pts, int window, double max_gap) {
   const auto& xs = pts.map.getPointsBufferRef_x();
   const auto& ys = pts.map.getPointsBufferRef_y();
   const int n = static_cast<int>(xs.size());
   pts.normals.assign(n, Eigen::Vector2d::Zero());
   const double gap2 = max_gap * max_gap;
-  for (int i = 0; i < n; ++i)
-  {
+  for (int i = 0; i < n; ++i) {
     double mx = 0, my = 0;
     int cnt = 0;
     int lo = i, hi = i;
     // grow the neighbourhood while consecutive points stay closer than max_gap
-    while (lo > 0 && i - lo < window)
-    {
+    while (lo > 0 && i - lo < window) {
       const double dx = xs[lo - 1] - xs[lo], dy = ys[lo - 1] - ys[lo];
       if (dx * dx + dy * dy > gap2) break;
       --lo;
     }
-    while (hi < n - 1 && hi - i < window)
-    {
+    while (hi < n - 1 && hi - i < window) {
       const double dx = xs[hi + 1] - xs[hi], dy = ys[hi + 1] - ys[hi];
       if (dx * dx + dy * dy > gap2) break;
       ++hi;
     }
     if (hi - lo + 1 < 3) continue;
-    for (int j = lo; j <= hi; ++j)
-    {
+    for (int j = lo; j <= hi; ++j) {
       mx += xs[j];
       my += ys[j];
       ++cnt;
@@ -99,8 +87,7 @@ void computeNormals(ScanPoints& pts, int window, double max_gap)
     mx /= cnt;
     my /= cnt;
     double a = 0, b = 0, c = 0;
-    for (int j = lo; j <= hi; ++j)
-    {
+    for (int j = lo; j <= hi; ++j) {
       const double dx = xs[j] - mx, dy = ys[j] - my;
       a += dx * dx;
       b += dx * dy;
@@ -112,12 +99,11 @@ void computeNormals(ScanPoints& pts, int window, double max_gap)
   }
 }
 
-IcpOdometry::IcpOdometry(const IcpOdometryParams& params) : params_(params)
-{
+IcpOdometry::IcpOdometry(const IcpOdometryParams& params) : params_(params) {
   validateOrThrow(params_);
   auto& o = icp_.options;
-  o.ICP_algorithm = params_.icp_algorithm == "lm" ? mrpt::slam::icpLevenbergMarquardt
-                                                  : mrpt::slam::icpClassic;
+  o.ICP_algorithm =
+      params_.icp_algorithm == "lm" ? mrpt::slam::icpLevenbergMarquardt : mrpt::slam::icpClassic;
   o.maxIterations = static_cast<unsigned>(params_.icp_max_iterations);
   o.thresholdDist = params_.icp_threshold_dist;
   o.thresholdAng = params_.icp_threshold_ang;
@@ -132,28 +118,25 @@ IcpOdometry::IcpOdometry(const IcpOdometryParams& params) : params_(params)
   o.doRANSAC = false;
 }
 
-void IcpOdometry::reset()
-{
+void IcpOdometry::reset() {
   initialised_ = false;
   keyframes_ = 0;
   last_ = Estimate();
 }
 
-Eigen::Matrix3d IcpOdometry::odomIncrementCovariance(const Pose2D& d) const
-{
+Eigen::Matrix3d IcpOdometry::odomIncrementCovariance(const Pose2D& d) const {
   const double dist = d.norm();
-  const double st = std::max(params_.odom_sigma_trans_min, params_.odom_sigma_trans_per_m * dist +
-                                                               params_.odom_sigma_trans_per_rad *
-                                                                   std::abs(d.yaw));
-  const double sr = std::max(params_.odom_sigma_rot_min, params_.odom_sigma_rot_per_rad *
-                                                                 std::abs(d.yaw) +
-                                                             params_.odom_sigma_rot_per_m * dist);
+  const double st = std::max(
+      params_.odom_sigma_trans_min,
+      params_.odom_sigma_trans_per_m * dist + params_.odom_sigma_trans_per_rad * std::abs(d.yaw));
+  const double sr =
+      std::max(params_.odom_sigma_rot_min, params_.odom_sigma_rot_per_rad * std::abs(d.yaw) +
+                                               params_.odom_sigma_rot_per_m * dist);
   return Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
 }
 
 void IcpOdometry::setKeyframe(ScanPoints&& pts, const Pose2D& pose_map,
-                              const Eigen::Matrix3d& cov_map)
-{
+                              const Eigen::Matrix3d& cov_map) {
   std::swap(kf_, pts);
   computeNormals(kf_, params_.normal_window, params_.normal_max_gap);
   kf_pose_ = pose_map;
@@ -165,8 +148,7 @@ void IcpOdometry::setKeyframe(ScanPoints&& pts, const Pose2D& pose_map,
 
 IcpOdometry::Refinement IcpOdometry::refine(const Pose2D& start, const Pose2D& prior,
                                             const Eigen::Matrix3d& prior_info,
-                                            const ScanPoints& cur) const
-{
+                                            const ScanPoints& cur) const {
   Refinement out;
   out.x = start;
   const auto& xs = cur.map.getPointsBufferRef_x();
@@ -177,15 +159,13 @@ IcpOdometry::Refinement IcpOdometry::refine(const Pose2D& start, const Pose2D& p
   const double k2 = params_.robust_kernel * params_.robust_kernel;
   const double inv_var = 1.0 / (params_.point_sigma * params_.point_sigma);
   const int iters = params_.refine_iterations;
-  for (int it = 0; it <= iters; ++it)
-  {
+  for (int it = 0; it <= iters; ++it) {
     const double c = std::cos(out.x.yaw), s = std::sin(out.x.yaw);
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     int n = 0;
     double sse = 0.0;
-    for (size_t i = 0; i < xs.size(); ++i)
-    {
+    for (size_t i = 0; i < xs.size(); ++i) {
       const double px = xs[i], py = ys[i];
       const double qx = out.x.x + c * px - s * py, qy = out.x.y + s * px + c * py;
       float d2 = 0.f;
@@ -207,7 +187,8 @@ IcpOdometry::Refinement IcpOdometry::refine(const Pose2D& start, const Pose2D& p
     out.correspondences = n;
     out.rms = n > 0 ? std::sqrt(sse / n) : 0.0;
     if (it == iters || n < 3) break;
-    const Eigen::Vector3d dp(out.x.x - prior.x, out.x.y - prior.y, wrapAngle(out.x.yaw - prior.yaw));
+    const Eigen::Vector3d dp(out.x.x - prior.x, out.x.y - prior.y,
+                             wrapAngle(out.x.yaw - prior.yaw));
     const Eigen::Matrix3d a = h * inv_var + prior_info;
     const Eigen::Vector3d b = g * inv_var + prior_info * dp;
     const Eigen::Vector3d delta = -a.ldlt().solve(b);
@@ -219,16 +200,14 @@ IcpOdometry::Refinement IcpOdometry::refine(const Pose2D& start, const Pose2D& p
 }
 
 Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRangeScan& scan,
-                              const Pose2D& odom)
-{
+                              const Pose2D& odom) {
   if (!std::isfinite(stamp) || !std::isfinite(odom.x) || !std::isfinite(odom.y) ||
       !std::isfinite(odom.yaw))
     throw std::invalid_argument("laser_odom: non-finite scan stamp or odometry pose");
-  if (initialised_ && stamp <= last_.stamp)
-  {
+  if (initialised_ && stamp <= last_.stamp) {
     std::ostringstream os;
-    os << "laser_odom: scan at t=" << stamp << " s is not newer than the previous one (t="
-       << last_.stamp << " s)";
+    os << "laser_odom: scan at t=" << stamp
+       << " s is not newer than the previous one (t=" << last_.stamp << " s)";
     throw std::invalid_argument(os.str());
   }
   scanToPoints(scan, params_.scan_decimation, params_.min_point_distance, cur_);
@@ -237,8 +216,7 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
   e.odom = odom;
   e.points = static_cast<int>(cur_.map.size());
 
-  if (!initialised_)
-  {
+  if (!initialised_) {
     initialised_ = true;
     keyframes_ = 0;
     setKeyframe(std::move(cur_), Pose2D(), Eigen::Matrix3d::Zero());
@@ -263,31 +241,23 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   e.status = MatchStatus::kOk;
   const int kf_points = static_cast<int>(kf_.map.size());
-  if (e.points < params_.min_points)
-  {
+  if (e.points < params_.min_points) {
     reason = "scan has " + std::to_string(e.points) + " valid points (min_points " +
              std::to_string(params_.min_points) + ")";
-  }
-  else if (kf_points < params_.min_points)
-  {
+  } else if (kf_points < params_.min_points) {
     reason = "keyframe has " + std::to_string(kf_points) + " valid points (min_points " +
              std::to_string(params_.min_points) + ")";
-  }
-  else
-  {
+  } else {
     mrpt::poses::CPosePDFGaussian init(mrpt::poses::CPose2D(x_pred.x, x_pred.y, x_pred.yaw));
     mrpt::slam::CICP::TReturnInfo info;
     const auto pdf = icp_.AlignPDF(&kf_.map, &cur_.map, init, info);
     const auto m = pdf->getMeanVal();
     e.goodness = info.goodness;
-    if (!(info.goodness >= params_.min_goodness))
-    {
+    if (!(info.goodness >= params_.min_goodness)) {
       std::ostringstream os;
       os << "CICP goodness " << info.goodness << " < min_goodness " << params_.min_goodness;
       reason = os.str();
-    }
-    else
-    {
+    } else {
       const Eigen::Matrix3d prior_info = (p_pred + 1e-12 * Eigen::Matrix3d::Identity()).inverse();
       const Refinement ref = refine(Pose2D(m.x(), m.y(), m.phi()), x_pred, prior_info, cur_);
       e.correspondences = ref.correspondences;
@@ -295,25 +265,19 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
       const Pose2D dev = between(x_pred, ref.x);
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(ref.laser_info.topLeftCorner<2, 2>());
       e.weakest_constraints = es.eigenvalues()(0);
-      if (ref.correspondences < params_.min_correspondences)
-      {
+      if (ref.correspondences < params_.min_correspondences) {
         reason = "too few correspondences: " + std::to_string(ref.correspondences) +
                  " (min_correspondences " + std::to_string(params_.min_correspondences) + ")";
-      }
-      else if (dev.norm() > params_.max_correction_trans ||
-               std::abs(dev.yaw) > params_.max_correction_rot)
-      {
+      } else if (dev.norm() > params_.max_correction_trans ||
+                 std::abs(dev.yaw) > params_.max_correction_rot) {
         std::ostringstream os;
         os << "correction of " << dev.norm() << " m / " << dev.yaw * 180.0 / M_PI
            << " deg from the odometry guess exceeds max_correction_trans/rot";
         reason = os.str();
-      }
-      else
-      {
+      } else {
         x = ref.x;
         Eigen::Matrix3d info = ref.laser_info;
-        if (e.weakest_constraints < params_.degenerate_min_constraints)
-        {
+        if (e.weakest_constraints < params_.degenerate_min_constraints) {
           // Too little information along `dir`: treat it as none (what there is comes from noise
           // in the normals) and let the odometry prior alone place the pose along it.
           const Eigen::Vector2d dir = es.eigenvectors().col(0);
@@ -321,11 +285,12 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
           proj.topLeftCorner<2, 2>() -= dir * dir.transpose();
           info = proj * info * proj;
           const Eigen::Vector2d t_ref(x.x, x.y);
-          const Eigen::Vector2d t = t_ref + dir * dir.dot(Eigen::Vector2d(x_pred.x, x_pred.y) - t_ref);
+          const Eigen::Vector2d t =
+              t_ref + dir * dir.dot(Eigen::Vector2d(x_pred.x, x_pred.y) - t_ref);
           x = Pose2D(t.x(), t.y(), x.yaw);
           std::ostringstream os;
-          os << "weak along (" << dir.x() << ", " << dir.y() << ") of the robot: "
-             << e.weakest_constraints << " < degenerate_min_constraints "
+          os << "weak along (" << dir.x() << ", " << dir.y()
+             << ") of the robot: " << e.weakest_constraints << " < degenerate_min_constraints "
              << params_.degenerate_min_constraints << "; odometry fills that direction";
           e.status = MatchStatus::kDegenerate;
           e.detail = os.str();
@@ -336,8 +301,7 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
       }
     }
   }
-  if (!reason.empty())
-  {
+  if (!reason.empty()) {
     x = x_pred;
     cov = composeCovariance(rel_, rel_cov_, d_odom, q * params_.fallback_cov_inflation);
     e.status = MatchStatus::kFallback;
@@ -349,12 +313,12 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
   e.pose = kf_pose_ * rel_;
   e.covariance = composeCovariance(kf_pose_, kf_cov_, rel_, rel_cov_);
 
-  const bool moved = rel_.norm() > params_.keyframe_trans || std::abs(rel_.yaw) > params_.keyframe_rot;
+  const bool moved =
+      rel_.norm() > params_.keyframe_trans || std::abs(rel_.yaw) > params_.keyframe_rot;
   const bool low_overlap = e.status != MatchStatus::kFallback && e.points > 0 &&
                            e.correspondences < params_.keyframe_min_overlap * e.points;
   const bool replace_failed = e.status == MatchStatus::kFallback && e.points >= params_.min_points;
-  if (moved || low_overlap || replace_failed || params_.keyframe_trans <= 0.0)
-  {
+  if (moved || low_overlap || replace_failed || params_.keyframe_trans <= 0.0) {
     setKeyframe(std::move(cur_), e.pose, e.covariance);
     e.new_keyframe = true;
   }

@@ -2,7 +2,6 @@
 // /laser_odom/pose, /recorded_pose, /laser_odom/status and TF map -> odom. All logic lives in
 // LaserOdomRos (adapter) and IcpOdometry (core).
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
@@ -12,33 +11,27 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <pluginlib/class_list_macros.hpp>
 
 #include "laser_odom/ros_adapter.h"
 
-namespace laser_odom
-{
-class IcpOdometryNodelet : public nodelet::Nodelet
-{
-  void onInit() override
-  {
+namespace laser_odom {
+class IcpOdometryNodelet : public nodelet::Nodelet {
+  void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     IcpOdometryParams core;
     AdapterParams adapter;
-    try
-    {
+    try {
       loadParamsFromRos(pnh, core, adapter);
       impl_ = std::make_unique<LaserOdomRos>(core, adapter);
-    }
-    catch (const std::exception& e)
-    {
+    } catch (const std::exception& e) {
       NODELET_FATAL("laser_odom: refusing to start: %s", e.what());
       throw;  // the loader reports the failure; the standalone node exits non-zero
     }
-    NODELET_INFO_STREAM("laser_odom parameters:\n" << describe(core) << "map_frame: "
-                                                   << adapter.map_frame << "\nodom_frame: "
-                                                   << adapter.odom_frame << "\nbase_frame: "
-                                                   << adapter.base_frame);
+    NODELET_INFO_STREAM("laser_odom parameters:\n"
+                        << describe(core) << "map_frame: " << adapter.map_frame << "\nodom_frame: "
+                        << adapter.odom_frame << "\nbase_frame: " << adapter.base_frame);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
     pub_odom_ = nh.advertise<nav_msgs::Odometry>("laser_odom/odom", 20);
@@ -52,13 +45,11 @@ class IcpOdometryNodelet : public nodelet::Nodelet
     pub_status_.publish(s);
   }
 
-  void onOdom(const nav_msgs::Odometry::ConstPtr& msg)
-  {
+  void onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::string err = impl_->addOdom(*msg);
     if (!err.empty()) NODELET_WARN_THROTTLE(5.0, "laser_odom: odometry ignored: %s", err.c_str());
-    if (!published_identity_ && err.empty() && impl_->params().publish_tf)
-    {
+    if (!published_identity_ && err.empty() && impl_->params().publish_tf) {
       // map -> odom is the identity until the first scan is matched (architecture.md)
       geometry_msgs::TransformStamped t;
       t.header.stamp = msg->header.stamp;
@@ -71,23 +62,18 @@ class IcpOdometryNodelet : public nodelet::Nodelet
     publish(impl_->processReady());
   }
 
-  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg)
-  {
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = laser_pose_.find(msg->header.frame_id);
-    if (it == laser_pose_.end())
-    {
-      try
-      {
+    if (it == laser_pose_.end()) {
+      try {
         const auto t = tf_buffer_->lookupTransform(impl_->params().base_frame, msg->header.frame_id,
                                                    ros::Time(0), ros::Duration(0.0));
         it = laser_pose_.emplace(msg->header.frame_id, toCPose3D(t.transform)).first;
         NODELET_INFO("laser_odom: laser frame '%s' in '%s' at x=%.3f y=%.3f yaw=%.1f deg",
                      msg->header.frame_id.c_str(), impl_->params().base_frame.c_str(),
                      it->second.x(), it->second.y(), it->second.yaw() * 180.0 / M_PI);
-      }
-      catch (const tf2::TransformException& e)
-      {
+      } catch (const tf2::TransformException& e) {
         NODELET_WARN_THROTTLE(2.0, "laser_odom: scan dropped, no TF %s -> %s yet: %s",
                               impl_->params().base_frame.c_str(), msg->header.frame_id.c_str(),
                               e.what());
@@ -99,20 +85,18 @@ class IcpOdometryNodelet : public nodelet::Nodelet
     publish(impl_->processReady());
   }
 
-  void publish(const std::vector<ScanOutputs>& outs)
-  {
-    for (const auto& o : outs)
-    {
+  void publish(const std::vector<ScanOutputs>& outs) {
+    for (const auto& o : outs) {
       pub_odom_.publish(o.odom);
       pub_pose_.publish(o.pose);
       for (const auto& r : o.recorded) pub_record_.publish(r);
       if (impl_->params().publish_tf) tf_pub_.sendTransform(o.map_to_odom);
-      if (o.status_changed)
-      {
+      if (o.status_changed) {
         std_msgs::String s;
         s.data = o.status;
         pub_status_.publish(s);
-        if (o.estimate.status == MatchStatus::kFallback || o.estimate.status == MatchStatus::kDegenerate)
+        if (o.estimate.status == MatchStatus::kFallback ||
+            o.estimate.status == MatchStatus::kDegenerate)
           NODELET_WARN("laser_odom: %s", o.status.c_str());
         else
           NODELET_INFO("laser_odom: %s", o.status.c_str());

@@ -3,14 +3,12 @@
 #include <nodelet/loader.h>
 #include <ros/ros.h>
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   ros::init(argc, argv, "laser_odom");
   nodelet::Loader loader(false);
   nodelet::M_string remap(ros::names::getRemappings());
   nodelet::V_string nargv;
-  if (!loader.load(ros::this_node::getName(), "laser_odom/IcpOdometry", remap, nargv))
-  {
+  if (!loader.load(ros::this_node::getName(), "laser_odom/IcpOdometry", remap, nargv)) {
     ROS_FATAL("laser_odom: the nodelet could not be started (see the message above)");
     return 1;
   }

@@ -24,25 +24,20 @@
 #include "laser_odom/carmen_reader.h"
 #include "laser_odom/ros_adapter.h"
 
-namespace
-{
+namespace {
 using laser_odom::Pose2D;
 
-void usage()
-{
-  std::cerr
-      << "usage: offline --bag IN.bag [--scan /scan] [--odom /odom] --out-tum OUT.txt\n"
-         "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n"
-         "       offline --carmen FILE.log [--no-return-range 81.0] --out-tum OUT.txt\n"
-         "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n";
+void usage() {
+  std::cerr << "usage: offline --bag IN.bag [--scan /scan] [--odom /odom] --out-tum OUT.txt\n"
+               "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n"
+               "       offline --carmen FILE.log [--no-return-range 81.0] --out-tum OUT.txt\n"
+               "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n";
 }
 
-class Progress
-{
-public:
+class Progress {
+ public:
   explicit Progress(size_t total) : total_(std::max<size_t>(total, 1)) {}
-  void update(size_t done)
-  {
+  void update(size_t done) {
     const int pct = static_cast<int>(100.0 * done / total_);
     if (pct == last_) return;
     last_ = pct;
@@ -52,26 +47,23 @@ public:
   }
   void finish() { std::fprintf(stderr, "\n"); }
 
-private:
+ private:
   size_t total_;
   int last_{-1};
 };
 
-void writeTum(std::ostream& os, double t, const Pose2D& p)
-{
+void writeTum(std::ostream& os, double t, const Pose2D& p) {
   os << std::fixed << std::setprecision(6) << t << " " << p.x << " " << p.y << " 0 0 0 "
      << std::sin(0.5 * p.yaw) << " " << std::cos(0.5 * p.yaw) << "\n";
 }
 
-struct Outputs
-{
+struct Outputs {
   std::ofstream tum, odom_tum;
   std::unique_ptr<rosbag::Bag> bag;
   std::map<std::string, int> status_counts;
   size_t scans{0};
 
-  void write(const laser_odom::ScanOutputs& o)
-  {
+  void write(const laser_odom::ScanOutputs& o) {
     ++scans;
     ++status_counts[laser_odom::toString(o.estimate.status)];
     writeTum(tum, o.estimate.stamp, o.estimate.pose);
@@ -86,8 +78,7 @@ struct Outputs
     tf2_msgs::TFMessage tf;
     tf.transforms.push_back(o.map_to_odom);
     bag->write("/tf", t, tf);
-    if (o.status_changed)
-    {
+    if (o.status_changed) {
       std_msgs::String s;
       s.data = o.status;
       bag->write("/laser_odom/status", t, s);
@@ -96,8 +87,7 @@ struct Outputs
 };
 
 int runBag(const std::string& in, const std::string& scan_topic, const std::string& odom_topic,
-           const laser_odom::IcpOdometryParams& params, Outputs& out)
-{
+           const laser_odom::IcpOdometryParams& params, Outputs& out) {
   laser_odom::AdapterParams ap;
   laser_odom::LaserOdomRos lo(params, ap);
   rosbag::Bag bag;
@@ -106,8 +96,7 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
   tf2::BufferCore tf(ros::Duration(3600.0));
   {
     rosbag::View tfv(bag, rosbag::TopicQuery(std::vector<std::string>{"/tf_static", "/tf"}));
-    for (const auto& m : tfv)
-    {
+    for (const auto& m : tfv) {
       auto msg = m.instantiate<tf2_msgs::TFMessage>();
       if (!msg) continue;
       for (const auto& t : msg->transforms)
@@ -116,8 +105,7 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
     }
   }
   rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{scan_topic, odom_topic}));
-  if (view.size() == 0)
-  {
+  if (view.size() == 0) {
     std::cerr << "offline: no messages on " << scan_topic << " or " << odom_topic << " in " << in
               << "\n";
     return 1;
@@ -125,25 +113,17 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
   Progress progress(view.size());
   size_t done = 0, refused = 0;
   std::map<std::string, mrpt::poses::CPose3D> mounts;
-  for (const auto& m : view)
-  {
+  for (const auto& m : view) {
     progress.update(++done);
-    if (auto odom = m.instantiate<nav_msgs::Odometry>())
-    {
+    if (auto odom = m.instantiate<nav_msgs::Odometry>()) {
       if (!lo.addOdom(*odom).empty()) ++refused;
-    }
-    else if (auto scan = m.instantiate<sensor_msgs::LaserScan>())
-    {
+    } else if (auto scan = m.instantiate<sensor_msgs::LaserScan>()) {
       auto it = mounts.find(scan->header.frame_id);
-      if (it == mounts.end())
-      {
-        try
-        {
+      if (it == mounts.end()) {
+        try {
           const auto t = tf.lookupTransform(ap.base_frame, scan->header.frame_id, ros::Time(0));
           it = mounts.emplace(scan->header.frame_id, laser_odom::toCPose3D(t.transform)).first;
-        }
-        catch (const tf2::TransformException& e)
-        {
+        } catch (const tf2::TransformException& e) {
           progress.finish();
           std::cerr << "offline: no transform " << ap.base_frame << " -> " << scan->header.frame_id
                     << " in the bag's /tf_static or /tf: " << e.what() << "\n";
@@ -163,8 +143,7 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
 }
 
 int runCarmen(const std::string& in, double no_return, const laser_odom::IcpOdometryParams& params,
-              Outputs& out)
-{
+              Outputs& out) {
   const auto log = laser_odom::readCarmenLog(in);
   std::cerr << "offline: " << log.scans.size() << " FLASER scans (" << log.out_of_order
             << " out of time order, sorted; " << log.duplicates << " duplicate stamps dropped)\n";
@@ -174,8 +153,7 @@ int runCarmen(const std::string& in, double no_return, const laser_odom::IcpOdom
   mrpt::obs::CObservation2DRangeScan obs;
   Progress progress(log.scans.size());
   size_t done = 0;
-  for (const auto& s : log.scans)
-  {
+  for (const auto& s : log.scans) {
     progress.update(++done);
     laser_odom::toObservation(s, no_return, obs);
     out.write(lo.makeOutputs(core.process(s.stamp, obs, s.odom)));
@@ -187,37 +165,31 @@ int runCarmen(const std::string& in, double no_return, const laser_odom::IcpOdom
 }
 }  // namespace
 
-int main(int argc, char** argv)
-{
-  std::map<std::string, std::string> a{{"--scan", "/scan"}, {"--odom", "/odom"},
-                                       {"--no-return-range", "81.0"}};
-  for (int i = 1; i < argc; ++i)
-  {
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> a{
+      {"--scan", "/scan"}, {"--odom", "/odom"}, {"--no-return-range", "81.0"}};
+  for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
-    if (k == "-h" || k == "--help")
-    {
+    if (k == "-h" || k == "--help") {
       usage();
       return 0;
     }
-    static const std::set<std::string> keys{"--bag",     "--carmen",  "--scan",
-                                            "--odom",    "--out-tum", "--out-bag",
-                                            "--params",  "--odom-tum", "--no-return-range"};
-    if (!keys.count(k) || i + 1 >= argc)
-    {
+    static const std::set<std::string> keys{"--bag",    "--carmen",   "--scan",
+                                            "--odom",   "--out-tum",  "--out-bag",
+                                            "--params", "--odom-tum", "--no-return-range"};
+    if (!keys.count(k) || i + 1 >= argc) {
       std::cerr << "offline: unknown option or missing value: " << k << "\n";
       usage();
       return 2;
     }
     a[k] = argv[++i];
   }
-  if ((a.count("--bag") == a.count("--carmen")) || !a.count("--out-tum"))
-  {
+  if ((a.count("--bag") == a.count("--carmen")) || !a.count("--out-tum")) {
     std::cerr << "offline: give exactly one of --bag/--carmen, and --out-tum\n";
     usage();
     return 2;
   }
-  try
-  {
+  try {
     ros::Time::init();
     laser_odom::IcpOdometryParams params;
     if (a.count("--params")) params = laser_odom::loadParamsYaml(a["--params"]);
@@ -225,14 +197,14 @@ int main(int argc, char** argv)
     out.tum.open(a["--out-tum"]);
     if (!out.tum) throw std::runtime_error("cannot write " + a["--out-tum"]);
     if (a.count("--odom-tum")) out.odom_tum.open(a["--odom-tum"]);
-    if (a.count("--out-bag"))
-    {
+    if (a.count("--out-bag")) {
       out.bag = std::make_unique<rosbag::Bag>();
       out.bag->open(a["--out-bag"], rosbag::bagmode::Write);
     }
     const auto t0 = std::chrono::steady_clock::now();
-    int rc = a.count("--bag") ? runBag(a["--bag"], a["--scan"], a["--odom"], params, out)
-                              : runCarmen(a["--carmen"], std::stod(a["--no-return-range"]), params, out);
+    int rc = a.count("--bag")
+                 ? runBag(a["--bag"], a["--scan"], a["--odom"], params, out)
+                 : runCarmen(a["--carmen"], std::stod(a["--no-return-range"]), params, out);
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "offline: " << secs << " s wall (" << (out.scans ? 1e3 * secs / out.scans : 0.0)
@@ -241,9 +213,7 @@ int main(int argc, char** argv)
     std::cerr << "\n";
     if (out.bag) out.bag->close();
     return rc;
-  }
-  catch (const std::exception& e)
-  {
+  } catch (const std::exception& e) {
     std::cerr << "\noffline: " << e.what() << "\n";
     return 1;
   }

@@ -6,29 +6,24 @@
 #include <set>
 #include <sstream>
 
-namespace laser_odom
-{
-namespace
-{
+namespace laser_odom {
+namespace {
 constexpr double kDeg = M_PI / 180.0;
 using P = IcpOdometryParams;
 
-std::string fmt(double v)
-{
+std::string fmt(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
 }
 
-double yamlValue(const P& p, const ParamSpec& s)
-{
+double yamlValue(const P& p, const ParamSpec& s) {
   if (auto d = std::get_if<double P::*>(&s.member)) return p.**d / s.scale;
   return static_cast<double>(p.*std::get<int P::*>(s.member));
 }
 }  // namespace
 
-const std::vector<ParamSpec>& paramSpecs()
-{
+const std::vector<ParamSpec>& paramSpecs() {
   static const std::vector<ParamSpec> specs = {
       {"icp_max_iterations", "-", 1, 1, 1000, &P::icp_max_iterations, "CICP iterations"},
       {"icp_threshold_dist", "m", 1, 0.01, 5.0, &P::icp_threshold_dist,
@@ -66,7 +61,8 @@ const std::vector<ParamSpec>& paramSpecs()
        "largest correction of the odometry guess per scan"},
       {"fallback_cov_inflation", "-", 1, 1.0, 1e6, &P::fallback_cov_inflation,
        "odometry covariance factor in fallback"},
-      {"keyframe_trans", "m", 1, 0.0, 10.0, &P::keyframe_trans, "keyframe distance (0: every scan)"},
+      {"keyframe_trans", "m", 1, 0.0, 10.0, &P::keyframe_trans,
+       "keyframe distance (0: every scan)"},
       {"keyframe_rot", "deg", kDeg, 0.0, 90.0, &P::keyframe_rot, "keyframe rotation"},
       {"keyframe_min_overlap", "-", 1, 0.0, 1.0, &P::keyframe_min_overlap,
        "keyframe when the paired fraction drops below"},
@@ -87,28 +83,24 @@ const std::vector<ParamSpec>& paramSpecs()
   return specs;
 }
 
-const std::vector<std::string>& adapterKeys()
-{
-  static const std::vector<std::string> keys{"map_frame",           "odom_frame",
-                                             "base_frame",          "publish_tf",
-                                             "transform_tolerance", "odom_buffer_duration",
-                                             "max_scan_wait"};
+const std::vector<std::string>& adapterKeys() {
+  static const std::vector<std::string> keys{
+      "map_frame",           "odom_frame",           "base_frame",   "publish_tf",
+      "transform_tolerance", "odom_buffer_duration", "max_scan_wait"};
   return keys;
 }
 
-std::vector<std::string> validate(const IcpOdometryParams& p)
-{
+std::vector<std::string> validate(const IcpOdometryParams& p) {
   std::vector<std::string> errors;
   if (p.icp_algorithm != "classic" && p.icp_algorithm != "lm")
     errors.push_back("laser_odom parameter 'icp_algorithm' = '" + p.icp_algorithm +
                      "' is not one of: classic, lm");
-  for (const auto& s : paramSpecs())
-  {
+  for (const auto& s : paramSpecs()) {
     const double v = yamlValue(p, s);
     if (!std::isfinite(v) || v < s.min || v > s.max)
       errors.push_back("laser_odom parameter '" + std::string(s.key) + "' = " + fmt(v) + " " +
-                       s.unit + " is out of the allowed range [" + fmt(s.min) + ", " +
-                       fmt(s.max) + "] " + s.unit + " (" + s.doc + ")");
+                       s.unit + " is out of the allowed range [" + fmt(s.min) + ", " + fmt(s.max) +
+                       "] " + s.unit + " (" + s.doc + ")");
   }
   if (p.icp_smallest_threshold_dist > p.icp_threshold_dist)
     errors.push_back("laser_odom parameter 'icp_smallest_threshold_dist' = " +
@@ -116,14 +108,13 @@ std::vector<std::string> validate(const IcpOdometryParams& p)
                      " m must not exceed 'icp_threshold_dist' = " + fmt(p.icp_threshold_dist) +
                      " m");
   if (p.min_correspondences > p.min_points)
-    errors.push_back("laser_odom parameter 'min_correspondences' = " +
-                     std::to_string(p.min_correspondences) + " must not exceed 'min_points' = " +
-                     std::to_string(p.min_points));
+    errors.push_back(
+        "laser_odom parameter 'min_correspondences' = " + std::to_string(p.min_correspondences) +
+        " must not exceed 'min_points' = " + std::to_string(p.min_points));
   return errors;
 }
 
-void validateOrThrow(const IcpOdometryParams& p)
-{
+void validateOrThrow(const IcpOdometryParams& p) {
   const auto errors = validate(p);
   if (errors.empty()) return;
   std::string msg;
@@ -131,30 +122,25 @@ void validateOrThrow(const IcpOdometryParams& p)
   throw ParamError(msg);
 }
 
-IcpOdometryParams loadParams(const ParamSource& src)
-{
+IcpOdometryParams loadParams(const ParamSource& src) {
   IcpOdometryParams p;
   std::set<std::string> known{"icp_algorithm"};
   for (const auto& k : adapterKeys()) known.insert(k);
-  for (const auto& s : paramSpecs())
-  {
+  for (const auto& s : paramSpecs()) {
     known.insert(s.key);
     double v = 0.0;
     bool is_int = false;
     if (!src.number(s.key, v, is_int)) continue;
-    if (auto d = std::get_if<double P::*>(&s.member))
-    {
-      p.**d = v * s.scale;
-    }
-    else
-    {
+    if (auto d = std::get_if<double P::*>(&s.member)) {
+      p.** d = v * s.scale;
+    } else {
       if (!is_int || v != std::floor(v))
         throw ParamError("laser_odom parameter '" + std::string(s.key) + "' = " + fmt(v) +
                          " must be an integer in [" + fmt(s.min) + ", " + fmt(s.max) + "]");
       if (v < s.min || v > s.max)  // before the cast, so that a huge value is not wrapped
         throw ParamError("laser_odom parameter '" + std::string(s.key) + "' = " + fmt(v) +
-                         " is out of the allowed range [" + fmt(s.min) + ", " + fmt(s.max) +
-                         "] (" + s.doc + ")");
+                         " is out of the allowed range [" + fmt(s.min) + ", " + fmt(s.max) + "] (" +
+                         s.doc + ")");
       p.*std::get<int P::*>(s.member) = static_cast<int>(v);
     }
   }
@@ -169,15 +155,11 @@ IcpOdometryParams loadParams(const ParamSource& src)
   return p;
 }
 
-IcpOdometryParams loadParamsYaml(const std::string& path)
-{
+IcpOdometryParams loadParamsYaml(const std::string& path) {
   YAML::Node root;
-  try
-  {
+  try {
     root = YAML::LoadFile(path);
-  }
-  catch (const std::exception& e)
-  {
+  } catch (const std::exception& e) {
     throw ParamError("cannot read laser_odom parameters from '" + path + "': " + e.what());
   }
   if (!root.IsMap()) throw ParamError("'" + path + "' is not a YAML map of laser_odom parameters");
@@ -185,12 +167,9 @@ IcpOdometryParams loadParamsYaml(const std::string& path)
   src.number = [&](const std::string& key, double& v, bool& is_int) {
     if (!root[key]) return false;
     const std::string s = root[key].Scalar();
-    try
-    {
+    try {
       v = root[key].as<double>();
-    }
-    catch (const std::exception&)
-    {
+    } catch (const std::exception&) {
       throw ParamError("laser_odom parameter '" + key + "' = '" + s + "' is not a number");
     }
     is_int = s.find_first_of(".eEnN") == std::string::npos;
@@ -209,11 +188,11 @@ IcpOdometryParams loadParamsYaml(const std::string& path)
   return loadParams(src);
 }
 
-std::string describe(const IcpOdometryParams& p)
-{
+std::string describe(const IcpOdometryParams& p) {
   std::ostringstream os;
   os << "icp_algorithm: " << p.icp_algorithm << "\n";
-  for (const auto& s : paramSpecs()) os << s.key << ": " << yamlValue(p, s) << " " << s.unit << "\n";
+  for (const auto& s : paramSpecs())
+    os << s.key << ": " << yamlValue(p, s) << " " << s.unit << "\n";
   return os.str();
 }
 }  // namespace laser_odom

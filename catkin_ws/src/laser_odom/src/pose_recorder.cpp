@@ -2,10 +2,8 @@
 
 #include <cmath>
 
-namespace laser_odom
-{
-bool OdomBuffer::add(double t, const Pose2D& pose)
-{
+namespace laser_odom {
+bool OdomBuffer::add(double t, const Pose2D& pose) {
   if (!std::isfinite(t) || !std::isfinite(pose.x) || !std::isfinite(pose.y) ||
       !std::isfinite(pose.yaw))
     return false;
@@ -15,26 +13,22 @@ bool OdomBuffer::add(double t, const Pose2D& pose)
   return true;
 }
 
-bool OdomBuffer::at(double t, Pose2D& out) const
-{
+bool OdomBuffer::at(double t, Pose2D& out) const {
   if (buf_.empty() || t < buf_.front().first || t > buf_.back().first) return false;
-  if (buf_.size() == 1)
-  {
+  if (buf_.size() == 1) {
     out = buf_.front().second;
     return true;
   }
   // binary search for the first entry with time >= t
   size_t lo = 0, hi = buf_.size() - 1;
-  while (lo < hi)
-  {
+  while (lo < hi) {
     const size_t mid = (lo + hi) / 2;
     if (buf_[mid].first < t)
       lo = mid + 1;
     else
       hi = mid;
   }
-  if (lo == 0)
-  {
+  if (lo == 0) {
     out = buf_.front().second;
     return true;
   }
@@ -44,12 +38,10 @@ bool OdomBuffer::at(double t, Pose2D& out) const
   return true;
 }
 
-std::vector<RecordedPose> PoseRecorder::add(double t, const Pose2D& pose)
-{
+std::vector<RecordedPose> PoseRecorder::add(double t, const Pose2D& pose) {
   std::vector<RecordedPose> out;
   if (!std::isfinite(t)) return out;
-  if (!started_)
-  {
+  if (!started_) {
     started_ = true;
     t0_ = t;
     next_k_ = 1;
@@ -59,8 +51,7 @@ std::vector<RecordedPose> PoseRecorder::add(double t, const Pose2D& pose)
     return out;
   }
   if (t <= last_t_) return out;
-  for (;;)
-  {
+  for (;;) {
     const double tk = t0_ + static_cast<double>(next_k_) * period_;
     if (tk > t) break;
     const double s = (tk - last_t_) / (t - last_t_);

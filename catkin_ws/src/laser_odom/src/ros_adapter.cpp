@@ -11,10 +11,8 @@
 #include <set>
 #include <sstream>
 
-namespace laser_odom
-{
-std::vector<std::string> validate(const AdapterParams& p)
-{
+namespace laser_odom {
+std::vector<std::string> validate(const AdapterParams& p) {
   std::vector<std::string> e;
   auto frame = [&](const char* key, const std::string& v) {
     if (v.empty() || v.find(' ') != std::string::npos || v[0] == '/')
@@ -25,8 +23,7 @@ std::vector<std::string> validate(const AdapterParams& p)
   frame("odom_frame", p.odom_frame);
   frame("base_frame", p.base_frame);
   auto range = [&](const char* key, double v, double lo, double hi) {
-    if (!std::isfinite(v) || v < lo || v > hi)
-    {
+    if (!std::isfinite(v) || v < lo || v > hi) {
       std::ostringstream os;
       os << "laser_odom parameter '" << key << "' = " << v << " s is out of the allowed range ["
          << lo << ", " << hi << "] s";
@@ -41,24 +38,20 @@ std::vector<std::string> validate(const AdapterParams& p)
   return e;
 }
 
-void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core, AdapterParams& adapter)
-{
+void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core,
+                       AdapterParams& adapter) {
   const std::string ns = pnh.getNamespace() + "/";
   ParamSource src;
   src.number = [&](const std::string& key, double& v, bool& is_int) {
     XmlRpc::XmlRpcValue x;
     if (!pnh.getParam(key, x)) return false;
-    if (x.getType() == XmlRpc::XmlRpcValue::TypeInt)
-    {
+    if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) {
       v = static_cast<int>(x);
       is_int = true;
-    }
-    else if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble)
-    {
+    } else if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
       v = static_cast<double>(x);
       is_int = false;
-    }
-    else
+    } else
       throw ParamError("laser_odom parameter '" + key + "' = " + x.toXml() + " is not a number");
     return true;
   };
@@ -73,8 +66,7 @@ void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core, Adap
   src.keys = [&]() {
     std::vector<std::string> names, keys;
     ros::param::getParamNames(names);
-    for (const auto& n : names)
-    {
+    for (const auto& n : names) {
       if (n.compare(0, ns.size(), ns) != 0) continue;
       const std::string k = n.substr(ns.size());
       if (k.find('/') != std::string::npos) continue;
@@ -94,8 +86,7 @@ void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core, Adap
   get_string("odom_frame", adapter.odom_frame);
   get_string("base_frame", adapter.base_frame);
   XmlRpc::XmlRpcValue b;
-  if (pnh.getParam("publish_tf", b))
-  {
+  if (pnh.getParam("publish_tf", b)) {
     if (b.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
       throw ParamError("laser_odom parameter 'publish_tf' is not a boolean");
     adapter.publish_tf = static_cast<bool>(b);
@@ -104,17 +95,16 @@ void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core, Adap
   get_double("odom_buffer_duration", adapter.odom_buffer_duration);
   get_double("max_scan_wait", adapter.max_scan_wait);
   const auto errors = validate(adapter);
-  if (!errors.empty())
-  {
+  if (!errors.empty()) {
     std::string msg;
     for (const auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
     throw ParamError(msg);
   }
 }
 
-std::string convertScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CPose3D& laser_in_base,
-                        mrpt::obs::CObservation2DRangeScan& out)
-{
+std::string convertScan(const sensor_msgs::LaserScan& msg,
+                        const mrpt::poses::CPose3D& laser_in_base,
+                        mrpt::obs::CObservation2DRangeScan& out) {
   const size_t n = msg.ranges.size();
   if (n < 2) return "scan has " + std::to_string(n) + " ranges (at least 2 needed)";
   if (!std::isfinite(msg.angle_min) || !std::isfinite(msg.angle_increment) ||
@@ -128,8 +118,7 @@ std::string convertScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CP
   // counter-clockwise; the centre offset goes into the sensor pose.
   sensor_msgs::LaserScan m = msg;
   double centre = msg.angle_min + 0.5 * span;
-  if (msg.angle_increment < 0.0f)
-    std::reverse(m.ranges.begin(), m.ranges.end());
+  if (msg.angle_increment < 0.0f) std::reverse(m.ranges.begin(), m.ranges.end());
   m.angle_increment = static_cast<float>(std::abs(span) / static_cast<double>(n - 1));
   m.angle_min = static_cast<float>(-0.5 * std::abs(span));
   m.angle_max = -m.angle_min;
@@ -138,8 +127,7 @@ std::string convertScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CP
   if (out.getScanSize() != n) return "fromROS returned a scan of another size";
   // fromROS maps MRPT index i to ROS index floor(i * step / step): guard against the float
   // rounding that could turn i into i - 1 by re-copying the ranges in order.
-  for (size_t i = 0; i < n; ++i)
-  {
+  for (size_t i = 0; i < n; ++i) {
     const float r = m.ranges[i];
     out.setScanRange(i, r);
     out.setScanRangeValidity(i, std::isfinite(r) && r >= m.range_min && r < m.range_max);
@@ -147,8 +135,7 @@ std::string convertScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CP
   return "";
 }
 
-mrpt::poses::CPose3D toCPose3D(const geometry_msgs::Transform& t)
-{
+mrpt::poses::CPose3D toCPose3D(const geometry_msgs::Transform& t) {
   geometry_msgs::Pose p;
   p.position.x = t.translation.x;
   p.position.y = t.translation.y;
@@ -157,10 +144,11 @@ mrpt::poses::CPose3D toCPose3D(const geometry_msgs::Transform& t)
   return mrpt::ros1bridge::fromROS(p);
 }
 
-Pose2D toPose2D(const geometry_msgs::Pose& p) { return Pose2D(p.position.x, p.position.y, tf2::getYaw(p.orientation)); }
+Pose2D toPose2D(const geometry_msgs::Pose& p) {
+  return Pose2D(p.position.x, p.position.y, tf2::getYaw(p.orientation));
+}
 
-geometry_msgs::Pose toPoseMsg(const Pose2D& p)
-{
+geometry_msgs::Pose toPoseMsg(const Pose2D& p) {
   geometry_msgs::Pose m;
   m.position.x = p.x;
   m.position.y = p.y;
@@ -175,31 +163,29 @@ LaserOdomRos::LaserOdomRos(const IcpOdometryParams& core, const AdapterParams& a
       params_(adapter),
       core_(core),
       odom_(adapter.odom_buffer_duration),
-      recorder_(core.record_period)
-{
+      recorder_(core.record_period) {
   const auto errors = validate(adapter);
   if (!errors.empty()) throw ParamError(errors.front());
 }
 
-std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg)
-{
+std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg) {
   const double t = msg.header.stamp.toSec();
   const auto& q = msg.pose.pose.orientation;
   const double qn = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "odometry has a non-unit orientation";
   const Pose2D p = toPose2D(msg.pose.pose);
   if (!odom_.add(t, p))
-    return "odometry at t=" + std::to_string(t) + " s is not finite or not newer than t=" +
-           std::to_string(odom_.newest()) + " s";
+    return "odometry at t=" + std::to_string(t) +
+           " s is not finite or not newer than t=" + std::to_string(odom_.newest()) + " s";
   return "";
 }
 
 std::string LaserOdomRos::addScan(const sensor_msgs::LaserScan& msg,
-                                  const mrpt::poses::CPose3D& laser_in_base)
-{
+                                  const mrpt::poses::CPose3D& laser_in_base) {
   Pending p;
   p.stamp = msg.header.stamp.toSec();
-  if (!scans_.empty() && p.stamp <= scans_.back().stamp) return "scan is not newer than the last one";
+  if (!scans_.empty() && p.stamp <= scans_.back().stamp)
+    return "scan is not newer than the last one";
   if (prev_ && p.stamp <= prev_->stamp) return "scan is not newer than the last processed one";
   const std::string err = convertScan(msg, laser_in_base, p.obs);
   if (!err.empty()) return err;
@@ -207,13 +193,11 @@ std::string LaserOdomRos::addScan(const sensor_msgs::LaserScan& msg,
   return "";
 }
 
-bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out)
-{
+bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   if (scans_.empty()) return false;
   Pending& s = scans_.front();
   Pose2D odom;
-  if (odom_.at(s.stamp, odom))
-  {
+  if (odom_.at(s.stamp, odom)) {
     out.push_back(makeOutputs(core_.process(s.stamp, s.obs, odom)));
     scans_.pop_front();
     return true;
@@ -221,8 +205,7 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out)
   const bool too_old = !odom_.empty() && s.stamp < odom_.oldest();
   const bool waited = !odom_.empty() && odom_.newest() - s.stamp > params_.max_scan_wait;
   const bool newest_scan_late = scans_.back().stamp - s.stamp > params_.max_scan_wait;
-  if (too_old || waited || newest_scan_late || final_flush)
-  {
+  if (too_old || waited || newest_scan_late || final_flush) {
     ++dropped_;
     scans_.pop_front();
     return true;
@@ -230,26 +213,21 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out)
   return false;  // wait for odometry
 }
 
-std::vector<ScanOutputs> LaserOdomRos::processReady()
-{
+std::vector<ScanOutputs> LaserOdomRos::processReady() {
   std::vector<ScanOutputs> out;
-  while (processOne(false, out))
-  {
+  while (processOne(false, out)) {
   }
   return out;
 }
 
-std::vector<ScanOutputs> LaserOdomRos::flush()
-{
+std::vector<ScanOutputs> LaserOdomRos::flush() {
   std::vector<ScanOutputs> out;
-  while (processOne(true, out))
-  {
+  while (processOne(true, out)) {
   }
   return out;
 }
 
-ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e)
-{
+ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
   ScanOutputs o;
   o.estimate = e;
   const ros::Time stamp(e.stamp);
@@ -262,8 +240,7 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e)
   for (int r = 0; r < 3; ++r)
     for (int k = 0; k < 3; ++k) c[idx[r] * 6 + idx[k]] = e.covariance(r, k);
   c[2 * 6 + 2] = c[3 * 6 + 3] = c[4 * 6 + 4] = 1e-9;  // planar: z, roll, pitch held at 0
-  if (prev_ && e.stamp > prev_->stamp)
-  {
+  if (prev_ && e.stamp > prev_->stamp) {
     const double dt = e.stamp - prev_->stamp;
     // twist of base_link from the odometry increment: the laser corrects the pose, and
     // differentiating its sub-millimetre corrections at 75 Hz would only add noise
@@ -271,7 +248,8 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e)
     o.odom.twist.twist.linear.x = d.x / dt;
     o.odom.twist.twist.linear.y = d.y / dt;
     o.odom.twist.twist.angular.z = d.yaw / dt;
-    const Eigen::Matrix3d q = core_.odomIncrementCovariance(between(prev_->odom, e.odom)) / (dt * dt);
+    const Eigen::Matrix3d q =
+        core_.odomIncrementCovariance(between(prev_->odom, e.odom)) / (dt * dt);
     auto& tc = o.odom.twist.covariance;
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) tc[idx[r] * 6 + idx[k]] = q(r, k);
@@ -289,8 +267,7 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e)
   o.map_to_odom.transform.translation.y = pm.position.y;
   o.map_to_odom.transform.rotation = pm.orientation;
 
-  for (const auto& r : recorder_.add(e.stamp, e.pose))
-  {
+  for (const auto& r : recorder_.add(e.stamp, e.pose)) {
     geometry_msgs::PoseStamped ps;
     ps.header.stamp = ros::Time(r.stamp);
     ps.header.frame_id = params_.map_frame;

@@ -12,10 +12,8 @@
 #include "laser_odom/ros_adapter.h"
 #include "synthetic_world.h"
 
-int main(int argc, char** argv)
-{
-  if (argc < 2)
-  {
+int main(int argc, char** argv) {
+  if (argc < 2) {
     std::cerr << "usage: make_fixture OUT.bag [duration_s] [seed]\n";
     return 2;
   }
@@ -47,13 +45,11 @@ int main(int argc, char** argv)
   const int every_odom = 30, every_gt = 10;  // [ms]
   int scans = 0;
   double next_scan = 0.0;
-  for (size_t k = 0; k < samples.size(); ++k)
-  {
+  for (size_t k = 0; k < samples.size(); ++k) {
     const auto& s = samples[k];
     const ros::Time stamp(t_start + s.t);
     const int ms = static_cast<int>(k);  // dt = 1 ms
-    if (ms % every_gt == 0)
-    {
+    if (ms % every_gt == 0) {
       nav_msgs::Odometry gt;
       gt.header.stamp = stamp;
       gt.header.frame_id = "map";
@@ -61,8 +57,7 @@ int main(int argc, char** argv)
       gt.pose.pose = laser_odom::toPoseMsg(s.truth);
       bag.write("/ground_truth/base_link", stamp, gt);
     }
-    if (ms % every_odom == 0)
-    {
+    if (ms % every_odom == 0) {
       nav_msgs::Odometry od;
       od.header.stamp = stamp;
       od.header.frame_id = "odom";
@@ -79,8 +74,7 @@ int main(int argc, char** argv)
       tf.transforms.push_back(t);
       bag.write("/tf", stamp, tf);
     }
-    if (s.t + 1e-9 >= next_scan)
-    {
+    if (s.t + 1e-9 >= next_scan) {
       next_scan += 1.0 / 75.0;
       sensor_msgs::LaserScan sc;
       sc.header.stamp = stamp;

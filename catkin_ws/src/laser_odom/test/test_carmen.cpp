@@ -1,58 +1,50 @@
 // CARMEN reader and the real SICK data of ../shared/data (Intel Research Lab slice).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <fstream>
 #include <set>
-#include <sys/stat.h>
 
 #include "laser_odom/carmen_reader.h"
 #include "laser_odom/icp_odometry.h"
 
-namespace
-{
+namespace {
 const std::string kLog = std::string(SHARED_DATA_DIR) + "/intel_lab_room_slice.log";
 
-bool exists(const std::string& f)
-{
+bool exists(const std::string& f) {
   struct stat st;
   return stat(f.c_str(), &st) == 0;
 }
 
 /// Occupied cells of `cell` [m] hit by the scans drawn from `poses`: a consistent map is crisp.
 size_t occupiedCells(const laser_odom::CarmenLog& log, const std::vector<laser_odom::Pose2D>& poses,
-                     double cell)
-{
+                     double cell) {
   std::set<std::pair<long, long>> cells;
   mrpt::obs::CObservation2DRangeScan obs;
-  for (size_t k = 0; k < log.scans.size(); ++k)
-  {
+  for (size_t k = 0; k < log.scans.size(); ++k) {
     laser_odom::toObservation(log.scans[k], 81.0, obs);
     laser_odom::ScanPoints pts;
     laser_odom::scanToPoints(obs, 1, 0.0, pts);
     const auto& xs = pts.map.getPointsBufferRef_x();
     const auto& ys = pts.map.getPointsBufferRef_y();
-    for (size_t i = 0; i < xs.size(); ++i)
-    {
+    for (size_t i = 0; i < xs.size(); ++i) {
       const laser_odom::Pose2D w = poses[k] * laser_odom::Pose2D(xs[i], ys[i], 0.0);
-      cells.insert({static_cast<long>(std::floor(w.x / cell)), static_cast<long>(std::floor(w.y / cell))});
+      cells.insert(
+          {static_cast<long>(std::floor(w.x / cell)), static_cast<long>(std::floor(w.y / cell))});
     }
   }
   return cells.size();
 }
 }  // namespace
 
-TEST(Carmen, MalformedLinesAreReportedWithTheirLineNumber)
-{
+TEST(Carmen, MalformedLinesAreReportedWithTheirLineNumber) {
   const std::string f = "/tmp/laser_odom_bad_carmen.log";
   std::ofstream(f) << "# comment\nPARAM robot x\nFLASER 3 1.0 2.0\n";
-  try
-  {
+  try {
     laser_odom::readCarmenLog(f);
     ADD_FAILURE() << "accepted a truncated FLASER line";
-  }
-  catch (const laser_odom::CarmenError& e)
-  {
+  } catch (const laser_odom::CarmenError& e) {
     EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
   }
   std::ofstream(f) << "FLASER 3 1.0 2.0 81.83 0 0 0 1 2 0.5 5.0 host 7.0\n"
@@ -70,8 +62,7 @@ TEST(Carmen, MalformedLinesAreReportedWithTheirLineNumber)
   std::remove(f.c_str());
 }
 
-TEST(Carmen, RealIntelLabSliceGivesAConsistentMap)
-{
+TEST(Carmen, RealIntelLabSliceGivesAConsistentMap) {
   if (!exists(kLog)) GTEST_SKIP() << "real data not found at " << kLog << " (../shared/data)";
   const auto log = laser_odom::readCarmenLog(kLog);
   ASSERT_EQ(log.scans.size(), 359u);
@@ -81,11 +72,11 @@ TEST(Carmen, RealIntelLabSliceGivesAConsistentMap)
   std::vector<laser_odom::Pose2D> corrected, odom;
   int ok = 0;
   const laser_odom::Pose2D odom0 = log.scans.front().odom;
-  for (const auto& s : log.scans)
-  {
+  for (const auto& s : log.scans) {
     laser_odom::toObservation(s, 81.0, obs);
     const auto e = lo.process(s.stamp, obs, s.odom);
-    ok += e.status == laser_odom::MatchStatus::kOk || e.status == laser_odom::MatchStatus::kDegenerate;
+    ok += e.status == laser_odom::MatchStatus::kOk ||
+          e.status == laser_odom::MatchStatus::kDegenerate;
     corrected.push_back(e.pose);
     odom.push_back(laser_odom::between(odom0, s.odom));
   }

@@ -13,28 +13,25 @@ using laser_odom::IcpOdometryParams;
 using laser_odom::MatchStatus;
 using laser_odom::Pose2D;
 
-namespace
-{
+namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 mrpt::obs::CObservation2DRangeScan scanAt(const synth::World& w, const Pose2D& robot,
-                                          const synth::LaserModel& m, std::mt19937& rng)
-{
+                                          const synth::LaserModel& m, std::mt19937& rng) {
   mrpt::obs::CObservation2DRangeScan obs;
   synth::toObservation(synth::simulateRanges(w, robot, m, rng), m, obs);
   return obs;
 }
 
 double transErr(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-double yawErr(const Pose2D& a, const Pose2D& b) { return std::abs(laser_odom::wrapAngle(a.yaw - b.yaw)); }
+double yawErr(const Pose2D& a, const Pose2D& b) {
+  return std::abs(laser_odom::wrapAngle(a.yaw - b.yaw));
+}
 }  // namespace
 
-class KnownTransform : public ::testing::TestWithParam<std::string>
-{
-};
+class KnownTransform : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(KnownTransform, RecoveredWithinMillimetres)
-{
+TEST_P(KnownTransform, RecoveredWithinMillimetres) {
   IcpOdometryParams p;
   p.icp_algorithm = GetParam();
   p.keyframe_trans = 5.0;  // keep the first scan as the reference
@@ -46,11 +43,10 @@ TEST_P(KnownTransform, RecoveredWithinMillimetres)
   m.dropout = 0.0;
   std::mt19937 rng(1);
   const Pose2D start(0.5, 0.2, 10 * kDeg);
-  const std::vector<Pose2D> motions = {{0.10, 0.0, 0.0},      {0.15, -0.05, 3 * kDeg},
+  const std::vector<Pose2D> motions = {{0.10, 0.0, 0.0},        {0.15, -0.05, 3 * kDeg},
                                        {0.05, 0.08, -5 * kDeg}, {-0.12, 0.03, 8 * kDeg},
-                                       {0.20, 0.10, 0.0},      {0.0, 0.0, 12 * kDeg}};
-  for (const auto& d : motions)
-  {
+                                       {0.20, 0.10, 0.0},       {0.0, 0.0, 12 * kDeg}};
+  for (const auto& d : motions) {
     IcpOdometry lo(p);
     lo.process(0.0, scanAt(world, start, m, rng), Pose2D());
     // odometry off by 3 cm and 1.5 deg: the matcher must recover the true motion
@@ -67,8 +63,7 @@ TEST_P(KnownTransform, RecoveredWithinMillimetres)
 }
 INSTANTIATE_TEST_SUITE_P(Algorithms, KnownTransform, ::testing::Values("classic", "lm"));
 
-TEST(ScanToPoints, InvalidRangesAreSkipped)
-{
+TEST(ScanToPoints, InvalidRangesAreSkipped) {
   synth::LaserModel m;
   m.beams = 9;
   std::vector<float> r = {1.0f,
@@ -100,8 +95,7 @@ TEST(ScanToPoints, InvalidRangesAreSkipped)
   EXPECT_EQ(pts.map.size(), 2u);
 }
 
-TEST(IcpOdometry, StandingStillGivesNoDrift)
-{
+TEST(IcpOdometry, StandingStillGivesNoDrift) {
   IcpOdometryParams p;
   const synth::World world = synth::roomWorld();
   synth::LaserModel m;  // 1 cm noise, 1 % dropouts
@@ -111,8 +105,7 @@ TEST(IcpOdometry, StandingStillGivesNoDrift)
   Estimate e;
   Pose2D odom;
   double worst = 0.0, worst_yaw = 0.0, late_sum = 0.0;
-  for (int k = 0; k < 400; ++k)
-  {
+  for (int k = 0; k < 400; ++k) {
     // the odometry creeps while standing (gyro-like drift of 0.01 deg and 0.1 mm per scan)
     odom = odom * Pose2D(0.0001, 0.0, 0.01 * kDeg);
     e = lo.process(k / 75.0, scanAt(world, at, m, rng), k == 0 ? Pose2D() : odom);
@@ -131,15 +124,15 @@ TEST(IcpOdometry, StandingStillGivesNoDrift)
   clean.dropout = 0.0;
   IcpOdometry still(p);
   Estimate s;
-  for (int k = 0; k < 100; ++k) s = still.process(k / 75.0, scanAt(world, at, clean, rng), Pose2D());
+  for (int k = 0; k < 100; ++k)
+    s = still.process(k / 75.0, scanAt(world, at, clean, rng), Pose2D());
   EXPECT_LT(s.pose.norm(), 1e-5);
   EXPECT_EQ(lo.keyframes(), 1);  // matched against the same keyframe throughout
   // while odometry alone drifted by 4 deg
   EXPECT_GT(std::abs(odom.yaw), 3.9 * kDeg);
 }
 
-TEST(IcpOdometry, CorridorGivesLargeCovarianceAlongItAndNoJump)
-{
+TEST(IcpOdometry, CorridorGivesLargeCovarianceAlongItAndNoJump) {
   IcpOdometryParams p;
   const synth::World world = synth::corridorWorld();
   synth::LaserModel m;
@@ -149,8 +142,7 @@ TEST(IcpOdometry, CorridorGivesLargeCovarianceAlongItAndNoJump)
   Pose2D truth, odom, prev_est;
   Estimate e = lo.process(0.0, scanAt(world, truth, m, rng), odom);
   int degenerate = 0;
-  for (int k = 1; k <= 150; ++k)
-  {
+  for (int k = 1; k <= 150; ++k) {
     const Pose2D step(0.01, 0.0, 0.0);
     truth = truth * step;
     odom = odom * Pose2D(0.0105, 0.0, 0.0);  // odometry over-reads by 5 %
@@ -173,8 +165,7 @@ TEST(IcpOdometry, CorridorGivesLargeCovarianceAlongItAndNoJump)
   const synth::World rw = synth::roomWorld();
   Pose2D t2, o2;
   Estimate r = room.process(0.0, scanAt(rw, t2, m, rng), o2);
-  for (int k = 1; k <= 150; ++k)
-  {
+  for (int k = 1; k <= 150; ++k) {
     t2 = t2 * Pose2D(0.01, 0.0, 0.0);
     o2 = o2 * Pose2D(0.0105, 0.0, 0.0);
     r = room.process(k / 75.0, scanAt(rw, t2, m, rng), o2);
@@ -183,8 +174,7 @@ TEST(IcpOdometry, CorridorGivesLargeCovarianceAlongItAndNoJump)
   EXPECT_GT(e.covariance(0, 0), 10.0 * r.covariance(0, 0));
 }
 
-TEST(IcpOdometry, FallsBackOnOdometryWithInflatedCovarianceAndNoJump)
-{
+TEST(IcpOdometry, FallsBackOnOdometryWithInflatedCovarianceAndNoJump) {
   IcpOdometryParams p;
   const synth::World world = synth::roomWorld();
   synth::LaserModel m;
@@ -193,8 +183,7 @@ TEST(IcpOdometry, FallsBackOnOdometryWithInflatedCovarianceAndNoJump)
   Pose2D truth, odom;
   double t = 0.0;
   Estimate e = lo.process(t, scanAt(world, truth, m, rng), odom);
-  for (int k = 0; k < 10; ++k)
-  {
+  for (int k = 0; k < 10; ++k) {
     truth = truth * Pose2D(0.01, 0, 0.002);
     odom = odom * Pose2D(0.01, 0, 0.002);
     e = lo.process(t += 0.02, scanAt(world, truth, m, rng), odom);
@@ -226,8 +215,7 @@ TEST(IcpOdometry, FallsBackOnOdometryWithInflatedCovarianceAndNoJump)
   EXPECT_NE(e.status, MatchStatus::kFallback) << e.detail;
 }
 
-TEST(IcpOdometry, RefusesScansOutOfTimeOrderAndNonFiniteInput)
-{
+TEST(IcpOdometry, RefusesScansOutOfTimeOrderAndNonFiniteInput) {
   IcpOdometry lo{IcpOdometryParams()};
   const synth::World world = synth::roomWorld();
   synth::LaserModel m;
@@ -238,8 +226,7 @@ TEST(IcpOdometry, RefusesScansOutOfTimeOrderAndNonFiniteInput)
                std::invalid_argument);
 }
 
-TEST(IcpOdometry, LaneExperimentMeetsTheAccuracyBound)
-{
+TEST(IcpOdometry, LaneExperimentMeetsTheAccuracyBound) {
   const synth::World world = synth::laneWorld();
   synth::LaserModel m;
   std::mt19937 rng(11);
@@ -249,8 +236,7 @@ TEST(IcpOdometry, LaneExperimentMeetsTheAccuracyBound)
   double se_t = 0, se_a = 0, so_t = 0, so_a = 0;
   int n = 0, fallbacks = 0, degenerate = 0;
   double next = 0.0;
-  for (const auto& s : samples)
-  {
+  for (const auto& s : samples) {
     if (s.t + 1e-9 < next) continue;
     next += 1.0 / 75.0;
     const Estimate e = lo.process(s.t, scanAt(world, s.truth, m, rng), s.odom);
@@ -266,9 +252,9 @@ TEST(IcpOdometry, LaneExperimentMeetsTheAccuracyBound)
   const double odom_t = std::sqrt(so_t / n), odom_a = std::sqrt(so_a / n) / kDeg;
   RecordProperty("rmse_trans_m", std::to_string(rmse_t));
   RecordProperty("rmse_yaw_deg", std::to_string(rmse_a));
-  std::cout << "lane: laser_odom RMSE " << rmse_t << " m " << rmse_a << " deg; odometry "
-            << odom_t << " m " << odom_a << " deg; " << n << " scans, " << fallbacks
-            << " fallbacks, " << degenerate << " degenerate\n";
+  std::cout << "lane: laser_odom RMSE " << rmse_t << " m " << rmse_a << " deg; odometry " << odom_t
+            << " m " << odom_a << " deg; " << n << " scans, " << fallbacks << " fallbacks, "
+            << degenerate << " degenerate\n";
   EXPECT_LE(rmse_t, 0.03);
   EXPECT_LE(rmse_a, 0.5);
   EXPECT_GE(odom_t, 10.0 * rmse_t);
@@ -276,8 +262,7 @@ TEST(IcpOdometry, LaneExperimentMeetsTheAccuracyBound)
   EXPECT_EQ(fallbacks, 0);
 }
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

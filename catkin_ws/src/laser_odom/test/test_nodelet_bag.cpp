@@ -14,17 +14,14 @@
 
 #include "laser_odom/pose2d.h"
 
-namespace
-{
+namespace {
 using laser_odom::Pose2D;
 
-Pose2D toPose(const geometry_msgs::Pose& p)
-{
+Pose2D toPose(const geometry_msgs::Pose& p) {
   return Pose2D(p.position.x, p.position.y, tf2::getYaw(p.orientation));
 }
 
-struct Recorder
-{
+struct Recorder {
   std::mutex m;
   std::map<double, Pose2D> gt;
   std::vector<std::pair<double, Pose2D>> est;
@@ -33,8 +30,7 @@ struct Recorder
 };
 }  // namespace
 
-TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms)
-{
+TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms) {
   ros::NodeHandle nh, pnh("~");
   double duration = 20.0, max_t = 0.03, max_yaw_deg = 0.5, period = 0.27;
   pnh.getParam("duration", duration);
@@ -47,23 +43,22 @@ TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms)
                                                std::lock_guard<std::mutex> l(r.m);
                                                r.gt[m->header.stamp.toSec()] = toPose(m->pose.pose);
                                              });
-  auto s2 = nh.subscribe<nav_msgs::Odometry>("/laser_odom/odom", 1000,
-                                             [&](const nav_msgs::Odometry::ConstPtr& m) {
-                                               std::lock_guard<std::mutex> l(r.m);
-                                               EXPECT_EQ(m->header.frame_id, "map");
-                                               EXPECT_EQ(m->child_frame_id, "base_link");
-                                               // the first scan defines map: zero covariance
-                                               if (!r.est.empty())
-                                               {
-                                                 EXPECT_GT(m->pose.covariance[0], 0.0);
-                                               }
-                                               r.est.emplace_back(m->header.stamp.toSec(), toPose(m->pose.pose));
-                                             });
-  auto s3 = nh.subscribe<geometry_msgs::PoseStamped>("/recorded_pose", 1000,
-                                                     [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
-                                                       std::lock_guard<std::mutex> l(r.m);
-                                                       r.record_stamps.push_back(m->header.stamp.toSec());
-                                                     });
+  auto s2 = nh.subscribe<nav_msgs::Odometry>(
+      "/laser_odom/odom", 1000, [&](const nav_msgs::Odometry::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(r.m);
+        EXPECT_EQ(m->header.frame_id, "map");
+        EXPECT_EQ(m->child_frame_id, "base_link");
+        // the first scan defines map: zero covariance
+        if (!r.est.empty()) {
+          EXPECT_GT(m->pose.covariance[0], 0.0);
+        }
+        r.est.emplace_back(m->header.stamp.toSec(), toPose(m->pose.pose));
+      });
+  auto s3 = nh.subscribe<geometry_msgs::PoseStamped>(
+      "/recorded_pose", 1000, [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(r.m);
+        r.record_stamps.push_back(m->header.stamp.toSec());
+      });
   auto s4 = nh.subscribe<std_msgs::String>("/laser_odom/status", 100,
                                            [&](const std_msgs::String::ConstPtr& m) {
                                              std::lock_guard<std::mutex> l(r.m);
@@ -79,25 +74,20 @@ TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms)
   double first = -1.0;
   bool tf_ok = false;
   double tf_err = 1e9;
-  while (ros::WallTime::now() < give_up)
-  {
+  while (ros::WallTime::now() < give_up) {
     ros::WallDuration(0.2).sleep();
     std::lock_guard<std::mutex> l(r.m);
     if (r.est.empty()) continue;
     if (first < 0.0) first = r.est.front().first;
     const auto& last = r.est.back();
-    if (!tf_ok && last.first - first > 5.0)
-    {
-      try
-      {
+    if (!tf_ok && last.first - first > 5.0) {
+      try {
         // map -> base_link through map -> odom (laser_odom) and odom -> base_link (bag)
         const auto t = tf.lookupTransform("map", "base_link", ros::Time(last.first));
         tf_err = std::hypot(t.transform.translation.x - last.second.x,
                             t.transform.translation.y - last.second.y);
         tf_ok = true;
-      }
-      catch (const tf2::TransformException& e)
-      {
+      } catch (const tf2::TransformException& e) {
         ROS_WARN_THROTTLE(1.0, "test: %s", e.what());
       }
     }
@@ -109,14 +99,13 @@ TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms)
   ASSERT_GT(r.gt.size(), 1000u);
   double se_t = 0.0, se_a = 0.0;
   int n = 0;
-  for (const auto& [t, p] : r.est)
-  {
+  for (const auto& [t, p] : r.est) {
     auto hi = r.gt.lower_bound(t);
     if (hi == r.gt.end() || hi == r.gt.begin()) continue;
     auto lo = std::prev(hi);
     if (hi->first - lo->first > 0.05) continue;
-    const Pose2D g = laser_odom::interpolate(lo->second, hi->second,
-                                             (t - lo->first) / (hi->first - lo->first));
+    const Pose2D g =
+        laser_odom::interpolate(lo->second, hi->second, (t - lo->first) / (hi->first - lo->first));
     se_t += std::pow(std::hypot(p.x - g.x, p.y - g.y), 2);
     se_a += std::pow(laser_odom::wrapAngle(p.yaw - g.yaw), 2);
     ++n;
@@ -138,8 +127,7 @@ TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms)
   EXPECT_LT(tf_err, 0.02);
 }
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_nodelet_bag");
   return RUN_ALL_TESTS();

@@ -11,10 +11,8 @@
 using laser_odom::IcpOdometryParams;
 using laser_odom::ParamError;
 
-namespace
-{
-std::string writeTemp(const std::string& text)
-{
+namespace {
+std::string writeTemp(const std::string& text) {
   char name[] = "/tmp/laser_odom_paramsXXXXXX";
   const int fd = mkstemp(name);
   close(fd);
@@ -23,8 +21,7 @@ std::string writeTemp(const std::string& text)
 }
 }  // namespace
 
-TEST(Params, DefaultsAndShippedYamlAreValid)
-{
+TEST(Params, DefaultsAndShippedYamlAreValid) {
   EXPECT_TRUE(laser_odom::validate(IcpOdometryParams()).empty());
   const auto p = laser_odom::loadParamsYaml(std::string(CONFIG_DIR) + "/laser_odom.yaml");
   EXPECT_TRUE(laser_odom::validate(p).empty());
@@ -32,15 +29,12 @@ TEST(Params, DefaultsAndShippedYamlAreValid)
   EXPECT_FALSE(laser_odom::describe(p).empty());
 }
 
-TEST(Params, EveryOutOfRangeValueIsRefusedWithItsName)
-{
-  for (const auto& s : laser_odom::paramSpecs())
-  {
-    for (const double yaml_value : {s.min - 1.0 - std::abs(s.min), s.max + 1.0 + std::abs(s.max)})
-    {
+TEST(Params, EveryOutOfRangeValueIsRefusedWithItsName) {
+  for (const auto& s : laser_odom::paramSpecs()) {
+    for (const double yaml_value : {s.min - 1.0 - std::abs(s.min), s.max + 1.0 + std::abs(s.max)}) {
       IcpOdometryParams p;
       if (auto d = std::get_if<double IcpOdometryParams::*>(&s.member))
-        p.**d = yaml_value * s.scale;
+        p.** d = yaml_value * s.scale;
       else
         p.*std::get<int IcpOdometryParams::*>(s.member) = static_cast<int>(yaml_value);
       const auto errors = laser_odom::validate(p);
@@ -58,8 +52,7 @@ TEST(Params, EveryOutOfRangeValueIsRefusedWithItsName)
   EXPECT_FALSE(laser_odom::validate(p).empty());
 }
 
-TEST(Params, InconsistentCombinationsAndBadAlgorithmAreRefused)
-{
+TEST(Params, InconsistentCombinationsAndBadAlgorithmAreRefused) {
   IcpOdometryParams p;
   p.icp_algorithm = "gicp";
   ASSERT_EQ(laser_odom::validate(p).size(), 1u);
@@ -73,17 +66,13 @@ TEST(Params, InconsistentCombinationsAndBadAlgorithmAreRefused)
   EXPECT_FALSE(laser_odom::validate(p).empty());
 }
 
-TEST(Params, YamlRefusesUnknownKeysNonIntegersAndNonNumbers)
-{
+TEST(Params, YamlRefusesUnknownKeysNonIntegersAndNonNumbers) {
   auto expectRefused = [](const std::string& yaml, const std::string& needle) {
     const std::string f = writeTemp(yaml);
-    try
-    {
+    try {
       laser_odom::loadParamsYaml(f);
       ADD_FAILURE() << "accepted: " << yaml;
-    }
-    catch (const ParamError& e)
-    {
+    } catch (const ParamError& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
     std::remove(f.c_str());

@@ -7,27 +7,24 @@ using laser_odom::OdomBuffer;
 using laser_odom::Pose2D;
 using laser_odom::PoseRecorder;
 
-TEST(PoseRecorder, SamplesEvery270msOnAGridWithInterpolation)
-{
+TEST(PoseRecorder, SamplesEvery270msOnAGridWithInterpolation) {
   PoseRecorder rec(0.27);
   std::vector<laser_odom::RecordedPose> all;
   // 75 Hz stream of a robot moving at 0.5 m/s along x, starting at t = 100 s
-  for (int k = 0; k <= 750; ++k)
-  {
+  for (int k = 0; k <= 750; ++k) {
     const double t = 100.0 + k / 75.0;
-    for (const auto& r : rec.add(t, Pose2D(0.5 * (t - 100.0), 0.0, 0.1 * (t - 100.0)))) all.push_back(r);
+    for (const auto& r : rec.add(t, Pose2D(0.5 * (t - 100.0), 0.0, 0.1 * (t - 100.0))))
+      all.push_back(r);
   }
   ASSERT_EQ(all.size(), 38u);  // t0 + 0 ... t0 + 37 * 0.27 = 9.99 s <= 10 s
-  for (size_t i = 0; i < all.size(); ++i)
-  {
+  for (size_t i = 0; i < all.size(); ++i) {
     EXPECT_NEAR(all[i].stamp, 100.0 + 0.27 * i, 1e-9);
     EXPECT_NEAR(all[i].pose.x, 0.5 * 0.27 * i, 1e-9);  // linear motion: interpolation is exact
     EXPECT_NEAR(all[i].pose.yaw, laser_odom::wrapAngle(0.1 * 0.27 * i), 1e-9);
   }
 }
 
-TEST(PoseRecorder, SparseInputGivesSeveralSamplesAndIgnoresOldTimes)
-{
+TEST(PoseRecorder, SparseInputGivesSeveralSamplesAndIgnoresOldTimes) {
   PoseRecorder rec(0.27);
   EXPECT_EQ(rec.add(0.0, Pose2D()).size(), 1u);
   EXPECT_EQ(rec.add(1.0, Pose2D(1.0, 0, 0)).size(), 3u);  // 0.27, 0.54, 0.81
@@ -35,8 +32,7 @@ TEST(PoseRecorder, SparseInputGivesSeveralSamplesAndIgnoresOldTimes)
   EXPECT_EQ(rec.add(1.08, Pose2D(1.08, 0, 0)).size(), 1u);
 }
 
-TEST(OdomBuffer, InterpolatesAndRefusesOutOfRange)
-{
+TEST(OdomBuffer, InterpolatesAndRefusesOutOfRange) {
   OdomBuffer b(1.0);
   Pose2D p;
   EXPECT_FALSE(b.at(0.0, p));

@@ -1,7 +1,6 @@
 // ROS adapter without a master: scan conversion through MRPT's ROS bridge (REP-117), scan/odometry
 // synchronisation and the output messages.
 #include <gtest/gtest.h>
-
 #include <tf2/utils.h>
 
 #include "laser_odom/ros_adapter.h"
@@ -9,10 +8,8 @@
 
 using laser_odom::Pose2D;
 
-namespace
-{
-sensor_msgs::LaserScan makeScan(double t, const std::vector<float>& r, double amin, double inc)
-{
+namespace {
+sensor_msgs::LaserScan makeScan(double t, const std::vector<float>& r, double amin, double inc) {
   sensor_msgs::LaserScan s;
   s.header.stamp = ros::Time(t);
   s.header.frame_id = "laser";
@@ -25,8 +22,7 @@ sensor_msgs::LaserScan makeScan(double t, const std::vector<float>& r, double am
   return s;
 }
 
-nav_msgs::Odometry makeOdom(double t, const Pose2D& p)
-{
+nav_msgs::Odometry makeOdom(double t, const Pose2D& p) {
   nav_msgs::Odometry o;
   o.header.stamp = ros::Time(t);
   o.header.frame_id = "odom";
@@ -36,8 +32,7 @@ nav_msgs::Odometry makeOdom(double t, const Pose2D& p)
 }
 }  // namespace
 
-TEST(ConvertScan, KeepsBeamOrderAndRep117Validity)
-{
+TEST(ConvertScan, KeepsBeamOrderAndRep117Validity) {
   std::vector<float> r(361);
   for (size_t i = 0; i < r.size(); ++i) r[i] = 1.0f + 0.01f * i;
   r[10] = std::numeric_limits<float>::quiet_NaN();
@@ -49,12 +44,10 @@ TEST(ConvertScan, KeepsBeamOrderAndRep117Validity)
   mrpt::obs::CObservation2DRangeScan obs;
   ASSERT_EQ(laser_odom::convertScan(msg, mrpt::poses::CPose3D(0.5, 0, 0.3, 0, 0, 0), obs), "");
   ASSERT_EQ(obs.getScanSize(), 361u);
-  for (size_t i = 0; i < r.size(); ++i)
-  {
+  for (size_t i = 0; i < r.size(); ++i) {
     const bool valid = !(i >= 10 && i <= 14);
     EXPECT_EQ(obs.getScanRangeValidity(i), valid) << i;
-    if (valid)
-    {
+    if (valid) {
       EXPECT_FLOAT_EQ(obs.getScanRange(i), r[i]) << i;
     }
   }
@@ -62,16 +55,13 @@ TEST(ConvertScan, KeepsBeamOrderAndRep117Validity)
   EXPECT_NEAR(obs.sensorPose.x(), 0.5, 1e-9);
 }
 
-TEST(ConvertScan, AsymmetricAndClockwiseScansGiveTheRightPoints)
-{
+TEST(ConvertScan, AsymmetricAndClockwiseScansGiveTheRightPoints) {
   // 3 beams at -0.2, 0.3, 0.8 rad, ranges 1, 2, 3 m; laser at (0.4, 0.1) rotated 0.5 rad
   const mrpt::poses::CPose3D mount(0.4, 0.1, 0, 0.5, 0, 0);
-  for (const bool clockwise : {false, true})
-  {
+  for (const bool clockwise : {false, true}) {
     std::vector<float> r = {1.0f, 2.0f, 3.0f};
     sensor_msgs::LaserScan msg = makeScan(1.0, r, -0.2, 0.5);
-    if (clockwise)
-    {
+    if (clockwise) {
       msg = makeScan(1.0, {3.0f, 2.0f, 1.0f}, 0.8, -0.5);
     }
     mrpt::obs::CObservation2DRangeScan obs;
@@ -80,8 +70,7 @@ TEST(ConvertScan, AsymmetricAndClockwiseScansGiveTheRightPoints)
     laser_odom::scanToPoints(obs, 1, 0.0, pts);
     ASSERT_EQ(pts.map.size(), 3u);
     const double a[3] = {-0.2, 0.3, 0.8};
-    for (int i = 0; i < 3; ++i)
-    {
+    for (int i = 0; i < 3; ++i) {
       const double ang = 0.5 + a[i];
       EXPECT_NEAR(pts.map.getPointsBufferRef_x()[i], 0.4 + (i + 1) * std::cos(ang), 1e-5);
       EXPECT_NEAR(pts.map.getPointsBufferRef_y()[i], 0.1 + (i + 1) * std::sin(ang), 1e-5);
@@ -89,8 +78,7 @@ TEST(ConvertScan, AsymmetricAndClockwiseScansGiveTheRightPoints)
   }
 }
 
-TEST(ConvertScan, BadMessagesAreRefusedWithAReason)
-{
+TEST(ConvertScan, BadMessagesAreRefusedWithAReason) {
   mrpt::obs::CObservation2DRangeScan obs;
   EXPECT_NE(laser_odom::convertScan(makeScan(1, {1.0f}, 0, 0.1), {}, obs), "");
   EXPECT_NE(laser_odom::convertScan(makeScan(1, {1.0f, 2.0f}, 0, 0.0), {}, obs), "");
@@ -99,8 +87,7 @@ TEST(ConvertScan, BadMessagesAreRefusedWithAReason)
   EXPECT_NE(laser_odom::convertScan(s, {}, obs), "");
 }
 
-TEST(LaserOdomRos, WaitsForOdometryAndPublishesConsistentOutputs)
-{
+TEST(LaserOdomRos, WaitsForOdometryAndPublishesConsistentOutputs) {
   laser_odom::IcpOdometryParams p;
   laser_odom::AdapterParams ap;
   laser_odom::LaserOdomRos lo(p, ap);
@@ -119,14 +106,12 @@ TEST(LaserOdomRos, WaitsForOdometryAndPublishesConsistentOutputs)
     EXPECT_EQ(lo.addScan(makeScan(t, r, -M_PI / 2, M_PI / 360), mount), "");
     // odometry arrives after the scan it must cover
     static double next_odom = 50.0;
-    while (next_odom <= t + 0.03)
-    {
+    while (next_odom <= t + 0.03) {
       const double to = next_odom;
       EXPECT_EQ(lo.addOdom(makeOdom(to, Pose2D(0.3 * (to - 50.0), 0.0, 0.05 * (to - 50.0)))), "");
       next_odom += 0.03;
     }
-    for (auto& o : lo.processReady())
-    {
+    for (auto& o : lo.processReady()) {
       recorded += static_cast<int>(o.recorded.size());
       outs.push_back(std::move(o));
     }
@@ -140,7 +125,8 @@ TEST(LaserOdomRos, WaitsForOdometryAndPublishesConsistentOutputs)
   EXPECT_EQ(o.odom.child_frame_id, "base_link");
   EXPECT_EQ(o.map_to_odom.header.frame_id, "map");
   EXPECT_EQ(o.map_to_odom.child_frame_id, "odom");
-  EXPECT_NEAR(o.map_to_odom.header.stamp.toSec(), o.odom.header.stamp.toSec() + ap.transform_tolerance, 1e-6);
+  EXPECT_NEAR(o.map_to_odom.header.stamp.toSec(),
+              o.odom.header.stamp.toSec() + ap.transform_tolerance, 1e-6);
   // map->odom composed with odom->base_link gives the published pose
   const Pose2D mo(o.map_to_odom.transform.translation.x, o.map_to_odom.transform.translation.y,
                   tf2::getYaw(o.map_to_odom.transform.rotation));
@@ -162,8 +148,7 @@ TEST(LaserOdomRos, WaitsForOdometryAndPublishesConsistentOutputs)
   EXPECT_NE(lo.addOdom(makeOdom(1.0, Pose2D())), "");  // back in time
 }
 
-TEST(AdapterParams, BadFramesAndTimesAreRefused)
-{
+TEST(AdapterParams, BadFramesAndTimesAreRefused) {
   laser_odom::AdapterParams p;
   EXPECT_TRUE(laser_odom::validate(p).empty());
   p.map_frame = "/map";

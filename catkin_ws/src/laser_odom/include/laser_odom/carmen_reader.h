@@ -9,25 +9,21 @@
 
 #include "laser_odom/pose2d.h"
 
-namespace laser_odom
-{
-class CarmenError : public std::runtime_error
-{
-public:
+namespace laser_odom {
+class CarmenError : public std::runtime_error {
+ public:
   using std::runtime_error::runtime_error;
 };
 
 /// One FLASER line.
-struct CarmenScan
-{
+struct CarmenScan {
   double stamp{0.0};          ///< [s] logger timestamp (last field)
   std::vector<float> ranges;  ///< [m] right to left, 1 deg apart for 180 beams
   Pose2D odom;                ///< raw wheel odometry (odom_x odom_y odom_theta)
   int line{0};                ///< line number in the file (1-based)
 };
 
-struct CarmenLog
-{
+struct CarmenLog {
   std::vector<CarmenScan> scans;  ///< sorted by stamp, strictly increasing
   int out_of_order{0};            ///< lines found out of time order (then sorted)
   int duplicates{0};              ///< lines dropped because their stamp repeats

@@ -15,10 +15,8 @@
 #include "laser_odom/params.h"
 #include "laser_odom/pose2d.h"
 
-namespace laser_odom
-{
-enum class MatchStatus
-{
+namespace laser_odom {
+enum class MatchStatus {
   kInitialised,  ///< first scan: becomes the first keyframe, pose = map origin
   kOk,           ///< ICP accepted, well constrained in every direction
   kDegenerate,   ///< ICP accepted but weak along one direction: odometry fills that direction
@@ -28,26 +26,25 @@ enum class MatchStatus
 const char* toString(MatchStatus s);
 
 /// Result of one scan.
-struct Estimate
-{
-  double stamp{0.0};             ///< [s]
-  Pose2D pose;                   ///< T_map_base: corrected pose of base_link in map
-  Eigen::Matrix3d covariance{Eigen::Matrix3d::Zero()};  ///< of (x [m], y [m], yaw [rad]) of `pose`, in map
+struct Estimate {
+  double stamp{0.0};  ///< [s]
+  Pose2D pose;        ///< T_map_base: corrected pose of base_link in map
+  Eigen::Matrix3d covariance{
+      Eigen::Matrix3d::Zero()};  ///< of (x [m], y [m], yaw [rad]) of `pose`, in map
   Pose2D odom;                   ///< T_odom_base given with the scan
   MatchStatus status{MatchStatus::kInitialised};
-  std::string detail;            ///< why the status (empty when kOk)
-  int points{0};                 ///< valid points of the scan after decimation
-  int correspondences{0};        ///< points paired in the final refinement
-  double goodness{0.0};          ///< CICP goodness [0, 1]
-  double residual_rms{0.0};      ///< [m] point-to-line RMS at the solution
+  std::string detail;               ///< why the status (empty when kOk)
+  int points{0};                    ///< valid points of the scan after decimation
+  int correspondences{0};           ///< points paired in the final refinement
+  double goodness{0.0};             ///< CICP goodness [0, 1]
+  double residual_rms{0.0};         ///< [m] point-to-line RMS at the solution
   double weakest_constraints{0.0};  ///< smallest eigenvalue of the translational information [pts]
-  bool new_keyframe{false};      ///< this scan became the reference
+  bool new_keyframe{false};         ///< this scan became the reference
 };
 
 /// Points of a scan in the robot frame, in beam order, with unit normals where available.
-struct ScanPoints
-{
-  mrpt::maps::CSimplePointsMap map;  ///< x, y [m] in base_link
+struct ScanPoints {
+  mrpt::maps::CSimplePointsMap map;      ///< x, y [m] in base_link
   std::vector<Eigen::Vector2d> normals;  ///< per point; (0, 0) when none
 };
 
@@ -61,14 +58,14 @@ void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation
 /// max_gap [m]); points without enough neighbours get (0, 0).
 void computeNormals(ScanPoints& pts, int window, double max_gap);
 
-class IcpOdometry
-{
-public:
+class IcpOdometry {
+ public:
   /// Throws ParamError when `params` is invalid.
   explicit IcpOdometry(const IcpOdometryParams& params);
 
   /// Processes one scan taken at `stamp` [s] with the robot at `odom` (T_odom_base at the scan's
-  /// time). Scans must come in time order; an older or equal stamp is refused (std::invalid_argument).
+  /// time). Scans must come in time order; an older or equal stamp is refused
+  /// (std::invalid_argument).
   Estimate process(double stamp, const mrpt::obs::CObservation2DRangeScan& scan,
                    const Pose2D& odom);
 
@@ -85,9 +82,8 @@ public:
   /// increment's start).
   Eigen::Matrix3d odomIncrementCovariance(const Pose2D& d) const;
 
-private:
-  struct Refinement
-  {
+ private:
+  struct Refinement {
     Pose2D x;
     Eigen::Matrix3d laser_info{Eigen::Matrix3d::Zero()};  ///< sum of w J^T J (no sigma) [pts]
     int correspondences{0};
@@ -101,10 +97,10 @@ private:
   mrpt::slam::CICP icp_;
   bool initialised_{false};
   int keyframes_{0};
-  ScanPoints kf_;                    ///< keyframe points, in the keyframe's base frame
-  Pose2D kf_pose_;                   ///< T_map_kf
+  ScanPoints kf_;   ///< keyframe points, in the keyframe's base frame
+  Pose2D kf_pose_;  ///< T_map_kf
   Eigen::Matrix3d kf_cov_{Eigen::Matrix3d::Zero()};
-  Pose2D rel_;                       ///< T_kf_base of the last scan
+  Pose2D rel_;  ///< T_kf_base of the last scan
   Eigen::Matrix3d rel_cov_{Eigen::Matrix3d::Zero()};
   Pose2D last_odom_;
   Estimate last_;

@@ -9,32 +9,30 @@
 #include <variant>
 #include <vector>
 
-namespace laser_odom
-{
+namespace laser_odom {
 /// Thrown when a parameter is missing its type, unknown, or out of range. The message names the
 /// parameter, its value and the allowed range.
-class ParamError : public std::runtime_error
-{
-public:
+class ParamError : public std::runtime_error {
+ public:
   using std::runtime_error::runtime_error;
 };
 
 /// Everything the ICP odometry core reads. SI inside (m, rad, s); the YAML gives angles in deg.
-struct IcpOdometryParams
-{
+struct IcpOdometryParams {
   // --- MRPT CICP (mrpt::slam::CICP::TConfigParams) -------------------------------------------
   std::string icp_algorithm{"classic"};  ///< "classic" (icpClassic) or "lm" (Levenberg-Marquardt)
   int icp_max_iterations{40};            ///< [-] per alignment
   double icp_threshold_dist{0.5};        ///< [m] initial correspondence distance
-  double icp_threshold_ang{0.15 * M_PI / 180.0};      ///< [rad] growth of the distance threshold with range
-  double icp_alfa{0.5};                  ///< [-] threshold shrink factor at each convergence
+  double icp_threshold_ang{0.15 * M_PI /
+                           180.0};           ///< [rad] growth of the distance threshold with range
+  double icp_alfa{0.5};                      ///< [-] threshold shrink factor at each convergence
   double icp_smallest_threshold_dist{0.05};  ///< [m] final correspondence distance
   double icp_min_abs_step_trans{1e-6};       ///< [m] convergence step
-  double icp_min_abs_step_rot{0.001 * M_PI / 180.0};       ///< [rad] convergence step
-  int icp_corresponding_points_decimation{5};  ///< [-] CICP's own kd-tree query decimation
+  double icp_min_abs_step_rot{0.001 * M_PI / 180.0};  ///< [rad] convergence step
+  int icp_corresponding_points_decimation{5};         ///< [-] CICP's own kd-tree query decimation
   // --- scan conversion ---------------------------------------------------------------------------
-  int scan_decimation{1};                ///< [-] keep every n-th valid beam of the current scan
-  double min_point_distance{0.0};        ///< [m] MRPT minDistBetweenLaserPoints (0 keeps all)
+  int scan_decimation{1};          ///< [-] keep every n-th valid beam of the current scan
+  double min_point_distance{0.0};  ///< [m] MRPT minDistBetweenLaserPoints (0 keeps all)
   // --- point-to-line refinement and covariance --------------------------------------------------
   int refine_iterations{5};              ///< [-] Gauss-Newton steps after CICP (0 disables)
   double max_correspondence_dist{0.15};  ///< [m] point-to-line pairing distance
@@ -43,31 +41,34 @@ struct IcpOdometryParams
   double point_sigma{0.01};              ///< [m] standard deviation of one range point
   double robust_kernel{0.05};            ///< [m] Cauchy kernel width on point-to-line residuals
   // --- failure and degeneracy detection ---------------------------------------------------------
-  int min_points{40};               ///< [-] valid points a scan needs to be matched
-  int min_correspondences{40};      ///< [-] paired points an alignment needs to be accepted
-  double min_goodness{0.3};         ///< [-] CICP goodness (fraction of paired points) to accept
+  int min_points{40};           ///< [-] valid points a scan needs to be matched
+  int min_correspondences{40};  ///< [-] paired points an alignment needs to be accepted
+  double min_goodness{0.3};     ///< [-] CICP goodness (fraction of paired points) to accept
   double degenerate_min_constraints{20.0};  ///< [-] weakest translational information, in points
   double max_correction_trans{0.10};  ///< [m] largest departure from the odometry guess per scan
-  double max_correction_rot{5.0 * M_PI / 180.0};  ///< [rad] largest departure from the odometry guess per scan
+  double max_correction_rot{5.0 * M_PI /
+                            180.0};  ///< [rad] largest departure from the odometry guess per scan
   double fallback_cov_inflation{10.0};  ///< [-] odometry covariance factor while falling back
-  // --- keyframe policy ------------------------------------------------------------------------------
-  double keyframe_trans{2.0};        ///< [m] new keyframe after this translation
-  double keyframe_rot{30.0 * M_PI / 180.0};        ///< [rad] new keyframe after this rotation
-  double keyframe_min_overlap{0.50};  ///< [-] new keyframe when fewer points pair
-  // --- odometry noise model (per increment) ---------------------------------------------------------
+  // --- keyframe policy
+  // ------------------------------------------------------------------------------
+  double keyframe_trans{2.0};                ///< [m] new keyframe after this translation
+  double keyframe_rot{30.0 * M_PI / 180.0};  ///< [rad] new keyframe after this rotation
+  double keyframe_min_overlap{0.50};         ///< [-] new keyframe when fewer points pair
+  // --- odometry noise model (per increment)
+  // ---------------------------------------------------------
   double odom_sigma_trans_per_m{0.05};    ///< [m/m] translation noise per metre
   double odom_sigma_trans_per_rad{0.05};  ///< [m/rad] translation noise per radian turned (slip)
   double odom_sigma_rot_per_rad{0.05};    ///< [rad/rad] rotation noise per radian turned
-  double odom_sigma_rot_per_m{1.0 * M_PI / 180.0};    ///< [rad/m] rotation noise per metre travelled
-  double odom_sigma_trans_min{0.0005};    ///< [m] floor per increment
-  double odom_sigma_rot_min{0.02 * M_PI / 180.0};     ///< [rad] floor per increment
-  // --- pose record --------------------------------------------------------------------------------
+  double odom_sigma_rot_per_m{1.0 * M_PI / 180.0};  ///< [rad/m] rotation noise per metre travelled
+  double odom_sigma_trans_min{0.0005};              ///< [m] floor per increment
+  double odom_sigma_rot_min{0.02 * M_PI / 180.0};   ///< [rad] floor per increment
+  // --- pose record
+  // --------------------------------------------------------------------------------
   double record_period{0.27};  ///< [s] period of /recorded_pose (the paper's 270 ms)
 };
 
 /// One row of the parameter table. `scale` converts the YAML value to SI (deg -> rad).
-struct ParamSpec
-{
+struct ParamSpec {
   const char* key;
   const char* unit;  ///< unit of the YAML value
   double scale;      ///< SI value = YAML value * scale
@@ -87,8 +88,7 @@ void validateOrThrow(const IcpOdometryParams& p);
 
 /// Source of values by key: returns false when the key is absent. Numbers are passed as double;
 /// `is_integer` tells whether the source value was written as an integer.
-struct ParamSource
-{
+struct ParamSource {
   std::function<bool(const std::string& key, double& value, bool& is_integer)> number;
   std::function<bool(const std::string& key, std::string& value)> text;
   std::function<std::vector<std::string>()> keys;  ///< all keys present (for unknown-key checks)

@@ -4,19 +4,16 @@
 #include <Eigen/Core>
 #include <cmath>
 
-namespace laser_odom
-{
+namespace laser_odom {
 /// Wraps an angle to (-pi, pi] [rad].
-inline double wrapAngle(double a)
-{
+inline double wrapAngle(double a) {
   a = std::fmod(a + M_PI, 2.0 * M_PI);
   if (a <= 0.0) a += 2.0 * M_PI;
   return a - M_PI;
 }
 
 /// Pose of frame B in frame A: x, y [m], yaw [rad]. Written T_A_B.
-struct Pose2D
-{
+struct Pose2D {
   double x{0.0};    ///< [m]
   double y{0.0};    ///< [m]
   double yaw{0.0};  ///< [rad]
@@ -25,14 +22,12 @@ struct Pose2D
   Pose2D(double x_, double y_, double yaw_) : x(x_), y(y_), yaw(wrapAngle(yaw_)) {}
 
   /// T_A_C = T_A_B (+) T_B_C.
-  Pose2D operator*(const Pose2D& b) const
-  {
+  Pose2D operator*(const Pose2D& b) const {
     const double c = std::cos(yaw), s = std::sin(yaw);
     return Pose2D(x + c * b.x - s * b.y, y + s * b.x + c * b.y, yaw + b.yaw);
   }
   /// T_B_A.
-  Pose2D inverse() const
-  {
+  Pose2D inverse() const {
     const double c = std::cos(yaw), s = std::sin(yaw);
     return Pose2D(-c * x - s * y, s * x - c * y, -yaw);
   }
@@ -44,16 +39,13 @@ struct Pose2D
 inline Pose2D between(const Pose2D& a, const Pose2D& b) { return a.inverse() * b; }
 
 /// Linear interpolation between two poses (yaw along the shortest arc), s in [0, 1].
-inline Pose2D interpolate(const Pose2D& a, const Pose2D& b, double s)
-{
-  return Pose2D(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y),
-                a.yaw + s * wrapAngle(b.yaw - a.yaw));
+inline Pose2D interpolate(const Pose2D& a, const Pose2D& b, double s) {
+  return Pose2D(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.yaw + s * wrapAngle(b.yaw - a.yaw));
 }
 
 /// Covariance of c = a * b (first order): J_a Ca J_a^T + J_b Cb J_b^T, a and b independent.
 inline Eigen::Matrix3d composeCovariance(const Pose2D& a, const Eigen::Matrix3d& cov_a,
-                                         const Pose2D& b, const Eigen::Matrix3d& cov_b)
-{
+                                         const Pose2D& b, const Eigen::Matrix3d& cov_b) {
   const double c = std::cos(a.yaw), s = std::sin(a.yaw);
   Eigen::Matrix3d ja = Eigen::Matrix3d::Identity();
   ja(0, 2) = -s * b.x - c * b.y;

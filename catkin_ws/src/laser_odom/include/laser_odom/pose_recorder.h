@@ -7,12 +7,10 @@
 
 #include "laser_odom/pose2d.h"
 
-namespace laser_odom
-{
+namespace laser_odom {
 /// Time-ordered odometry poses; linear interpolation between neighbours.
-class OdomBuffer
-{
-public:
+class OdomBuffer {
+ public:
   /// `duration` [s]: how much history is kept.
   explicit OdomBuffer(double duration = 5.0) : duration_(duration) {}
 
@@ -28,23 +26,21 @@ public:
   double oldest() const { return buf_.empty() ? 1e300 : buf_.front().first; }
   void clear() { buf_.clear(); }
 
-private:
+ private:
   double duration_;
   std::deque<std::pair<double, Pose2D>> buf_;
 };
 
 /// A pose of the record.
-struct RecordedPose
-{
+struct RecordedPose {
   double stamp;  ///< [s] on the grid t0 + k * period
   Pose2D pose;   ///< T_map_base
 };
 
 /// Samples a time-ordered pose stream on a fixed grid t0 + k * period (t0 = first pose's time),
 /// interpolating between the two poses that bracket each grid time.
-class PoseRecorder
-{
-public:
+class PoseRecorder {
+ public:
   /// `period` [s] > 0 (validated by IcpOdometryParams::record_period).
   explicit PoseRecorder(double period) : period_(period) {}
 
@@ -55,7 +51,7 @@ public:
   void reset() { started_ = false; }
   double period() const { return period_; }
 
-private:
+ private:
   double period_;
   bool started_{false};
   double t0_{0.0};

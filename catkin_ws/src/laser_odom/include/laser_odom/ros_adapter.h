@@ -21,11 +21,9 @@
 #include "laser_odom/icp_odometry.h"
 #include "laser_odom/pose_recorder.h"
 
-namespace laser_odom
-{
+namespace laser_odom {
 /// Parameters of the ROS side (frames, timing).
-struct AdapterParams
-{
+struct AdapterParams {
   std::string map_frame{"map"};
   std::string odom_frame{"odom"};
   std::string base_frame{"base_link"};
@@ -45,7 +43,8 @@ void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core, Adap
 /// invalid returns (NaN, +-inf, outside [range_min, range_max)) become invalid beams. Scans that
 /// are not symmetric about the laser's x axis are re-centred through the sensor pose.
 /// Returns an empty string on success, else what is wrong with the message.
-std::string convertScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CPose3D& laser_in_base,
+std::string convertScan(const sensor_msgs::LaserScan& msg,
+                        const mrpt::poses::CPose3D& laser_in_base,
                         mrpt::obs::CObservation2DRangeScan& out);
 
 mrpt::poses::CPose3D toCPose3D(const geometry_msgs::Transform& t);
@@ -53,20 +52,18 @@ Pose2D toPose2D(const geometry_msgs::Pose& p);
 geometry_msgs::Pose toPoseMsg(const Pose2D& p);
 
 /// Everything published for one processed scan.
-struct ScanOutputs
-{
+struct ScanOutputs {
   Estimate estimate;
-  nav_msgs::Odometry odom;                       ///< /laser_odom/odom (map -> base_link)
-  geometry_msgs::PoseWithCovarianceStamped pose;  ///< /laser_odom/pose
-  geometry_msgs::TransformStamped map_to_odom;    ///< TF map -> odom
+  nav_msgs::Odometry odom;                           ///< /laser_odom/odom (map -> base_link)
+  geometry_msgs::PoseWithCovarianceStamped pose;     ///< /laser_odom/pose
+  geometry_msgs::TransformStamped map_to_odom;       ///< TF map -> odom
   std::vector<geometry_msgs::PoseStamped> recorded;  ///< /recorded_pose (0..n)
   bool status_changed{false};
   std::string status;  ///< "STATUS[: detail]" (/laser_odom/status)
 };
 
-class LaserOdomRos
-{
-public:
+class LaserOdomRos {
+ public:
   LaserOdomRos(const IcpOdometryParams& core, const AdapterParams& adapter);
 
   /// Returns an error message (and ignores the message) for non-finite poses or stamps that go
@@ -87,7 +84,7 @@ public:
   /// Builds the messages of an estimate (also used by the CARMEN path of the offline tool).
   ScanOutputs makeOutputs(const Estimate& e);
 
-private:
+ private:
   bool processOne(bool final_flush, std::vector<ScanOutputs>& out);
 
   IcpOdometryParams core_params_;
@@ -95,8 +92,7 @@ private:
   IcpOdometry core_;
   OdomBuffer odom_;
   PoseRecorder recorder_;
-  struct Pending
-  {
+  struct Pending {
     double stamp;
     mrpt::obs::CObservation2DRangeScan obs;
   };
