@@ -6,7 +6,7 @@
 // Frames of one camera, from the unit that carries it (tractor base_link or trailer_i):
 //   unit --(mount: x, y, z, then yaw about z, then pitch about the new y)--> mount
 //   mount --(pan about z, then tilt about the new y)--> camera link (the moving head, x = view)
-//   camera link --(fixed rotation kOpticalInLink)--> optical frame
+//   camera link --(fixed rotation opticalInLinkRotation(); URDF rpy -pi/2 0 -pi/2)--> optical
 // Positive pitch/tilt look down (REP-103: positive rotation about y turns x towards -z); positive
 // pan turns the view to the left. A zoom factor z multiplies the focal length (optical zoom), so
 // tan(hfov_eff / 2) = tan(hfov / 2) / z, i.e. hfov_eff ~= hfov / z for small angles.
@@ -190,7 +190,7 @@ struct Intrinsics {
 Intrinsics intrinsicsFor(const CameraParams& params, double zoom);
 
 /// Rotation from the camera link (x forward, y left, z up) to the optical frame (z forward,
-/// x right, y down): p_link = kOpticalInLink * p_optical.
+/// x right, y down): p_link = opticalInLinkRotation() * p_optical.
 Eigen::Matrix3d opticalInLinkRotation();
 
 /// Mount in the unit frame (fixed; the URDF's camera joint).
