@@ -155,6 +155,11 @@ TEST(CameraModel, OpticalFrameFollowsRep103) {
   const Eigen::Isometry3d d =
       cam::opticalInWorld({0.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0, 0.3}, cam::PtzState{});
   EXPECT_NEAR(d.linear().col(2).z(), -std::sin(0.3), 1e-12);
+  // The URDF's optical joint, rpy = (-pi/2, 0, -pi/2), i.e. Rz(-pi/2) Ry(0) Rx(-pi/2).
+  const Eigen::Matrix3d urdf = (Eigen::AngleAxisd(-kPi / 2, Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(-kPi / 2, Vector3d::UnitX()))
+                                   .toRotationMatrix();
+  EXPECT_TRUE(cam::opticalInLinkRotation().isApprox(urdf, 1e-12));
   EXPECT_TRUE(cam::opticalInLinkRotation().isUnitary(1e-12));
   EXPECT_NEAR(cam::opticalInLinkRotation().determinant(), 1.0, 1e-12);
 }
