@@ -18,7 +18,7 @@ get_filename_component(AURIGA_CONFIG_DIR "${AURIGA_PKG_REAL}/../../../config" AB
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES auriga_trailers_core auriga_trailers_sim
+  LIBRARIES auriga_trailers_core auriga_trailers_sim auriga_trailers_sim_ros
   CATKIN_DEPENDS roscpp nodelet pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs
     visualization_msgs rosgraph_msgs image_transport tf2_msgs
   DEPENDS YAML_CPP
