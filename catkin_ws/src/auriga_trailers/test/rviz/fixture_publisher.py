@@ -3,7 +3,7 @@
 
 Publishes, at 2 Hz, everything the layout shows: joint states of the hitches and camera heads
 (for robot_state_publisher), an LMS 200-like /scan (361 beams, 0.5 deg, a few REP-117 invalid
-returns), the first straight of the lane as /world/markers, /ground_truth/path, and two camera
+returns), the first straight of the lane as /world_markers, /ground_truth/path, and two camera
 images read from PNG files (e.g. written by `rosrun auriga_trailers render_scene`).
 Parameters (private): ~front_png, ~rear_png, ~hitch ([rad] list), ~rate [Hz].
 """
@@ -78,7 +78,7 @@ def main():
     rate = rospy.Rate(float(rospy.get_param("~rate", 2.0)))
     pub_js = rospy.Publisher("joint_states", JointState, queue_size=1)
     pub_scan = rospy.Publisher("scan", LaserScan, queue_size=1)
-    pub_markers = rospy.Publisher("world/markers", MarkerArray, queue_size=1, latch=True)
+    pub_markers = rospy.Publisher("world_markers", MarkerArray, queue_size=1, latch=True)
     pub_path = rospy.Publisher("ground_truth/path", Path, queue_size=1, latch=True)
     pub_front = rospy.Publisher("front_camera/image_raw", Image, queue_size=1)
     pub_rear = rospy.Publisher("rear_camera/image_raw", Image, queue_size=1)
