@@ -16,6 +16,8 @@
   <arg name="path_reversed" default="$(eval direction == 'forward')"/>
   <arg name="lead_topic" default="ground_truth/base_link" doc="the leading unit as the driver sees it"/>
   <arg name="manager" default="" doc="load into this running nodelet manager; empty: own manager"/>
+  <arg name="start" default="world" doc="start pose of the simulation: world | lane_end"/>
+  <arg name="vehicle_file" default="" doc="needed with start:=lane_end"/>
 
   <arg name="mgr" value="$(eval manager if manager != '' else 'interface_manager')"/>
   <node if="$(eval manager == '')" pkg="nodelet" type="nodelet" name="interface_manager"
@@ -38,5 +40,7 @@
     <param name="wheel_deg" value="$(arg wheel_deg)"/>
     <param name="pedal" value="$(arg pedal)"/>
     <param name="lead_topic" value="$(arg lead_topic)"/>
+    <param name="start" value="$(arg start)"/>
+    <param name="vehicle_file" value="$(arg vehicle_file)"/>
   </node>
 </launch>

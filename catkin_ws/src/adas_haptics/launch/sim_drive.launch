@@ -16,6 +16,8 @@
   <arg name="cmd_sync" default="0.03" doc="[s] lockstep of the simulator with /cmd_vel (0 = off)"/>
   <arg name="rviz" default="false"/>
   <arg name="trailers" default="2" doc="number of trailers: the last one leads in reverse"/>
+  <arg name="start" default="$(eval 'lane_end' if direction == 'forward' else 'world')"
+       doc="world | lane_end: forward runs drive the lane back from its end"/>
   <arg name="map_odom" default="true" doc="identity map->odom (false when laser_odom runs)"/>
   <arg name="lead_topic" default="$(eval 'ground_truth/trailer_' + str(trailers) if direction == 'reverse' else 'ground_truth/base_link')"/>
 
@@ -33,6 +35,7 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="manager" value="sim_manager"/>
     <arg name="map_odom" value="$(arg map_odom)"/>
+    <arg name="start" value="$(arg start)"/>
   </include>
 
   <include file="$(find adas_haptics)/launch/vehicle.launch">
@@ -50,5 +53,7 @@
     <arg name="pedal" value="$(arg pedal)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="lead_topic" value="$(arg lead_topic)"/>
+    <arg name="start" value="$(arg start)"/>
+    <arg name="vehicle_file" value="$(find auriga_trailers)/../../../config/vehicles/$(arg vehicle).yaml"/>
   </include>
 </launch>

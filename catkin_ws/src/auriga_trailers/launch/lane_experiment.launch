@@ -59,6 +59,7 @@
     <param name="direction" value="$(arg direction)"/>
     <param name="max_duration" value="$(arg max_duration)"/>
     <param name="outcome_file" value="$(arg bag_dir)/outcome.json"/>
+    <param name="start" value="$(eval 'lane_end' if direction == 'forward' else 'world')"/>
   </node>
 
   <node if="$(arg record)" pkg="auriga_trailers" type="record_experiment" name="recorder" output="log"

@@ -13,6 +13,8 @@
   <arg name="seed" default="1"/>
   <!-- lockstep with the controller on /cmd_vel: at most this far ahead [s]; 0 = off -->
   <arg name="cmd_sync" default="0.0"/>
+  <!-- start pose: world (the world file's) or lane_end (to drive the lane back forwards) -->
+  <arg name="start" default="world"/>
   <!-- simulated seconds before the simulator stops (and the launch with it); 0 = forever -->
   <arg name="duration" default="0"/>
   <!-- empty: standalone node; otherwise load the nodelet into this manager -->
@@ -37,6 +39,7 @@
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="cmd_sync" value="$(arg cmd_sync)"/>
+    <param name="start" value="$(arg start)"/>
     <param name="duration" value="$(arg duration)"/>
   </node>
   <node unless="$(eval manager == '')" pkg="nodelet" type="nodelet" name="simulator"
@@ -47,6 +50,7 @@
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="cmd_sync" value="$(arg cmd_sync)"/>
+    <param name="start" value="$(arg start)"/>
     <param name="duration" value="$(arg duration)"/>
   </node>
 

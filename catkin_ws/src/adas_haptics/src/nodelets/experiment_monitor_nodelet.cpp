@@ -34,7 +34,10 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
       if (!pnh.getParam("vehicle_file", vehicle_file) || !pnh.getParam("world_file", world_file))
         throw auriga_trailers::ConfigError("~vehicle_file and ~world_file are required");
       const auto vehicle = auriga_trailers::loadVehicleConfig(vehicle_file);
-      const auto world = auriga_trailers::sim::loadWorld(world_file);
+      auto world = auriga_trailers::sim::loadWorld(world_file);
+      std::string start = "world";
+      pnh.param<std::string>("start", start, start);
+      world.start = auriga_trailers::sim::namedStart(world, vehicle, start);
       pnh.param<std::string>("direction", direction, direction);
       MonitorParams p;
       p.direction = direction == "forward" ? 1 : -1;

@@ -94,7 +94,15 @@ class SimDriverNodelet : public nodelet::Nodelet {
         bool reversed = false;
         pnh.param("lane", lane, 0);
         pnh.param("path_reversed", reversed, false);
-        const auto world = auriga_trailers::sim::loadWorld(world_file);
+        auto world = auriga_trailers::sim::loadWorld(world_file);
+        std::string start = "world", vehicle_file;
+        pnh.param<std::string>("start", start, start);
+        if (start != "world") {
+          if (!pnh.getParam("vehicle_file", vehicle_file))
+            throw auriga_trailers::ConfigError("~vehicle_file is required with ~start = " + start);
+          world.start = auriga_trailers::sim::namedStart(
+              world, auriga_trailers::loadVehicleConfig(vehicle_file), start);
+        }
         if (lane < 0 || lane >= static_cast<int>(world.lanes.size()))
           throw auriga_trailers::ConfigError(world_file + ": no lane " + std::to_string(lane));
         // The centre line in `map`: the world seen from the tractor's start pose.

@@ -255,5 +255,26 @@ World loadWorld(const std::string& path) {
   return w;
 }
 
+Pose2D laneEndStart(const World& world, const VehicleConfig& vehicle, std::size_t lane) {
+  if (lane >= world.lanes.size() || world.lanes[lane].centre_line.size() < 2)
+    throw ConfigError("world '" + world.name + "': no lane " + std::to_string(lane) +
+                      " to start at the end of");
+  const auto& c = world.lanes[lane].centre_line;
+  const Vec2 end = c.back(), before = c[c.size() - 2];
+  const double len = std::hypot(end.x - before.x, end.y - before.y);
+  const double dx = (end.x - before.x) / len, dy = (end.y - before.y) / len;
+  // Tractor axle to the last trailer's axle, the vehicle straight.
+  double total = 0.0;
+  for (std::size_t i = 1; i <= vehicle.trailers.size(); ++i)
+    total += vehicle.hitchOffset(i - 1) + vehicle.length(i);
+  return {end.x - dx * total, end.y - dy * total, std::atan2(-dy, -dx)};
+}
+
+Pose2D namedStart(const World& world, const VehicleConfig& vehicle, const std::string& which) {
+  if (which == "world") return world.start;
+  if (which == "lane_end") return laneEndStart(world, vehicle);
+  throw ConfigError("start '" + which + "' is not one of: world, lane_end");
+}
+
 }  // namespace sim
 }  // namespace auriga_trailers

@@ -7,6 +7,8 @@
 //   ~sim_file     (string, required)  simulator parameters (config/sim/*.yaml)
 //   ~real_time_factor (double, optional) overrides simulation.real_time_factor (0 = fastest)
 //   ~seed         (int, optional)     overrides simulation.seed
+//   ~start        (string, optional)  "world" (the world file's start, default) or "lane_end"
+//                 (sim::laneEndStart: to drive the lane back forwards); it becomes `map`
 //   ~cmd_sync     (double, optional)  [s] lockstep with the controller: simulated time does not run
 //                 more than this ahead of the last /cmd_vel received (0 = off, the default), so a
 //                 controller slowed by a loaded machine is waited for instead of seeing stale data
@@ -78,7 +80,10 @@ class SimulatorNodelet : public nodelet::Nodelet {
       const std::string world_file = required("world_file");
       const std::string sim_file = required("sim_file");
       const VehicleConfig vehicle = loadVehicleConfig(vehicle_file);
-      const sim::World world = sim::loadWorld(world_file);
+      sim::World world = sim::loadWorld(world_file);
+      std::string start = "world";
+      pnh.param<std::string>("start", start, start);
+      world.start = sim::namedStart(world, vehicle, start);
       sim::SimParams params = sim::loadSimParams(sim_file, vehicle);
       double rtf;
       if (pnh.getParam("real_time_factor", rtf)) params.simulation.real_time_factor = rtf;

@@ -98,5 +98,14 @@ World parseWorld(const std::string& yaml_text, const std::string& source = "<wor
 /// Reads `path` and parses it (name defaults to the file's stem).
 World loadWorld(const std::string& path);
 
+/// Start pose for driving a lane back forwards, as the paper's second run of each setup: the
+/// vehicle straight on the lane's last stretch, its last trailer's axle at the lane's end and the
+/// tractor facing back along the lane. Throws ConfigError if the world has no such lane.
+Pose2D laneEndStart(const World& world, const VehicleConfig& vehicle, std::size_t lane = 0);
+
+/// The start pose named by `which`: "world" (the file's `start`) or "lane_end" (laneEndStart).
+/// Throws ConfigError naming `which` otherwise.
+Pose2D namedStart(const World& world, const VehicleConfig& vehicle, const std::string& which);
+
 }  // namespace sim
 }  // namespace auriga_trailers
