@@ -89,3 +89,8 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/vehicle.launch)
   roslaunch_add_file_check(launch/interface.launch)
 endif()
+
+# --- dashboard and keyboard driver (issue 8): their own CMake fragment -----------------------------
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
+endif()
