@@ -120,6 +120,7 @@ IcpOdometry::IcpOdometry(const IcpOdometryParams& params) : params_(params) {
 
 void IcpOdometry::reset() {
   initialised_ = false;
+  degenerate_ = false;
   keyframes_ = 0;
   last_ = Estimate();
 }
@@ -277,7 +278,10 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
       } else {
         x = ref.x;
         Eigen::Matrix3d info = ref.laser_info;
-        if (e.weakest_constraints < params_.degenerate_min_constraints) {
+        const double threshold = params_.degenerate_min_constraints *
+                                 (degenerate_ ? params_.degenerate_exit_factor : 1.0);
+        degenerate_ = e.weakest_constraints < threshold;
+        if (degenerate_) {
           // Too little information along `dir`: treat it as none (what there is comes from noise
           // in the normals) and let the odometry prior alone place the pose along it.
           const Eigen::Vector2d dir = es.eigenvectors().col(0);
@@ -290,8 +294,8 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
           x = Pose2D(t.x(), t.y(), x.yaw);
           std::ostringstream os;
           os << "weak along (" << dir.x() << ", " << dir.y()
-             << ") of the robot: " << e.weakest_constraints << " < degenerate_min_constraints "
-             << params_.degenerate_min_constraints << "; odometry fills that direction";
+             << ") of the robot: " << e.weakest_constraints << " < " << threshold
+             << " (degenerate_min_constraints x hysteresis); odometry fills that direction";
           e.status = MatchStatus::kDegenerate;
           e.detail = os.str();
         }

@@ -55,6 +55,8 @@ const std::vector<ParamSpec>& paramSpecs() {
       {"min_goodness", "-", 1, 0.0, 1.0, &P::min_goodness, "CICP goodness needed"},
       {"degenerate_min_constraints", "-", 1, 0.0, 1e6, &P::degenerate_min_constraints,
        "weakest translational information in points"},
+      {"degenerate_exit_factor", "-", 1, 1.0, 10.0, &P::degenerate_exit_factor,
+       "hysteresis factor to leave the degenerate state"},
       {"max_correction_trans", "m", 1, 0.001, 10.0, &P::max_correction_trans,
        "largest correction of the odometry guess per scan"},
       {"max_correction_rot", "deg", kDeg, 0.01, 90.0, &P::max_correction_rot,

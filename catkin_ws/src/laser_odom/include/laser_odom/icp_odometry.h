@@ -103,6 +103,7 @@ class IcpOdometry {
   Pose2D rel_;  ///< T_kf_base of the last scan
   Eigen::Matrix3d rel_cov_{Eigen::Matrix3d::Zero()};
   Pose2D last_odom_;
+  bool degenerate_{false};  ///< hysteresis state of the degeneracy test
   Estimate last_;
   ScanPoints cur_;  ///< scratch, reused to avoid allocations
 };

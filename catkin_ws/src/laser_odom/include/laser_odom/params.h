@@ -44,7 +44,8 @@ struct IcpOdometryParams {
   int min_points{40};           ///< [-] valid points a scan needs to be matched
   int min_correspondences{40};  ///< [-] paired points an alignment needs to be accepted
   double min_goodness{0.3};     ///< [-] CICP goodness (fraction of paired points) to accept
-  double degenerate_min_constraints{20.0};  ///< [-] weakest translational information, in points
+  double degenerate_min_constraints{12.0};  ///< [-] weakest translational information, in points
+  double degenerate_exit_factor{1.3};       ///< [-] hysteresis: leave DEGENERATE above factor * min
   double max_correction_trans{0.10};  ///< [m] largest departure from the odometry guess per scan
   double max_correction_rot{5.0 * M_PI /
                             180.0};  ///< [rad] largest departure from the odometry guess per scan
