@@ -86,6 +86,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_laser_odom_core PRIVATE
     CONFIG_DIR="${LO_CONFIG_DIR}" SHARED_DATA_DIR="${LO_SHARED_DATA_DIR}")
 
+  catkin_add_gtest(test_offline test/test_offline.cpp)
+  add_dependencies(test_offline offline)
+  target_compile_definitions(test_offline PRIVATE
+    OFFLINE="$<TARGET_FILE:offline>" CONFIG_DIR="${LO_CONFIG_DIR}"
+    SHARED_DATA_DIR="${LO_SHARED_DATA_DIR}" FIXTURE_DIR="${LO_FIXTURE_DIR}"
+    SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+
   add_rostest_gtest(test_nodelet_bag test/nodelet_bag.test test/test_nodelet_bag.cpp)
   target_link_libraries(test_nodelet_bag laser_odom_ros ${catkin_LIBRARIES})
   add_dependencies(test_nodelet_bag laser_odom_nodelet laser_odom_node)
