@@ -9,8 +9,11 @@ ROSENV := export PATH=/usr/bin:$$PATH; export ROS_HOME=$(WS)/.ros_home; export R
 CATKIN := $(ROSENV) cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 JOBS  ?= 2
 VEHICLES := config/vehicles/auriga_off_off.yaml config/vehicles/auriga_off_on.yaml
+DEMO_RATE ?= 3
+SHOT_BAG ?= bags/off_on_reverse/run.bag
+SHOT_TIMES ?= 40 110 180
 
-.PHONY: all deps build test demo bench format format-check clean
+.PHONY: all deps build test demo bench screenshots format format-check clean
 
 all: build
 
@@ -30,7 +33,15 @@ test: build
 
 demo: build
 	@$(ROSENV) source $(WS)/devel/setup.bash && \
-	  for f in $(VEHICLES); do rosrun auriga_trailers compute_limits $$f || exit 1; echo; done
+	  for f in $(VEHICLES); do rosrun auriga_trailers compute_limits $$f || exit 1; echo; done && \
+	  rosrun auriga_trailers run_experiments --rate $(DEMO_RATE)
+
+# RViz views rendered offscreen (Xvfb): the simulator live, and an experiment bag at chosen times
+screenshots: build
+	@$(ROSENV) source $(WS)/devel/setup.bash && mkdir -p out && \
+	  for v in auriga_off_off auriga_off_on; do bash scripts/sim_screenshot.sh $$v out/rviz_$$v.png || exit 1; done && \
+	  if [ -f $(SHOT_BAG) ]; then bash scripts/bag_screenshots.sh $(SHOT_BAG) auriga_off_on $(dir $(SHOT_BAG))screenshots $(SHOT_TIMES); \
+	  else echo "no $(SHOT_BAG) yet (make demo writes it): bag screenshots skipped"; fi
 
 bench: build
 	@set -o pipefail; $(ROSENV) source $(WS)/devel/setup.bash && \

@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs cv_bridge message_generation
-  auriga_trailers)
+  auriga_trailers image_transport tf2_ros)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(benchmark QUIET)
@@ -19,7 +19,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES adas_haptics_core
   CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs sensor_msgs nav_msgs message_runtime
-                 auriga_trailers
+                 auriga_trailers image_transport tf2_ros
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
@@ -41,6 +41,7 @@ add_library(adas_haptics_nodelets
   src/nodelets/sim_driver_nodelet.cpp
   src/nodelets/experiment_monitor_nodelet.cpp
   src/nodelets/image_compressor_nodelet.cpp
+  src/nodelets/image_decompressor_nodelet.cpp
 )
 target_link_libraries(adas_haptics_nodelets adas_haptics_core ${catkin_LIBRARIES} ${OpenCV_LIBS})
 add_dependencies(adas_haptics_nodelets ${PROJECT_NAME}_generate_messages_cpp)

@@ -14,4 +14,7 @@
   <class name="adas_haptics/ImageCompressor" type="adas_haptics::ImageCompressorNodelet" base_class_type="nodelet::Nodelet">
     <description>JPEG copies of a camera image at a reduced rate, for recording.</description>
   </class>
+  <class name="adas_haptics/ImageDecompressor" type="adas_haptics::ImageDecompressorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Raw images from JPEG copies (bag playback into RViz).</description>
+  </class>
 </library>

@@ -23,9 +23,12 @@
   <depend>cv_bridge</depend>
   <depend>auriga_trailers</depend>
   <depend>yaml-cpp</depend>
+  <depend>image_transport</depend>
+  <depend>tf2_ros</depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <nodelet plugin="${prefix}/dashboard_plugins.xml"/>
   </export>
 </package>

@@ -18,6 +18,7 @@
   <arg name="name" default="$(eval vehicle + '_' + direction + ('_assisted' if str(assist).lower() == 'true' else '_unaided'))"/>
   <arg name="bag_dir" default="$(find auriga_trailers)/../../../bags/$(arg name)"/>
   <arg name="record" default="true"/>
+  <arg name="monitor_required" default="true" doc="the run ends when the referee exits (false in rostests)"/>
   <arg name="wheel_deg" default="0.0"/>
   <arg name="pedal" default="0.5"/>
 
@@ -52,7 +53,7 @@
 
   <include if="$(arg laser_odom)" file="$(find laser_odom)/launch/laser_odom.launch"/>
 
-  <node pkg="nodelet" type="nodelet" name="experiment_monitor" required="true" output="screen"
+  <node pkg="nodelet" type="nodelet" name="experiment_monitor" required="$(arg monitor_required)" output="screen"
         args="standalone adas_haptics/ExperimentMonitor">
     <param name="vehicle_file" value="$(arg config)/vehicles/$(arg vehicle).yaml"/>
     <param name="world_file" value="$(arg config)/worlds/$(arg world).yaml"/>
