@@ -38,6 +38,10 @@ def main():
     for f in files:
         try:
             p, fl, s, names = count(f)
+            # rostest writes rostest-X.xml (did the launch run) beside rosunit-X.xml (its test
+            # cases): count the wrapper only when it reports a failure, not as extra passes.
+            if f.name.startswith("rostest-") and any(f.parent.glob("rosunit-*.xml")):
+                p = 0
         except ET.ParseError as e:
             p, fl, s, names = 0, 1, 0, [f"{f}: unreadable JUnit file ({e})"]
         passed += p
