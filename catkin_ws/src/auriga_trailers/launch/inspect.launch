@@ -5,7 +5,7 @@
      unit, the scans, the cones, both cameras (decompressed from the bag's JPEG copies) and the
      current limits as text. -->
 <launch>
-  <arg name="bag"/>
+  <arg name="bag" default="" doc="required: the bag to inspect"/>
   <arg name="vehicle" default="auriga_off_on" doc="the bag's vehicle (for the robot model)"/>
   <arg name="trailers" default="2"/>
   <arg name="start" default="0" doc="[s] into the bag"/>
