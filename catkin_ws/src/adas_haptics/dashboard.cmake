@@ -31,7 +31,7 @@ endif()
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_dashboard test/test_dashboard.cpp)
-  target_link_libraries(test_dashboard adas_haptics_dashboard_core)
+  target_link_libraries(test_dashboard adas_haptics_dashboard_core opencv_imgcodecs)
   target_compile_definitions(test_dashboard PRIVATE CONFIG_DIR="${ADAS_CONFIG_DIR}")
 
   catkin_add_gtest(test_dashboard_inputs test/test_dashboard_inputs.cpp)

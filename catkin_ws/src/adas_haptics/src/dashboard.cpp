@@ -27,8 +27,7 @@ std::string num(double v) {
 
 void check(bool ok, const std::string& source, const std::string& field, double value,
            const std::string& range) {
-  if (!ok)
-    throw ConfigError(source + ": '" + field + "' = " + num(value) + " outside " + range);
+  if (!ok) throw ConfigError(source + ": '" + field + "' = " + num(value) + " outside " + range);
 }
 
 std::string fmt(const char* f, double a) {
@@ -211,8 +210,7 @@ cv::Scalar colourOf(Level l) {
 
 cv::Scalar pathColour() { return cv::Scalar(255, 230, 0); }
 
-std::vector<Eigen::Vector2d> predictedPath(double g_s, int direction, double length,
-                                           double step) {
+std::vector<Eigen::Vector2d> predictedPath(double g_s, int direction, double length, double step) {
   std::vector<Eigen::Vector2d> pts;
   if (!std::isfinite(g_s) || !std::isfinite(length) || !std::isfinite(step) || length <= 0 ||
       step <= 0)
@@ -275,8 +273,7 @@ const cv::Mat& DashboardComposer::compose(const DashboardInput& in) {
   return canvas_;
 }
 
-void DashboardComposer::drawPanel(const CameraView& cam, const StateView& s,
-                                  const cv::Rect& rect) {
+void DashboardComposer::drawPanel(const CameraView& cam, const StateView& s, const cv::Rect& rect) {
   ++stats_.panels;
   const double fs = params_.height / 540.0;  // font scale
   const bool missing = cam.image.empty() || cam.age < 0 || cam.age > params_.camera_timeout ||
@@ -428,15 +425,15 @@ void DashboardComposer::drawStrip(const StateView& s) {
                        : Level::kDanger;
   label(1, fmt("g_s %.3f / g_m %.3f 1/m", s.g_s, s.g_m), label_y, kText);
   centredBar(canvas_, bar(1), s.g_s, s.g_m, colourOf(gl));
-  label(1, std::isfinite(s.g_s) && std::abs(s.g_s) > 1e-6 ? fmt("radius %.2f m", 1.0 / s.g_s)
-                                                          : std::string("straight"),
+  label(1,
+        std::isfinite(s.g_s) && std::abs(s.g_s) > 1e-6 ? fmt("radius %.2f m", 1.0 / s.g_s)
+                                                       : std::string("straight"),
         sub_y, kDim);
   // Every hitch against its limit.
   for (std::size_t i = 0; i < s.hitch_angles.size(); ++i) {
     const double beta = s.hitch_angles[i];
     const double lim = i < s.hitch_limits.size() ? s.hitch_limits[i] : NAN;
-    const double margin =
-        i < s.hitch_margins.size() ? s.hitch_margins[i] : lim - std::abs(beta);
+    const double margin = i < s.hitch_margins.size() ? s.hitch_margins[i] : lim - std::abs(beta);
     const Level l = hitchLevel(margin, params_);
     stats_.hitches.push_back(l);
     const int col = 2 + static_cast<int>(i);

@@ -133,8 +133,8 @@ void validate(const KeyboardParams& p, const std::string& src) {
         "steer_step_deg", p.steer_step / kDeg, "(0, 30] deg");
   check(std::isfinite(p.release_delay) && p.release_delay > 0 && p.release_delay <= 2, src,
         "release_delay", p.release_delay, "(0, 2] s");
-  check(std::isfinite(p.return_time) && p.return_time > 0 && p.return_time <= 5, src,
-        "return_time", p.return_time, "(0, 5] s");
+  check(std::isfinite(p.return_time) && p.return_time > 0 && p.return_time <= 5, src, "return_time",
+        p.return_time, "(0, 5] s");
   check(std::isfinite(p.pedal_step) && p.pedal_step > 0 && p.pedal_step <= 1, src, "pedal_step",
         p.pedal_step, "(0, 1]");
   check(std::isfinite(p.publish_rate) && p.publish_rate >= 10 && p.publish_rate <= 1000, src,
@@ -270,8 +270,7 @@ RawTerminal::RawTerminal(const std::string& path) {
     fd_ = STDIN_FILENO;
   } else {
     fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY);
-    if (fd_ < 0)
-      throw std::runtime_error("keyboard: open(" + path + "): " + std::strerror(errno));
+    if (fd_ < 0) throw std::runtime_error("keyboard: open(" + path + "): " + std::strerror(errno));
     own_ = true;
   }
   const std::string name = path.empty() ? std::string("standard input") : path;

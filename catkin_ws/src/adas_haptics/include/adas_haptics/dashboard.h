@@ -34,12 +34,12 @@ const char* toString(View v);
 View parseView(const std::string& name, const std::string& source);
 
 struct DashboardParams {
-  double rate = 10.0;             ///< [Hz] composed images per second, [1, 60]
-  int width = 960;                ///< [px] output image, [160, 3840]
-  int height = 540;               ///< [px] output image, [120, 2160]
-  View view = View::kAuto;        ///< which camera(s)
-  double camera_timeout = 0.5;    ///< [s] a frame older than this counts as missing, (0, 10]
-  double state_timeout = 0.5;     ///< [s] AdasState older than this: gauges marked stale, (0, 10]
+  double rate = 10.0;           ///< [Hz] composed images per second, [1, 60]
+  int width = 960;              ///< [px] output image, [160, 3840]
+  int height = 540;             ///< [px] output image, [120, 2160]
+  View view = View::kAuto;      ///< which camera(s)
+  double camera_timeout = 0.5;  ///< [s] a frame older than this counts as missing, (0, 10]
+  double state_timeout = 0.5;   ///< [s] AdasState older than this: gauges marked stale, (0, 10]
   double hitch_warn_margin = 0.2617993877991494;     ///< [rad] margin below it: amber (15 deg)
   double hitch_danger_margin = 0.08726646259971647;  ///< [rad] margin below it: red (5 deg)
   double wheel_warn_fraction = 0.8;     ///< |theta|/theta_m at or above it: amber, (0, 1]
@@ -87,9 +87,9 @@ struct StateView {
   int direction = 0;   ///< +1 forward, -1 reverse, 0 none
   std::string leading_unit;
   bool assist = true;
-  double g_m = 0.0, g_s = 0.0, v_s = 0.0;  ///< [1/m], [1/m], [m/s]
-  double wheel_angle = 0.0, wheel_limit = 1.0;  ///< [rad]
-  double pedal = 0.0;                           ///< [0..1]
+  double g_m = 0.0, g_s = 0.0, v_s = 0.0;                         ///< [1/m], [1/m], [m/s]
+  double wheel_angle = 0.0, wheel_limit = 1.0;                    ///< [rad]
+  double pedal = 0.0;                                             ///< [0..1]
   std::vector<double> hitch_angles, hitch_limits, hitch_margins;  ///< [rad]
   bool stopped = false;
   int stop_reason = 0;  ///< AdasState.msg constants (adas_haptics::StopReason)
@@ -98,10 +98,10 @@ struct StateView {
 
 /// One camera as the dashboard received it.
 struct CameraView {
-  std::string name = "camera";  ///< shown on the panel, e.g. "rear camera"
-  cv::Mat image;                ///< BGR CV_8UC3, empty: never received
-  double age = -1.0;            ///< [s] since the last frame (< 0: never)
-  bool have_geometry = false;   ///< intrinsics and pose below are valid
+  std::string name = "camera";            ///< shown on the panel, e.g. "rear camera"
+  cv::Mat image;                          ///< BGR CV_8UC3, empty: never received
+  double age = -1.0;                      ///< [s] since the last frame (< 0: never)
+  bool have_geometry = false;             ///< intrinsics and pose below are valid
   auriga_trailers::camera::Intrinsics k;  ///< of `image` (camera_info)
   Eigen::Isometry3d optical_in_unit = Eigen::Isometry3d::Identity();  ///< optical frame in the
                                                                       ///< frame of its unit (TF)
@@ -115,12 +115,12 @@ struct DashboardInput {
 
 /// What the last compose() did (for tests, logs and the benchmark).
 struct ComposeStats {
-  int panels = 0;                   ///< camera panels drawn (1 or 2)
-  int missing = 0;                  ///< of them, showing NO SIGNAL
-  int path_pieces = 0;              ///< pieces of predicted path drawn
-  bool stop_banner = false;         ///< the safety-stop banner is shown
-  Level wheel = Level::kOk;         ///< wheel gauge level
-  std::vector<Level> hitches;       ///< hitch gauge levels
+  int panels = 0;                     ///< camera panels drawn (1 or 2)
+  int missing = 0;                    ///< of them, showing NO SIGNAL
+  int path_pieces = 0;                ///< pieces of predicted path drawn
+  bool stop_banner = false;           ///< the safety-stop banner is shown
+  Level wheel = Level::kOk;           ///< wheel gauge level
+  std::vector<Level> hitches;         ///< hitch gauge levels
   std::vector<cv::Rect> panel_rects;  ///< where each camera image went
 };
 

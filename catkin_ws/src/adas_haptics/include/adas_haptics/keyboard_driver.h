@@ -40,7 +40,7 @@ class KeyDecoder {
 
 struct KeyboardParams {
   double steer_step = 0.05235987755982988;  ///< [rad] per key event (3 deg), (0, 30 deg]
-  double release_delay = 0.6;   ///< [s] no steering key for this long: released, (0, 2]
+  double release_delay = 0.6;               ///< [s] no steering key for this long: released, (0, 2]
   double return_time = 0.25;    ///< [s] time constant of the spring back to centre, (0, 5]
   double pedal_step = 0.1;      ///< per key event, (0, 1]
   double publish_rate = 100.0;  ///< [Hz] wheel/controls, [10, 1000]

@@ -70,8 +70,8 @@ class DashboardNodelet : public nodelet::Nodelet {
     cams_[1].topic = "rear_camera";
     pnh.param<std::string>("front_unit_frame", cams_[0].unit_frame, "base_link");
     pnh.param<std::string>("rear_unit_frame", cams_[1].unit_frame, "trailer_2");
-    NODELET_INFO("dashboard: %dx%d px at %.1f Hz, view %s, hitch margins %.1f/%.1f deg", params_.width,
-                 params_.height, params_.rate, db::toString(params_.view),
+    NODELET_INFO("dashboard: %dx%d px at %.1f Hz, view %s, hitch margins %.1f/%.1f deg",
+                 params_.width, params_.height, params_.rate, db::toString(params_.view),
                  params_.hitch_warn_margin * 180 / M_PI, params_.hitch_danger_margin * 180 / M_PI);
 
     tf_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
@@ -85,11 +85,12 @@ class DashboardNodelet : public nodelet::Nodelet {
     for (int c = 0; c < 2; ++c) {
       if ((c == 0 && !front) || (c == 1 && !rear)) continue;
       Cam& cam = cams_[c];
-      cam.image_sub = it_->subscribe(cam.topic + "/image_raw", 1,
-                                     boost::bind(&DashboardNodelet::onImage, this, c, _1));
+      const boost::function<void(const sensor_msgs::ImageConstPtr&)> on_image =
+          [this, c](const sensor_msgs::ImageConstPtr& m) { onImage(c, m); };
+      cam.image_sub = it_->subscribe(cam.topic + "/image_raw", 1, on_image);
       cam.info_sub = nh.subscribe<sensor_msgs::CameraInfo>(
           cam.topic + "/camera_info", 1,
-          boost::bind(&DashboardNodelet::onInfo, this, c, _1));
+          [this, c](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(c, m); });
     }
     timer_ = nh.createTimer(ros::Duration(1.0 / params_.rate), &DashboardNodelet::onTimer, this);
   }
@@ -148,8 +149,8 @@ class DashboardNodelet : public nodelet::Nodelet {
       const auto t = tf_->lookupTransform(cam.unit_frame, cam.optical_frame, ros::Time(0));
       const auto& q = t.transform.rotation;
       const auto& p = t.transform.translation;
-      v.optical_in_unit = Eigen::Translation3d(p.x, p.y, p.z) *
-                          Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
+      v.optical_in_unit =
+          Eigen::Translation3d(p.x, p.y, p.z) * Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(5.0, "%s: no TF %s -> %s (%s); no predicted path", cam.name.c_str(),
                             cam.unit_frame.c_str(), cam.optical_frame.c_str(), e.what());
