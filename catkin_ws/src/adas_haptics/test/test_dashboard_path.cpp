@@ -4,7 +4,8 @@
 // (camera_info) and pose on the trailer (TF trailer_2 -> rear_camera_optical), then records the
 // trailer's ground truth until it has driven 3.2 m. Both paths, at 1, 2 and 3 m of travel, are
 // projected with the camera model (the one the dashboard draws with); their pixel distance must
-// be below ~tolerance_px.
+// be below ~tolerance_px; and the dashboard image composed at t0 has the path's colour where the
+// driven path projects (scaled into the camera panel, whose place the same composer computes).
 #include <adas_haptics/AdasState.h>
 #include <auriga_trailers/camera_renderer.h>
 #include <gtest/gtest.h>
@@ -12,13 +13,17 @@
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <cmath>
 #include <vector>
 
+#include "adas_haptics/dashboard.h"
+
 namespace cam = auriga_trailers::camera;
+namespace db = adas_haptics::dashboard;
 
 namespace {
 struct GtSample {
@@ -41,6 +46,7 @@ TEST(DashboardPath, PredictedPathMatchesTheDrivenPathInTheImage) {
   sensor_msgs::CameraInfo info;
   adas_haptics::AdasState state;
   bool have_info = false, have_state = false;
+  sensor_msgs::Image dash;
   auto s1 = nh.subscribe<nav_msgs::Odometry>(
       "ground_truth/trailer_2", 200, [&](const nav_msgs::Odometry::ConstPtr& m) {
         gt.push_back({m->header.stamp.toSec(), m->pose.pose.position.x, m->pose.pose.position.y,
@@ -58,6 +64,8 @@ TEST(DashboardPath, PredictedPathMatchesTheDrivenPathInTheImage) {
                                                     state = *m;
                                                     have_state = true;
                                                   });
+  auto s5 = nh.subscribe<sensor_msgs::Image>(
+      "dashboard/image", 2, [&](const sensor_msgs::Image::ConstPtr& m) { dash = *m; });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(100);
   auto spinUntil = [&](auto done) {
     while (ros::ok() && ros::WallTime::now() < deadline && !done())
@@ -66,13 +74,17 @@ TEST(DashboardPath, PredictedPathMatchesTheDrivenPathInTheImage) {
   // 1. Settle, then freeze the prediction at t0.
   spinUntil([&] {
     return !gt.empty() && gt.back().t - gt.front().t > settle && have_info && have_state &&
-           !path.poses.empty() && !state.stopped;
+           !path.poses.empty() && !state.stopped && !dash.data.empty() &&
+           (dash.header.stamp - path.header.stamp).toSec() > -0.15;
   });
   ASSERT_FALSE(gt.empty()) << "no ground truth";
   ASSERT_TRUE(have_info) << "no rear camera_info";
   ASSERT_FALSE(path.poses.empty()) << "no dashboard/predicted_path";
   ASSERT_FALSE(state.stopped) << state.stop_detail;
   const nav_msgs::Path predicted = path;
+  const sensor_msgs::Image image = dash;
+  ASSERT_EQ(image.encoding, "bgr8");
+  EXPECT_NEAR((image.header.stamp - predicted.header.stamp).toSec(), 0.0, 0.15);
   EXPECT_EQ(predicted.header.frame_id, "trailer_2");
   const double t0 = predicted.header.stamp.toSec();
   geometry_msgs::TransformStamped cam_tf;
@@ -140,6 +152,22 @@ TEST(DashboardPath, PredictedPathMatchesTheDrivenPathInTheImage) {
     const auto& e = predicted.poses.back().pose.position;
     return Eigen::Vector2d(e.x, e.y);
   };
+  // Where the composer puts the rear camera's image (same parameters as the nodelet).
+  db::DashboardParams dp =
+      db::loadDashboardParams(std::string(CONFIG_DIR) + "/adas/dashboard.yaml");
+  dp.view = db::View::kRear;
+  db::DashboardComposer composer(dp);
+  db::DashboardInput layout;
+  layout.rear.image = cv::Mat(k.height, k.width, CV_8UC3, cv::Scalar::all(0));
+  layout.rear.age = 0;
+  composer.compose(layout);
+  const cv::Rect panel = composer.lastStats().panel_rects.at(0);
+  const double sx = static_cast<double>(panel.width) / k.width;
+  const double sy = static_cast<double>(panel.height) / k.height;
+  const int strip_top = composer.stripTop();
+  const cv::Scalar colour = db::pathColour();
+  ASSERT_EQ(static_cast<int>(image.width), dp.width);
+  int checked = 0;
   for (double d : {1.0, 2.0, 3.0}) {
     const Eigen::Vector2d a = predAt(d), b = gtAt(d);
     const auto pa = cam::projectPoint(k, optical, Eigen::Vector3d(a.x(), a.y(), 0));
@@ -155,7 +183,23 @@ TEST(DashboardPath, PredictedPathMatchesTheDrivenPathInTheImage) {
         d, a.x(), a.y(), pa->x(), pa->y(), b.x(), b.y(), pb->x(), pb->y(), err, (a - b).norm());
     RecordProperty("error_px_at_" + std::to_string(static_cast<int>(d)) + "m", std::to_string(err));
     EXPECT_LT(err, tol) << "at " << d << " m of travel";
+    // In the dashboard image: the path colour within 3 px of the driven point.
+    const int u = panel.x + static_cast<int>(std::lround((pb->x() + 0.5) * sx - 0.5));
+    const int v = panel.y + static_cast<int>(std::lround((pb->y() + 0.5) * sy - 0.5));
+    if (v >= strip_top) continue;  // under the gauges
+    int hits = 0;
+    for (int y = std::max(0, v - 3); y <= std::min<int>(image.height - 1, v + 3); ++y)
+      for (int x = std::max(0, u - 3); x <= std::min<int>(image.width - 1, u + 3); ++x) {
+        const std::uint8_t* q = &image.data[y * image.step + 3 * x];
+        bool same = true;
+        for (int ch = 0; ch < 3; ++ch) same = same && std::abs(q[ch] - int(colour[ch])) <= 3;
+        hits += same ? 1 : 0;
+      }
+    ++checked;
+    EXPECT_GT(hits, 0) << "no predicted path drawn within 3 px of (" << u << ", " << v
+                       << ") in the dashboard image, " << d << " m of travel";
   }
+  EXPECT_GE(checked, 2) << "the path should be visible above the gauges at 2 and 3 m";
 }
 
 int main(int argc, char** argv) {

@@ -3,7 +3,8 @@
 // Subscribes adas/state (AdasState), front_camera/image_raw and rear_camera/image_raw
 // (image_transport, ~image_transport selects raw|compressed) with their camera_info, and TF from
 // each camera's optical frame (the image's frame_id) to the unit that carries it
-// (~front_unit_frame, ~rear_unit_frame). Only the cameras the view needs are subscribed.
+// (~front_unit_frame, ~rear_unit_frame). Only the cameras the view needs are subscribed, and only
+// while dashboard/image has subscribers (the simulator renders a camera only while subscribed).
 // Publishes, at ~rate of ROS time (simulated time under /use_sim_time):
 //   dashboard/image (image_transport: raw + compressed, composed only while subscribed),
 //   dashboard/predicted_path (nav_msgs/Path in the leading unit's frame, stamped with the state's
@@ -80,11 +81,25 @@ class DashboardNodelet : public nodelet::Nodelet {
     image_pub_ = it_->advertise("dashboard/image", 1);
     path_pub_ = nh.advertise<nav_msgs::Path>("dashboard/predicted_path", 1);
     state_sub_ = nh.subscribe("adas/state", 5, &DashboardNodelet::onState, this);
-    const bool front = params_.view != db::View::kRear;
-    const bool rear = params_.view != db::View::kFront;
+    timer_ = nh.createTimer(ros::Duration(1.0 / params_.rate), &DashboardNodelet::onTimer, this);
+  }
+
+  /// Lazy: the cameras the view needs are subscribed only while someone watches dashboard/image
+  /// (the simulator renders a camera only while it has subscribers).
+  void updateCameraSubscriptions(bool want) {
+    if (want == cameras_subscribed_) return;
+    cameras_subscribed_ = want;
+    ros::NodeHandle& nh = getNodeHandle();
     for (int c = 0; c < 2; ++c) {
-      if ((c == 0 && !front) || (c == 1 && !rear)) continue;
       Cam& cam = cams_[c];
+      if (!want) {
+        cam.image_sub.shutdown();
+        cam.info_sub.shutdown();
+        continue;
+      }
+      if ((c == 0 && params_.view == db::View::kRear) ||
+          (c == 1 && params_.view == db::View::kFront))
+        continue;
       const boost::function<void(const sensor_msgs::ImageConstPtr&)> on_image =
           [this, c](const sensor_msgs::ImageConstPtr& m) { onImage(c, m); };
       cam.image_sub = it_->subscribe(cam.topic + "/image_raw", 1, on_image);
@@ -92,7 +107,7 @@ class DashboardNodelet : public nodelet::Nodelet {
           cam.topic + "/camera_info", 1,
           [this, c](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(c, m); });
     }
-    timer_ = nh.createTimer(ros::Duration(1.0 / params_.rate), &DashboardNodelet::onTimer, this);
+    NODELET_INFO("dashboard: %s the cameras", want ? "subscribed to" : "unsubscribed from");
   }
 
   void onState(const AdasState::ConstPtr& m) {
@@ -162,6 +177,7 @@ class DashboardNodelet : public nodelet::Nodelet {
   void onTimer(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
     const ros::Time now = ros::Time::now();
+    updateCameraSubscriptions(image_pub_.getNumSubscribers() > 0);
     db::DashboardInput in;
     db::StateView& s = in.state;
     if (have_state_) {
@@ -238,6 +254,7 @@ class DashboardNodelet : public nodelet::Nodelet {
   AdasState state_;
   ros::Time state_received_;
   bool have_state_ = false;
+  bool cameras_subscribed_ = false;
 };
 
 }  // namespace adas_haptics
