@@ -27,6 +27,7 @@ const char* toString(MatchStatus s) {
 
 void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation,
                   double min_point_distance, ScanPoints& out) {
+  out.spacing.clear();
   const size_t n = scan.getScanSize();
   std::vector<float> xs, ys;
   xs.reserve(n);
@@ -51,18 +52,24 @@ void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation
       }
       xs.push_back(static_cast<float>(x));
       ys.push_back(static_cast<float>(y));
+      out.spacing.push_back(static_cast<float>(r * step * decimation));
     }
   }
   out.map.setAllPoints(xs, ys);
   out.normals.assign(xs.size(), Eigen::Vector2d::Zero());
 }
 
-void computeNormals(ScanPoints& pts, int window, double max_gap) {
+void computeNormals(ScanPoints& pts, int window, double max_gap, double gap_beams) {
   const auto& xs = pts.map.getPointsBufferRef_x();
   const auto& ys = pts.map.getPointsBufferRef_y();
   const int n = static_cast<int>(xs.size());
   pts.normals.assign(n, Eigen::Vector2d::Zero());
-  const double gap2 = max_gap * max_gap;
+  auto gap2 = [&](int j) {  // squared allowed distance between points j and j + 1
+    double g = max_gap;
+    if (static_cast<int>(pts.spacing.size()) == n)
+      g = std::max(g, gap_beams * std::max(pts.spacing[j], pts.spacing[j + 1]));
+    return g * g;
+  };
   for (int i = 0; i < n; ++i) {
     double mx = 0, my = 0;
     int cnt = 0;
@@ -70,12 +77,12 @@ void computeNormals(ScanPoints& pts, int window, double max_gap) {
     // grow the neighbourhood while consecutive points stay closer than max_gap
     while (lo > 0 && i - lo < window) {
       const double dx = xs[lo - 1] - xs[lo], dy = ys[lo - 1] - ys[lo];
-      if (dx * dx + dy * dy > gap2) break;
+      if (dx * dx + dy * dy > gap2(lo - 1)) break;
       --lo;
     }
     while (hi < n - 1 && hi - i < window) {
       const double dx = xs[hi + 1] - xs[hi], dy = ys[hi + 1] - ys[hi];
-      if (dx * dx + dy * dy > gap2) break;
+      if (dx * dx + dy * dy > gap2(hi)) break;
       ++hi;
     }
     if (hi - lo + 1 < 3) continue;
@@ -139,7 +146,7 @@ Eigen::Matrix3d IcpOdometry::odomIncrementCovariance(const Pose2D& d) const {
 void IcpOdometry::setKeyframe(ScanPoints&& pts, const Pose2D& pose_map,
                               const Eigen::Matrix3d& cov_map) {
   std::swap(kf_, pts);
-  computeNormals(kf_, params_.normal_window, params_.normal_max_gap);
+  computeNormals(kf_, params_.normal_window, params_.normal_max_gap, params_.normal_gap_beams);
   kf_pose_ = pose_map;
   kf_cov_ = cov_map;
   rel_ = Pose2D();
@@ -260,7 +267,8 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
       reason = os.str();
     } else {
       const Eigen::Matrix3d prior_info = (p_pred + 1e-12 * Eigen::Matrix3d::Identity()).inverse();
-      const Refinement ref = refine(Pose2D(m.x(), m.y(), m.phi()), x_pred, prior_info, cur_);
+      const Refinement ref = refine(Pose2D(m.x(), m.y(), m.phi()), x_pred,
+                                    params_.odom_prior_weight * prior_info, cur_);
       e.correspondences = ref.correspondences;
       e.residual_rms = ref.rms;
       const Pose2D dev = between(x_pred, ref.x);
@@ -319,8 +327,10 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
 
   const bool moved =
       rel_.norm() > params_.keyframe_trans || std::abs(rel_.yaw) > params_.keyframe_rot;
-  const bool low_overlap = e.status != MatchStatus::kFallback && e.points > 0 &&
-                           e.correspondences < params_.keyframe_min_overlap * e.points;
+  // overlap = CICP's paired fraction (the refinement pairs only points whose reference has a
+  // normal)
+  const bool low_overlap =
+      e.status != MatchStatus::kFallback && e.goodness < params_.keyframe_min_overlap;
   const bool replace_failed = e.status == MatchStatus::kFallback && e.points >= params_.min_points;
   if (moved || low_overlap || replace_failed || params_.keyframe_trans <= 0.0) {
     setKeyframe(std::move(cur_), e.pose, e.covariance);

@@ -62,11 +62,20 @@ struct Outputs {
   std::unique_ptr<rosbag::Bag> bag;
   std::map<std::string, int> status_counts;
   size_t scans{0};
+  std::ofstream diag;  ///< --diag FILE: one line of match diagnostics per scan
 
   void write(const laser_odom::ScanOutputs& o) {
     ++scans;
     ++status_counts[laser_odom::toString(o.estimate.status)];
     writeTum(tum, o.estimate.stamp, o.estimate.pose);
+    if (diag.is_open()) {
+      const auto& e = o.estimate;
+      diag << std::fixed << std::setprecision(4) << e.stamp << " " << laser_odom::toString(e.status)
+           << " points " << e.points << " corr " << e.correspondences << " goodness " << e.goodness
+           << " rms " << e.residual_rms << " weakest " << e.weakest_constraints << " keyframe "
+           << e.new_keyframe << " sd_xy " << std::sqrt(e.covariance(0, 0) + e.covariance(1, 1))
+           << "\n";
+    }
     if (odom_tum.is_open()) writeTum(odom_tum, o.estimate.stamp, o.estimate.odom);
     if (o.status_changed)
       std::fprintf(stderr, "\n[laser_odom] t=%.3f %s\n", o.estimate.stamp, o.status.c_str());
@@ -174,9 +183,9 @@ int main(int argc, char** argv) {
       usage();
       return 0;
     }
-    static const std::set<std::string> keys{"--bag",    "--carmen",   "--scan",
-                                            "--odom",   "--out-tum",  "--out-bag",
-                                            "--params", "--odom-tum", "--no-return-range"};
+    static const std::set<std::string> keys{
+        "--bag",      "--carmen",          "--scan", "--odom", "--out-tum", "--out-bag", "--params",
+        "--odom-tum", "--no-return-range", "--diag"};
     if (!keys.count(k) || i + 1 >= argc) {
       std::cerr << "offline: unknown option or missing value: " << k << "\n";
       usage();
@@ -197,6 +206,7 @@ int main(int argc, char** argv) {
     out.tum.open(a["--out-tum"]);
     if (!out.tum) throw std::runtime_error("cannot write " + a["--out-tum"]);
     if (a.count("--odom-tum")) out.odom_tum.open(a["--odom-tum"]);
+    if (a.count("--diag")) out.diag.open(a["--diag"]);
     if (a.count("--out-bag")) {
       out.bag = std::make_unique<rosbag::Bag>();
       out.bag->open(a["--out-bag"], rosbag::bagmode::Write);

@@ -46,6 +46,7 @@ struct Estimate {
 struct ScanPoints {
   mrpt::maps::CSimplePointsMap map;      ///< x, y [m] in base_link
   std::vector<Eigen::Vector2d> normals;  ///< per point; (0, 0) when none
+  std::vector<float> spacing;  ///< [m] per point: range x beam step (distance to the next beam)
 };
 
 /// Converts the valid beams of `scan` (validity and sensorPose honoured) into points in the robot
@@ -54,9 +55,10 @@ struct ScanPoints {
 void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation,
                   double min_point_distance, ScanPoints& out);
 
-/// Estimates unit normals from the neighbours in beam order (PCA over +-window points closer than
-/// max_gap [m]); points without enough neighbours get (0, 0).
-void computeNormals(ScanPoints& pts, int window, double max_gap);
+/// Estimates unit normals from the neighbours in beam order (PCA over +-window points); two
+/// consecutive points are neighbours when closer than max(max_gap [m], gap_beams x their beam
+/// spacing), so that far, sparse surfaces get normals too. Points without 2 neighbours get (0, 0).
+void computeNormals(ScanPoints& pts, int window, double max_gap, double gap_beams);
 
 class IcpOdometry {
  public:

@@ -37,9 +37,10 @@ struct IcpOdometryParams {
   int refine_iterations{5};              ///< [-] Gauss-Newton steps after CICP (0 disables)
   double max_correspondence_dist{0.15};  ///< [m] point-to-line pairing distance
   int normal_window{2};                  ///< [-] neighbours on each side for keyframe normals
-  double normal_max_gap{0.25};           ///< [m] neighbours further than this are not used
-  double point_sigma{0.01};              ///< [m] standard deviation of one range point
-  double robust_kernel{0.05};            ///< [m] Cauchy kernel width on point-to-line residuals
+  double normal_gap_beams{3.0};  ///< [-] or this many beam spacings (range x step), if larger
+  double normal_max_gap{0.25};   ///< [m] neighbours further than this are not used
+  double point_sigma{0.01};      ///< [m] standard deviation of one range point
+  double robust_kernel{0.05};    ///< [m] Cauchy kernel width on point-to-line residuals
   // --- failure and degeneracy detection ---------------------------------------------------------
   int min_points{40};           ///< [-] valid points a scan needs to be matched
   int min_correspondences{40};  ///< [-] paired points an alignment needs to be accepted
@@ -61,8 +62,9 @@ struct IcpOdometryParams {
   double odom_sigma_trans_per_rad{0.05};  ///< [m/rad] translation noise per radian turned (slip)
   double odom_sigma_rot_per_rad{0.05};    ///< [rad/rad] rotation noise per radian turned
   double odom_sigma_rot_per_m{1.0 * M_PI / 180.0};  ///< [rad/m] rotation noise per metre travelled
-  double odom_sigma_trans_min{0.0005};              ///< [m] floor per increment
-  double odom_sigma_rot_min{0.02 * M_PI / 180.0};   ///< [rad] floor per increment
+  double odom_prior_weight{0.3};  ///< [-] weight of the odometry prior in the refinement (0..1)
+  double odom_sigma_trans_min{0.0005};             ///< [m] floor per increment
+  double odom_sigma_rot_min{0.02 * M_PI / 180.0};  ///< [rad] floor per increment
   // --- pose record
   // --------------------------------------------------------------------------------
   double record_period{0.27};  ///< [s] period of /recorded_pose (the paper's 270 ms)
