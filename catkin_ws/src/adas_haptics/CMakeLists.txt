@@ -42,6 +42,7 @@ add_library(adas_haptics_nodelets
   src/nodelets/experiment_monitor_nodelet.cpp
   src/nodelets/image_compressor_nodelet.cpp
   src/nodelets/image_decompressor_nodelet.cpp
+  src/nodelets/latency_probe_nodelet.cpp
 )
 target_link_libraries(adas_haptics_nodelets adas_haptics_core ${catkin_LIBRARIES} ${OpenCV_LIBS})
 add_dependencies(adas_haptics_nodelets ${PROJECT_NAME}_generate_messages_cpp)
@@ -95,3 +96,12 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
 endif()
+
+add_executable(bench_haptic_jitter bench/bench_haptic_jitter.cpp)
+target_link_libraries(bench_haptic_jitter adas_haptics_core)
+set_target_properties(bench_haptic_jitter PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# Wheel sample -> /cmd_vel latency, nodelets in one manager against separate processes (make bench)
+configure_file(bench/bench_latency.sh ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/bench_latency
+  COPYONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)

@@ -17,4 +17,7 @@
   <class name="adas_haptics/ImageDecompressor" type="adas_haptics::ImageDecompressorNodelet" base_class_type="nodelet::Nodelet">
     <description>Raw images from JPEG copies (bag playback into RViz).</description>
   </class>
+  <class name="adas_haptics/LatencyProbe" type="adas_haptics::LatencyProbeNodelet" base_class_type="nodelet::Nodelet">
+    <description>Benchmark: wheel reading to /cmd_vel latency through an AdasTransform.</description>
+  </class>
 </library>
