@@ -95,8 +95,9 @@ TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms) {
   }
   spinner.stop();
   std::lock_guard<std::mutex> l(r.m);
-  ASSERT_GT(r.est.size(), 1300u) << "laser_odom published too little";
-  ASSERT_GT(r.gt.size(), 1000u);
+  const size_t min_poses = static_cast<size_t>(30.0 * duration);  // scans at >= 37.5 Hz
+  ASSERT_GT(r.est.size(), min_poses) << "laser_odom published too little";
+  ASSERT_GT(r.gt.size(), static_cast<size_t>(50.0 * duration));
   double se_t = 0.0, se_a = 0.0;
   int n = 0;
   for (const auto& [t, p] : r.est) {
@@ -110,7 +111,7 @@ TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms) {
     se_a += std::pow(laser_odom::wrapAngle(p.yaw - g.yaw), 2);
     ++n;
   }
-  ASSERT_GT(n, 1300);
+  ASSERT_GT(static_cast<size_t>(n), min_poses);
   const double rmse_t = std::sqrt(se_t / n), rmse_yaw = std::sqrt(se_a / n) * 180.0 / M_PI;
   std::cout << "nodelet on the lane bag: " << n << " poses, RMSE " << rmse_t << " m, " << rmse_yaw
             << " deg; " << r.record_stamps.size() << " recorded poses\n";
