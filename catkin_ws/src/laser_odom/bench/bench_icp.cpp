@@ -3,9 +3,14 @@
 // ground truth as counters: rmse_cm, rmse_deg, fallbacks, median_ms (the median of the per-scan
 // times of one full pass; Google Benchmark's own figure is the mean per scan).
 #include <benchmark/benchmark.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sys/stat.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 
 #include "laser_odom/ros_adapter.h"
 #include "synthetic_world.h"
@@ -134,6 +139,86 @@ void BM_Icp(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Icp)->DenseRange(0, 8)->Unit(benchmark::kMillisecond);
+
+/// The simulator's lane fixture (bags/fixtures/laser_odom_lane_simulator.bag): the whole adapter
+/// (scan conversion, odometry interpolation, core, messages) over its 2251 scans per iteration.
+struct SimBag {
+  std::vector<std::pair<bool, size_t>> order;  ///< (is_scan, index) in bag order
+  std::vector<sensor_msgs::LaserScan> scans;
+  std::vector<nav_msgs::Odometry> odom;
+  std::map<double, laser_odom::Pose2D> truth;
+  mrpt::poses::CPose3D mount;
+  bool ok{false};
+};
+
+const SimBag& simBag() {
+  static SimBag b = [] {
+    SimBag s;
+    const std::string f = std::string(FIXTURE_DIR) + "/laser_odom_lane_simulator.bag";
+    struct stat st;
+    if (stat(f.c_str(), &st) != 0) return s;
+    rosbag::Bag bag(f);
+    for (const auto& m : rosbag::View(bag)) {
+      if (m.getTopic() == "/scan") {
+        s.order.emplace_back(true, s.scans.size());
+        s.scans.push_back(*m.instantiate<sensor_msgs::LaserScan>());
+      } else if (m.getTopic() == "/odom") {
+        s.order.emplace_back(false, s.odom.size());
+        s.odom.push_back(*m.instantiate<nav_msgs::Odometry>());
+      } else if (m.getTopic() == "/ground_truth/base_link") {
+        const auto g = m.instantiate<nav_msgs::Odometry>();
+        s.truth[g->header.stamp.toSec()] = laser_odom::toPose2D(g->pose.pose);
+      } else if (m.getTopic() == "/tf_static") {
+        for (const auto& t : m.instantiate<tf2_msgs::TFMessage>()->transforms)
+          if (t.child_frame_id == "laser") s.mount = laser_odom::toCPose3D(t.transform);
+      }
+    }
+    s.ok = !s.scans.empty();
+    return s;
+  }();
+  return b;
+}
+
+void BM_SimulatorBag(benchmark::State& state) {
+  const SimBag& b = simBag();
+  if (!b.ok) {
+    state.SkipWithError("bags/fixtures/laser_odom_lane_simulator.bag not found");
+    return;
+  }
+  auto pass = [&](std::vector<laser_odom::ScanOutputs>& outs) {
+    laser_odom::LaserOdomRos lo{laser_odom::IcpOdometryParams(), laser_odom::AdapterParams()};
+    for (const auto& [is_scan, i] : b.order) {
+      if (is_scan)
+        lo.addScan(b.scans[i], b.mount);
+      else
+        lo.addOdom(b.odom[i]);
+      for (auto& o : lo.processReady()) outs.push_back(std::move(o));
+    }
+    for (auto& o : lo.flush()) outs.push_back(std::move(o));
+  };
+  std::vector<laser_odom::ScanOutputs> outs;
+  pass(outs);
+  double se = 0.0;
+  int n = 0;
+  for (const auto& o : outs) {
+    const auto it = b.truth.lower_bound(o.estimate.stamp);
+    if (it == b.truth.end()) continue;
+    se +=
+        std::pow(std::hypot(o.estimate.pose.x - it->second.x, o.estimate.pose.y - it->second.y), 2);
+    ++n;
+  }
+  state.counters["rmse_cm"] = n ? 100.0 * std::sqrt(se / n) : -1.0;  // nearest later truth (10 ms)
+  state.counters["scans"] = static_cast<double>(outs.size());
+  for (auto _ : state) {
+    outs.clear();
+    pass(outs);
+  }
+  // seconds per scan (printed with a unit, e.g. 200us), the whole adapter included
+  state.counters["time_per_scan"] = benchmark::Counter(
+      static_cast<double>(outs.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SimulatorBag)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
