@@ -131,7 +131,8 @@ class DashboardComposer {
   /// Throws auriga_trailers::ConfigError on invalid params.
   explicit DashboardComposer(const DashboardParams& params);
   const DashboardParams& params() const { return params_; }
-  /// The cameras shown for a direction under params().view: 1 = front, 2 = rear, 3 = both.
+  /// The cameras shown for a direction under params().view: 1 = front, 2 = rear, 3 = both
+  /// (bit 0 front, bit 1 rear).
   int camerasFor(int direction) const;
   /// Composes the image (params().height x params().width, BGR CV_8UC3). Never throws on bad
   /// input data: non-finite values are shown as such, missing images as NO SIGNAL.

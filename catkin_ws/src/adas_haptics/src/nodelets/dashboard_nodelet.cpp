@@ -3,8 +3,9 @@
 // Subscribes adas/state (AdasState), front_camera/image_raw and rear_camera/image_raw
 // (image_transport, ~image_transport selects raw|compressed) with their camera_info, and TF from
 // each camera's optical frame (the image's frame_id) to the unit that carries it
-// (~front_unit_frame, ~rear_unit_frame). Only the cameras the view needs are subscribed, and only
-// while dashboard/image has subscribers (the simulator renders a camera only while subscribed).
+// (~front_unit_frame, ~rear_unit_frame). Only the cameras the view needs now are subscribed (auto:
+// the camera of the current direction), and only while dashboard/image has subscribers (the
+// simulator renders a camera only while subscribed).
 // Publishes, at ~rate of ROS time (simulated time under /use_sim_time):
 //   dashboard/image (image_transport: raw + compressed, composed only while subscribed),
 //   dashboard/predicted_path (nav_msgs/Path in the leading unit's frame, stamped with the state's
@@ -45,6 +46,7 @@ class DashboardNodelet : public nodelet::Nodelet {
     ros::Time received, stamp;
     sensor_msgs::CameraInfo info;
     bool have_info = false;
+    bool subscribed = false;
   };
 
   void onInit() override {
@@ -84,30 +86,31 @@ class DashboardNodelet : public nodelet::Nodelet {
     timer_ = nh.createTimer(ros::Duration(1.0 / params_.rate), &DashboardNodelet::onTimer, this);
   }
 
-  /// Lazy: the cameras the view needs are subscribed only while someone watches dashboard/image
-  /// (the simulator renders a camera only while it has subscribers).
-  void updateCameraSubscriptions(bool want) {
-    if (want == cameras_subscribed_) return;
-    cameras_subscribed_ = want;
+  /// Lazy: only the cameras the view needs now (auto: the camera of the current direction) are
+  /// subscribed, and only while someone watches dashboard/image (the simulator renders a camera
+  /// only while it has subscribers).
+  void updateCameraSubscriptions(bool watched, int direction) {
     ros::NodeHandle& nh = getNodeHandle();
+    const int wanted = watched ? composer_->camerasFor(direction) : 0;  // bit 1 front, bit 2 rear
     for (int c = 0; c < 2; ++c) {
       Cam& cam = cams_[c];
+      const bool want = (wanted & (1 << c)) != 0;
+      if (want == cam.subscribed) continue;
+      cam.subscribed = want;
       if (!want) {
         cam.image_sub.shutdown();
         cam.info_sub.shutdown();
+        NODELET_INFO("dashboard: unsubscribed from the %s", cam.name.c_str());
         continue;
       }
-      if ((c == 0 && params_.view == db::View::kRear) ||
-          (c == 1 && params_.view == db::View::kFront))
-        continue;
       const boost::function<void(const sensor_msgs::ImageConstPtr&)> on_image =
           [this, c](const sensor_msgs::ImageConstPtr& m) { onImage(c, m); };
       cam.image_sub = it_->subscribe(cam.topic + "/image_raw", 1, on_image);
       cam.info_sub = nh.subscribe<sensor_msgs::CameraInfo>(
           cam.topic + "/camera_info", 1,
           [this, c](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(c, m); });
+      NODELET_INFO("dashboard: subscribed to the %s", cam.name.c_str());
     }
-    NODELET_INFO("dashboard: %s the cameras", want ? "subscribed to" : "unsubscribed from");
   }
 
   void onState(const AdasState::ConstPtr& m) {
@@ -177,7 +180,8 @@ class DashboardNodelet : public nodelet::Nodelet {
   void onTimer(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
     const ros::Time now = ros::Time::now();
-    updateCameraSubscriptions(image_pub_.getNumSubscribers() > 0);
+    updateCameraSubscriptions(image_pub_.getNumSubscribers() > 0,
+                              have_state_ ? state_.direction : 0);
     db::DashboardInput in;
     db::StateView& s = in.state;
     if (have_state_) {
@@ -254,7 +258,6 @@ class DashboardNodelet : public nodelet::Nodelet {
   AdasState state_;
   ros::Time state_received_;
   bool have_state_ = false;
-  bool cameras_subscribed_ = false;
 };
 
 }  // namespace adas_haptics
