@@ -20,7 +20,7 @@ min_point_distance: 0.0               # [m] drop a point this close to the previ
 
 # --- point-to-line refinement (Gauss-Newton, fused with the odometry prior) ---------------------------
 refine_iterations: 5                  # [-] steps after CICP, 0 = none        (0..50) [5]
-max_correspondence_dist: 0.15         # [m] pairing distance                (0.005..2) [0.15]
+max_correspondence_dist: 0.30         # [m] pairing distance                (0.005..2) [0.3]
 normal_window: 2                      # [-] keyframe neighbours each side for normals (1..10) [2]
 normal_gap_beams: 3.0                 # [-] or this many beam spacings (range x step) (0..20) [3]
 normal_max_gap: 0.25                  # [m] neighbours further apart are not used (0.01..5) [0.25]
@@ -49,9 +49,9 @@ odom_sigma_trans_per_m: 0.05          # [m/m] translation std per metre       (0
 odom_sigma_trans_per_rad: 0.05        # [m/rad] translation std per radian turned (0..1) [0.05]
 odom_sigma_rot_per_rad: 0.05          # [rad/rad] rotation std per radian     (0..1) [0.05]
 odom_sigma_rot_per_m: 1.0             # [deg/m] rotation std per metre        (0..90) [1.0]
-odom_prior_weight: 0.3                # [-] weight of the odometry prior in the refinement's estimate (0..1) [0.3];
-                                      #     the covariance uses its full information. Measured: 1.0 leaks the
-                                      #     odometry's slip bias into the pose (simulator lane 3.4 cm vs 1.5 cm)
+odom_prior_weight: 0.1                # [-] weight of the odometry prior in the refinement's estimate (0..1) [0.1];
+                                      #     the covariance uses its full information. Measured on the simulator's
+                                      #     runs: 1.0 leaks the odometry's slip bias into the pose (see README)
 odom_sigma_trans_min: 0.0005          # [m] floor per increment               (1e-6..1) [0.0005]
 odom_sigma_rot_min: 0.02              # [deg] floor per increment             (1e-6..10) [0.02]
 

@@ -107,6 +107,13 @@ def main():
         dx, dy = x - o0[0], y - o0[1]
         odo.append((c0 * dx + s0 * dy, -s0 * dx + c0 * dy, th - o0[2]))
     os.makedirs(a.out_dir, exist_ok=True)
+    # the estimate starts in the log's odometry frame (map = odom at the first scan): draw both
+    # relative to their first pose
+    first = next(p for p in corr if p is not None)
+    cf, sf = math.cos(first[2]), math.sin(first[2])
+    corr = [None if p is None else (cf * (p[0] - first[0]) + sf * (p[1] - first[1]),
+                                    -sf * (p[0] - first[0]) + cf * (p[1] - first[1]), p[2] - first[2])
+            for p in corr]
     keep = [i for i, p in enumerate(corr) if p is not None]
     sc = [scans[i] for i in keep]
     sets = {'corrected': [corr[i] for i in keep], 'odometry': [odo[i] for i in keep]}

@@ -227,9 +227,11 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
   if (!initialised_) {
     initialised_ = true;
     keyframes_ = 0;
-    setKeyframe(std::move(cur_), Pose2D(), Eigen::Matrix3d::Zero());
+    // map coincides with odom when laser_odom starts (map -> odom is the identity until then,
+    // REP-105/architecture.md): the first pose is the odometry's, so map -> odom does not jump
+    setKeyframe(std::move(cur_), odom, Eigen::Matrix3d::Zero());
     last_odom_ = odom;
-    e.pose = Pose2D();
+    e.pose = odom;
     e.covariance.setZero();
     e.status = MatchStatus::kInitialised;
     e.new_keyframe = true;
@@ -271,9 +273,33 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
                                     params_.odom_prior_weight * prior_info, cur_);
       e.correspondences = ref.correspondences;
       e.residual_rms = ref.rms;
-      const Pose2D dev = between(x_pred, ref.x);
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(ref.laser_info.topLeftCorner<2, 2>());
       e.weakest_constraints = es.eigenvalues()(0);
+      // Degeneracy first (with hysteresis), so that the jump test sees the pose that would be used.
+      Pose2D x_cand = ref.x;
+      Eigen::Matrix3d info = ref.laser_info;
+      const double threshold =
+          params_.degenerate_min_constraints * (degenerate_ ? params_.degenerate_exit_factor : 1.0);
+      degenerate_ = e.weakest_constraints < threshold;
+      if (degenerate_) {
+        // Too little information along `dir`: treat it as none (what there is comes from noise
+        // in the normals) and let the odometry prior alone place the pose along it.
+        const Eigen::Vector2d dir = es.eigenvectors().col(0);
+        Eigen::Matrix3d proj = Eigen::Matrix3d::Identity();
+        proj.topLeftCorner<2, 2>() -= dir * dir.transpose();
+        info = proj * info * proj;
+        const Eigen::Vector2d t_ref(x_cand.x, x_cand.y);
+        const Eigen::Vector2d t =
+            t_ref + dir * dir.dot(Eigen::Vector2d(x_pred.x, x_pred.y) - t_ref);
+        x_cand = Pose2D(t.x(), t.y(), x_cand.yaw);
+        std::ostringstream os;
+        os << "weak along (" << dir.x() << ", " << dir.y()
+           << ") of the robot: " << e.weakest_constraints << " < " << threshold
+           << " (degenerate_min_constraints x hysteresis); odometry fills that direction";
+        e.status = MatchStatus::kDegenerate;
+        e.detail = os.str();
+      }
+      const Pose2D dev = between(x_pred, x_cand);
       if (ref.correspondences < params_.min_correspondences) {
         reason = "too few correspondences: " + std::to_string(ref.correspondences) +
                  " (min_correspondences " + std::to_string(params_.min_correspondences) + ")";
@@ -284,29 +310,7 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
            << " deg from the odometry guess exceeds max_correction_trans/rot";
         reason = os.str();
       } else {
-        x = ref.x;
-        Eigen::Matrix3d info = ref.laser_info;
-        const double threshold = params_.degenerate_min_constraints *
-                                 (degenerate_ ? params_.degenerate_exit_factor : 1.0);
-        degenerate_ = e.weakest_constraints < threshold;
-        if (degenerate_) {
-          // Too little information along `dir`: treat it as none (what there is comes from noise
-          // in the normals) and let the odometry prior alone place the pose along it.
-          const Eigen::Vector2d dir = es.eigenvectors().col(0);
-          Eigen::Matrix3d proj = Eigen::Matrix3d::Identity();
-          proj.topLeftCorner<2, 2>() -= dir * dir.transpose();
-          info = proj * info * proj;
-          const Eigen::Vector2d t_ref(x.x, x.y);
-          const Eigen::Vector2d t =
-              t_ref + dir * dir.dot(Eigen::Vector2d(x_pred.x, x_pred.y) - t_ref);
-          x = Pose2D(t.x(), t.y(), x.yaw);
-          std::ostringstream os;
-          os << "weak along (" << dir.x() << ", " << dir.y()
-             << ") of the robot: " << e.weakest_constraints << " < " << threshold
-             << " (degenerate_min_constraints x hysteresis); odometry fills that direction";
-          e.status = MatchStatus::kDegenerate;
-          e.detail = os.str();
-        }
+        x = x_cand;
         const double inv_var = 1.0 / (params_.point_sigma * params_.point_sigma);
         cov = (info * inv_var + prior_info).inverse();
         cov = 0.5 * (cov + cov.transpose());

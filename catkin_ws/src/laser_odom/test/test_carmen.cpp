@@ -77,7 +77,7 @@ TEST(Carmen, RealIntelLabSliceGivesAConsistentMap) {
     const auto e = lo.process(s.stamp, obs, s.odom);
     ok += e.status == laser_odom::MatchStatus::kOk ||
           e.status == laser_odom::MatchStatus::kDegenerate;
-    corrected.push_back(e.pose);
+    corrected.push_back(laser_odom::between(odom0, e.pose));  // map = odom at the first scan
     odom.push_back(laser_odom::between(odom0, s.odom));
   }
   EXPECT_GE(ok, 340);

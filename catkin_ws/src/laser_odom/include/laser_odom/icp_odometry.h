@@ -17,7 +17,7 @@
 
 namespace laser_odom {
 enum class MatchStatus {
-  kInitialised,  ///< first scan: becomes the first keyframe, pose = map origin
+  kInitialised,  ///< first scan: becomes the first keyframe, pose = its odometry pose (map = odom)
   kOk,           ///< ICP accepted, well constrained in every direction
   kDegenerate,   ///< ICP accepted but weak along one direction: odometry fills that direction
   kFallback,     ///< ICP rejected: pose follows odometry, covariance inflated
@@ -71,7 +71,7 @@ class IcpOdometry {
   Estimate process(double stamp, const mrpt::obs::CObservation2DRangeScan& scan,
                    const Pose2D& odom);
 
-  /// Forgets everything; the next scan re-initialises the map frame at the origin.
+  /// Forgets everything; the next scan re-initialises map = odom at that scan.
   void reset();
 
   bool initialised() const { return initialised_; }

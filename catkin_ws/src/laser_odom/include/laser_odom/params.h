@@ -35,7 +35,7 @@ struct IcpOdometryParams {
   double min_point_distance{0.0};  ///< [m] MRPT minDistBetweenLaserPoints (0 keeps all)
   // --- point-to-line refinement and covariance --------------------------------------------------
   int refine_iterations{5};              ///< [-] Gauss-Newton steps after CICP (0 disables)
-  double max_correspondence_dist{0.15};  ///< [m] point-to-line pairing distance
+  double max_correspondence_dist{0.30};  ///< [m] point-to-line pairing distance
   int normal_window{2};                  ///< [-] neighbours on each side for keyframe normals
   double normal_gap_beams{3.0};  ///< [-] or this many beam spacings (range x step), if larger
   double normal_max_gap{0.25};   ///< [m] neighbours further than this are not used
@@ -62,7 +62,7 @@ struct IcpOdometryParams {
   double odom_sigma_trans_per_rad{0.05};  ///< [m/rad] translation noise per radian turned (slip)
   double odom_sigma_rot_per_rad{0.05};    ///< [rad/rad] rotation noise per radian turned
   double odom_sigma_rot_per_m{1.0 * M_PI / 180.0};  ///< [rad/m] rotation noise per metre travelled
-  double odom_prior_weight{0.3};  ///< [-] weight of the odometry prior in the refinement (0..1)
+  double odom_prior_weight{0.1};  ///< [-] weight of the odometry prior in the refinement (0..1)
   double odom_sigma_trans_min{0.0005};             ///< [m] floor per increment
   double odom_sigma_rot_min{0.02 * M_PI / 180.0};  ///< [rad] floor per increment
   // --- pose record
