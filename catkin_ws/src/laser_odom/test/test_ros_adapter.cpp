@@ -160,3 +160,22 @@ TEST(AdapterParams, BadFramesAndTimesAreRefused) {
   p.transform_tolerance = -1.0;
   EXPECT_NE(laser_odom::validate(p).at(0).find("transform_tolerance"), std::string::npos);
 }
+
+TEST(LaserOdomRos, StatusIsReportedOnceAtEachChangeOfState) {
+  laser_odom::LaserOdomRos lo{laser_odom::IcpOdometryParams(), laser_odom::AdapterParams()};
+  using S = laser_odom::MatchStatus;
+  const S seq[] = {S::kInitialised, S::kOk,       S::kOk, S::kFallback,
+                   S::kFallback,    S::kFallback, S::kOk, S::kDegenerate};
+  const bool expected[] = {true, true, false, true, false, false, true, true};
+  for (size_t i = 0; i < sizeof(seq) / sizeof(seq[0]); ++i) {
+    laser_odom::Estimate e;
+    e.stamp = 10.0 + 0.1 * i;
+    e.status = seq[i];
+    e.detail = seq[i] == S::kFallback ? "scan has 3 valid points (#" + std::to_string(i) + ")" : "";
+    const auto o = lo.makeOutputs(e);
+    EXPECT_EQ(o.status_changed, expected[i]) << i;
+    if (seq[i] == S::kFallback) {
+      EXPECT_EQ(o.status.rfind("ODOM_FALLBACK: scan has 3 valid points", 0), 0u) << o.status;
+    }
+  }
+}
