@@ -118,8 +118,9 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/experiments/${run}.test)
   endforeach()
   add_rostest(test/analyze_bag.test)
-  roslaunch_add_file_check(launch/lane_experiment.launch)
-  roslaunch_add_file_check(launch/inspect.launch)
+  # lane_experiment.launch and inspect.launch use adas_haptics and laser_odom, which depend on this
+  # package (no package.xml dependency back): they are checked by running them in rostests.
+  add_rostest(test/inspect.test)
   add_rostest_gtest(test_simulator_ros test/sim_off_on.test test/test_simulator_ros.cpp)
   target_link_libraries(test_simulator_ros ${catkin_LIBRARIES})
   target_include_directories(test_simulator_ros PRIVATE ${catkin_INCLUDE_DIRS})

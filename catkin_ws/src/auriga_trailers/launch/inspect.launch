@@ -14,13 +14,22 @@
   <arg name="rviz" default="true"/>
   <arg name="rviz_config" default="$(find auriga_trailers)/../../../config/rviz/inspect.rviz"/>
   <arg name="config" value="$(find auriga_trailers)/../../../config"/>
+  <arg name="until" value="$(eval '-u ' + str(duration) if float(duration) > 0 else '')"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description"
          command="rosrun auriga_trailers make_urdf $(arg config)/vehicles/$(arg vehicle).yaml $(arg config)/sim/default.yaml"/>
 
   <node pkg="rosbag" type="play" name="player" output="screen" required="true"
-        args="--clock -r $(arg rate) -s $(arg start) $(eval ('-u ' + str(duration)) if float(duration) > 0 else '') --keep-alive $(arg bag)"/>
+        args="--clock -r $(arg rate) -s $(arg start) $(arg until) --keep-alive $(arg bag)"/>
+
+  <!-- The fixed joints of the robot model again on /tf_static: rosbag play latches only the last
+       /tf_static message of the bag, so late subscribers would miss robot_state_publisher's. Its
+       /tf (the hitch joints) is already in the bag and goes nowhere here. -->
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="static_model">
+    <remap from="joint_states" to="hitch_angles"/>
+    <remap from="tf" to="inspect/unused_tf"/>
+  </node>
 
   <node pkg="nodelet" type="nodelet" name="inspect_manager" args="manager"/>
   <node pkg="nodelet" type="nodelet" name="rear_playback" args="load adas_haptics/ImageDecompressor inspect_manager">
