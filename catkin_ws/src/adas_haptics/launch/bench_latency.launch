@@ -12,7 +12,7 @@
       <arg name="vehicle" value="auriga_off_off"/>
       <arg name="manager" value="bench_manager"/>
     </include>
-    <node pkg="nodelet" type="nodelet" name="probe" args="load adas_haptics/LatencyProbe bench_manager" required="true">
+    <node pkg="nodelet" type="nodelet" name="probe" args="load adas_haptics/LatencyProbe bench_manager --no-bond" required="true">
       <param name="out_file" value="$(arg out_file)"/>
       <param name="samples" value="$(arg samples)"/>
       <param name="label" value="nodelets in one manager"/>

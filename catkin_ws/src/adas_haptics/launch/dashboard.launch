@@ -15,7 +15,7 @@
   <arg name="compressed_rate" default="10.0" doc="[Hz] at most"/>
 
   <node pkg="nodelet" type="nodelet" name="dashboard" output="screen" required="true"
-        args="$(eval 'load adas_haptics/Dashboard ' + manager if manager != '' else 'standalone adas_haptics/Dashboard')">
+        args="$(eval 'load adas_haptics/Dashboard ' + manager + ' --no-bond' if manager != '' else 'standalone adas_haptics/Dashboard')">
     <param name="dashboard_file" value="$(arg dashboard_file)"/>
     <param name="view" value="$(arg view)"/>
     <param name="front_unit_frame" value="base_link"/>
@@ -26,7 +26,7 @@
        same sensor_msgs/CompressedImage ("bgr8; jpeg compressed bgr8") on dashboard/image/compressed,
        composing the dashboard only while someone listens. -->
   <node if="$(arg compressed)" pkg="nodelet" type="nodelet" name="dashboard_jpeg"
-        args="$(eval 'load adas_haptics/ImageCompressor ' + manager if manager != '' else 'standalone adas_haptics/ImageCompressor')">
+        args="$(eval 'load adas_haptics/ImageCompressor ' + manager + ' --no-bond' if manager != '' else 'standalone adas_haptics/ImageCompressor')">
     <remap from="image" to="dashboard/image"/>
     <param name="rate" value="$(arg compressed_rate)"/>
     <param name="quality" value="80"/>

@@ -32,7 +32,7 @@
         args="manager" output="screen" required="true"/>
 
   <node unless="$(eval driver == 'keyboard')" pkg="nodelet" type="nodelet" name="haptic_wheel"
-        args="load adas_haptics/HapticWheel $(arg mgr)"
+        args="load adas_haptics/HapticWheel $(arg mgr) --no-bond"
         output="screen" required="true">
     <param name="backend" value="$(arg wheel)"/>
     <param name="wheel_file" value="$(arg wheel_file)"/>
@@ -56,7 +56,7 @@
   </include>
 
   <node unless="$(eval driver in ('none', 'keyboard'))" pkg="nodelet" type="nodelet" name="sim_driver"
-        args="load adas_haptics/SimDriver $(arg mgr)" output="screen" required="true">
+        args="load adas_haptics/SimDriver $(arg mgr) --no-bond" output="screen" required="true">
     <param name="mode" value="$(arg driver)"/>
     <param name="direction" value="$(arg direction)"/>
     <param name="driver_file" value="$(arg config_dir)/adas/driver.yaml"/>

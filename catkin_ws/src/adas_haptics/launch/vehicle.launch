@@ -15,7 +15,7 @@
     <param name="assist" value="$(arg assist)"/>
   </node>
   <node unless="$(eval manager == '')" pkg="nodelet" type="nodelet" name="adas_transform"
-        args="load adas_haptics/AdasTransform $(arg manager)" output="screen" required="true">
+        args="load adas_haptics/AdasTransform $(arg manager) --no-bond" output="screen" required="true">
     <param name="vehicle_file" value="$(arg vehicle_file)"/>
     <param name="adas_file" value="$(arg adas_file)"/>
     <param name="assist" value="$(arg assist)"/>

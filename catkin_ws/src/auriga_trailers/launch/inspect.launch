@@ -32,11 +32,11 @@
   </node>
 
   <node pkg="nodelet" type="nodelet" name="inspect_manager" args="manager"/>
-  <node pkg="nodelet" type="nodelet" name="rear_playback" args="load adas_haptics/ImageDecompressor inspect_manager">
+  <node pkg="nodelet" type="nodelet" name="rear_playback" args="load adas_haptics/ImageDecompressor inspect_manager --no-bond">
     <remap from="image/compressed" to="rear_camera/image_raw/compressed"/>
     <remap from="image" to="rear_camera/image_playback"/>
   </node>
-  <node pkg="nodelet" type="nodelet" name="front_playback" args="load adas_haptics/ImageDecompressor inspect_manager">
+  <node pkg="nodelet" type="nodelet" name="front_playback" args="load adas_haptics/ImageDecompressor inspect_manager --no-bond">
     <remap from="image/compressed" to="front_camera/image_raw/compressed"/>
     <remap from="image" to="front_camera/image_playback"/>
   </node>

@@ -38,13 +38,13 @@
   </include>
 
   <!-- JPEG copies of both cameras at 2 Hz, half size, for the bag -->
-  <node pkg="nodelet" type="nodelet" name="rear_camera_jpeg" args="load adas_haptics/ImageCompressor sim_manager">
+  <node pkg="nodelet" type="nodelet" name="rear_camera_jpeg" args="load adas_haptics/ImageCompressor sim_manager --no-bond">
     <remap from="image" to="rear_camera/image_raw"/>
     <param name="rate" value="2.0"/>
     <param name="scale" value="0.5"/>
     <param name="quality" value="75"/>
   </node>
-  <node pkg="nodelet" type="nodelet" name="front_camera_jpeg" args="load adas_haptics/ImageCompressor sim_manager">
+  <node pkg="nodelet" type="nodelet" name="front_camera_jpeg" args="load adas_haptics/ImageCompressor sim_manager --no-bond">
     <remap from="image" to="front_camera/image_raw"/>
     <param name="rate" value="2.0"/>
     <param name="scale" value="0.5"/>

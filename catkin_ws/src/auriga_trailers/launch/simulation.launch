@@ -43,7 +43,7 @@
     <param name="duration" value="$(arg duration)"/>
   </node>
   <node unless="$(eval manager == '')" pkg="nodelet" type="nodelet" name="simulator"
-        args="load auriga_trailers/Simulator $(arg manager)" output="screen" required="true">
+        args="load auriga_trailers/Simulator $(arg manager) --no-bond" output="screen" required="true">
     <param name="vehicle_file" value="$(arg vehicle_file)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="sim_file" value="$(arg sim_file)"/>

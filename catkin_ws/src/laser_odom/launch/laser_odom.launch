@@ -14,10 +14,10 @@
   <arg name="odom" default="/odom"/>
 
   <node if="$(eval not standalone and start_manager)" pkg="nodelet" type="nodelet"
-        name="$(arg manager)" args="manager" output="screen"/>
+        name="$(arg manager)" args="manager" output="screen" required="true"/>
 
   <node unless="$(arg standalone)" pkg="nodelet" type="nodelet" name="laser_odom"
-        args="load laser_odom/IcpOdometry $(arg manager)" output="screen" required="true">
+        args="load laser_odom/IcpOdometry $(arg manager) --no-bond" output="screen" required="true">
     <rosparam command="load" file="$(arg params)"/>
     <remap from="scan" to="$(arg scan)"/>
     <remap from="odom" to="$(arg odom)"/>
