@@ -8,5 +8,5 @@ driver:
   arm_damping: 0.015    # [N m s/rad] (with the 10-20 ms loop delay, stiffer arms oscillate)
   cruise_pedal: 0.6     # [0..1] on straights
   turn_pedal: 0.35      # [0..1] at full lock
-  start_delay: 5.0      # [s] pedal up at the start (laser_odom initialises its map at rest)
+  start_delay: 0.5      # [s] pedal up at the start (lane experiments: 5 s, see lane_experiment.launch)
   end_distance: 0.5     # [m] pedal released this far before the end of the lane

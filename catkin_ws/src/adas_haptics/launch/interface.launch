@@ -19,6 +19,7 @@
   <arg name="direction" default="reverse" doc="forward | reverse"/>
   <arg name="wheel_deg" default="0.0" doc="constant driver: wheel angle [deg]"/>
   <arg name="pedal" default="0.0" doc="constant driver: pedal [0..1]"/>
+  <arg name="start_delay" default="0.5" doc="[s] the simulated driver waits before pressing the pedal"/>
   <arg name="world" default="lane"/>
   <arg name="world_file" default="$(arg config_dir)/worlds/$(arg world).yaml"/>
   <arg name="path_reversed" default="$(eval direction == 'forward')"/>
@@ -64,6 +65,7 @@
     <param name="path_reversed" value="$(arg path_reversed)"/>
     <param name="wheel_deg" value="$(arg wheel_deg)"/>
     <param name="pedal" value="$(arg pedal)"/>
+    <param name="start_delay" value="$(arg start_delay)"/>
     <param name="lead_topic" value="$(arg lead_topic)"/>
     <param name="start" value="$(arg start)"/>
     <param name="vehicle_file" value="$(arg vehicle_file)"/>

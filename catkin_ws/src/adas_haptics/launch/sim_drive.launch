@@ -11,6 +11,7 @@
   <arg name="assist" default="$(eval driver != 'unaided')"/>
   <arg name="wheel_deg" default="0.0"/>
   <arg name="pedal" default="0.5"/>
+  <arg name="start_delay" default="0.5" doc="[s] the simulated driver waits before pressing the pedal"/>
   <arg name="rate" default="3.0" doc="real-time factor of the simulation"/>
   <arg name="seed" default="1"/>
   <arg name="cmd_sync" default="0.03" doc="[s] lockstep of the simulator with /cmd_vel (0 = off)"/>
@@ -51,6 +52,7 @@
     <arg name="direction" value="$(arg direction)"/>
     <arg name="wheel_deg" value="$(arg wheel_deg)"/>
     <arg name="pedal" value="$(arg pedal)"/>
+    <arg name="start_delay" value="$(arg start_delay)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="lead_topic" value="$(arg lead_topic)"/>
     <arg name="start" value="$(arg start)"/>

@@ -34,6 +34,8 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="wheel_deg" value="$(arg wheel_deg)"/>
     <arg name="pedal" value="$(arg pedal)"/>
+    <!-- the driver waits until laser_odom runs, so that its map starts at the true start pose -->
+    <arg name="start_delay" value="5.0"/>
     <arg name="map_odom" value="$(eval not laser_odom)"/>
   </include>
 

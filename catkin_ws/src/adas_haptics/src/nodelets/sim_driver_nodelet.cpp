@@ -80,6 +80,7 @@ class SimDriverNodelet : public nodelet::Nodelet {
       double wheel_deg = 0.0;
       pnh.param("wheel_deg", wheel_deg, 0.0);
       pnh.param("pedal", p.constant_pedal, 0.0);
+      pnh.param("start_delay", p.start_delay, p.start_delay);  // overrides the driver file
       p.constant_wheel = wheel_deg * M_PI / 180.0;
       double rate = 100.0;
       pnh.param("rate", rate, rate);
