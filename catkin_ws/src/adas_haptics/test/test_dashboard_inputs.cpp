@@ -16,6 +16,7 @@
 
 #include "adas_haptics/evdev_wheel.h"
 #include "adas_haptics/keyboard_driver.h"
+#include "fake_evdev.h"
 
 namespace kb = adas_haptics::keyboard;
 using adas_haptics::EvdevIo;
@@ -30,53 +31,7 @@ kb::KeyboardParams shipped() {
   return kb::loadKeyboardParams(std::string(CONFIG_DIR) + "/adas/keyboard.yaml");
 }
 
-/// Minimal fake evdev device: axis ranges, no force feedback, a queue of events.
-class FakeDevice : public EvdevIo {
- public:
-  std::map<int, input_absinfo> abs;
-  std::deque<input_event> queue;
-  int open(const std::string&, int) override { return 5; }
-  int close(int) override { return 0; }
-  int ioctl(int, unsigned long req, void* arg) override {
-    if (_IOC_TYPE(req) == 'E' && _IOC_NR(req) == _IOC_NR(EVIOCGBIT(EV_FF, 0))) {
-      std::memset(arg, 0, _IOC_SIZE(req));
-      return 0;
-    }
-    if (_IOC_TYPE(req) == 'E' && _IOC_NR(req) >= _IOC_NR(EVIOCGABS(0)) &&
-        _IOC_NR(req) < _IOC_NR(EVIOCGABS(0)) + ABS_CNT) {
-      const int code = _IOC_NR(req) - _IOC_NR(EVIOCGABS(0));
-      if (!abs.count(code)) {
-        errno = EINVAL;
-        return -1;
-      }
-      *static_cast<input_absinfo*>(arg) = abs[code];
-      return 0;
-    }
-    errno = ENOTTY;
-    return -1;
-  }
-  ssize_t read(int, void* buf, size_t n) override {
-    if (queue.empty()) {
-      errno = EAGAIN;
-      return -1;
-    }
-    std::size_t k = 0;
-    auto* ev = static_cast<input_event*>(buf);
-    while (!queue.empty() && (k + 1) * sizeof(input_event) <= n) {
-      ev[k++] = queue.front();
-      queue.pop_front();
-    }
-    return static_cast<ssize_t>(k * sizeof(input_event));
-  }
-  ssize_t write(int, const void*, size_t n) override { return static_cast<ssize_t>(n); }
-  void push(int type, int code, int value) {
-    input_event e{};
-    e.type = static_cast<std::uint16_t>(type);
-    e.code = static_cast<std::uint16_t>(code);
-    e.value = value;
-    queue.push_back(e);
-  }
-};
+using FakeDevice = adas_haptics::test_support::FakeEvdev;
 
 EvdevMapping device(const std::string& name) {
   return adas_haptics::loadEvdevMapping(std::string(CONFIG_DIR) + "/adas/devices/" + name +
