@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "adas_haptics/adas_core.h"
+#include "param_check.h"
 
 namespace adas_haptics {
 namespace dashboard {
@@ -19,16 +20,8 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 using auriga_trailers::ConfigError;
 
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-void check(bool ok, const std::string& source, const std::string& field, double value,
-           const std::string& range) {
-  if (!ok) throw ConfigError(source + ": '" + field + "' = " + num(value) + " outside " + range);
-}
+using detail::check;
+using detail::num;
 
 std::string fmt(const char* f, double a) {
   char b[64];

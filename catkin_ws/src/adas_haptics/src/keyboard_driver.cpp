@@ -14,6 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "param_check.h"
+
 namespace adas_haptics {
 namespace keyboard {
 
@@ -21,15 +23,8 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 using auriga_trailers::ConfigError;
 
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-void check(bool ok, const std::string& src, const std::string& field, double v,
-           const std::string& range) {
-  if (!ok) throw ConfigError(src + ": '" + field + "' = " + num(v) + " outside " + range);
-}
+using detail::check;
+using detail::num;
 }  // namespace
 
 const char* toString(Key k) {
