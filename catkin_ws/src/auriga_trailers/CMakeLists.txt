@@ -53,7 +53,7 @@ target_include_directories(auriga_trailers_sim PUBLIC include)
 target_link_libraries(auriga_trailers_sim PUBLIC auriga_trailers_core yaml-cpp)
 
 # --- thin ROS adapter and the nodelet auriga_trailers/Simulator (+ its node loader) ------------------
-add_library(auriga_trailers_sim_ros src/sim_ros/conversions.cpp)
+add_library(auriga_trailers_sim_ros src/sim_ros/conversions.cpp src/sim_ros/publish_stats.cpp)
 target_include_directories(auriga_trailers_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(auriga_trailers_sim_ros PUBLIC auriga_trailers_sim ${catkin_LIBRARIES})
 add_dependencies(auriga_trailers_sim_ros ${catkin_EXPORTED_TARGETS})
@@ -108,6 +108,8 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_sim_ros_conversions test/test_sim_ros_conversions.cpp)
   target_link_libraries(test_sim_ros_conversions auriga_trailers_sim_ros)
+  catkin_add_gtest(test_publish_stats test/test_publish_stats.cpp)
+  target_link_libraries(test_publish_stats auriga_trailers_sim_ros)
 
   # rostests under simulated time (simulation.launch), and the launch files themselves
   find_package(rostest REQUIRED)

@@ -15,6 +15,12 @@
 //   ~cmd_sync_timeout (double, optional) [s of wall time] longest wait per step (default 0.5); past
 //                 it the simulation goes on, so a real loss of commands is simulated as such
 //   ~duration     (double, optional)  overrides simulation.duration [s] (0 = forever)
+//   ~wait_for_subscribers (string list, optional) topics of the simulator (e.g. /scan,
+//                 /front_camera/image_raw) that must each have a subscriber before the first step
+//                 (a recorder that must not miss the start); at `duration` a standalone simulator
+//                 then gives them 1 s of wall time to receive the last messages before it exits
+//   ~stats_file   (string, optional)  when the simulator stops, the number of messages published
+//                 per topic is written there as YAML {topic: count} (and logged in any case)
 // Subscribes: /cmd_vel (geometry_msgs/Twist: tractor v [m/s], yaw rate [rad/s]; stale after
 //   simulation.cmd_timeout of simulated time), /front_camera/ptz_cmd and /rear_camera/ptz_cmd
 //   (geometry_msgs/Vector3: x = pan [rad], y = tilt [rad, down positive], z = zoom factor).
@@ -29,14 +35,16 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/static_transform_broadcaster.h>
-#include <tf2_ros/transform_broadcaster.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <pluginlib/class_list_macros.hpp>
@@ -44,6 +52,7 @@
 
 #include "auriga_trailers/sim/simulation.h"
 #include "auriga_trailers/sim_ros/conversions.h"
+#include "auriga_trailers/sim_ros/publish_stats.h"
 
 #ifdef AURIGA_WITH_CAMERA
 #include <image_transport/image_transport.h>
@@ -89,6 +98,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
       if (pnh.getParam("real_time_factor", rtf)) params.simulation.real_time_factor = rtf;
       double duration;
       if (pnh.getParam("duration", duration)) params.simulation.duration = duration;
+      pnh.param<std::string>("stats_file", stats_file_, "");
+      if (pnh.hasParam("wait_for_subscribers") &&
+          !pnh.getParam("wait_for_subscribers", wait_names_))
+        throw ConfigError("parameter '" + pnh.resolveName("wait_for_subscribers") +
+                          "' must be a list of topic names");
       pnh.param("cmd_sync", cmd_sync_, 0.0);
       pnh.param("cmd_sync_timeout", cmd_sync_timeout_, 0.5);
       if (!(cmd_sync_ >= 0 && cmd_sync_ <= 1) ||
@@ -131,6 +145,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 20);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("ground_truth/path", 1, true);
+    tf_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 100);  // as tf2_ros::TransformBroadcaster
     path_.header.frame_id = "map";
     for (std::size_t u = 0; u <= sim_->vehicle().numTrailers(); ++u)
       gt_pubs_.push_back(
@@ -147,10 +162,35 @@ class SimulatorNodelet : public nodelet::Nodelet {
           [this, c](const geometry_msgs::Vector3::ConstPtr& m) { onPtz(c, *m); });
     }
 #endif
-    markers_pub_.publish(sim_ros::worldMarkers(sim_->world()));
+    // ~wait_for_subscribers: each name must be one of the topics above.
+    std::map<std::string, std::function<std::uint32_t()>> subscribers;
+    for (ros::Publisher* pub :
+         {&clock_pub_, &odom_pub_, &hitch_pub_, &scan_pub_, &markers_pub_, &path_pub_, &tf_pub_})
+      subscribers[pub->getTopic()] = [pub] { return pub->getNumSubscribers(); };
+    for (auto& pub : gt_pubs_)
+      subscribers[pub.getTopic()] = [&pub] { return pub.getNumSubscribers(); };
+#ifdef AURIGA_WITH_CAMERA
+    for (auto& cam : cams_) {  // the image (any transport) or its camera_info
+      subscribers[cam.pub.getTopic()] = [&cam] { return cam.pub.getNumSubscribers(); };
+      subscribers[cam.pub.getInfoTopic()] = [&cam] { return cam.pub.getNumSubscribers(); };
+    }
+#endif
+    for (const auto& name : wait_names_) {
+      const auto it = subscribers.find(nh.resolveName(name));
+      if (it == subscribers.end()) {
+        NODELET_FATAL_STREAM("simulator refused to start: '"
+                             << name << "' in parameter '"
+                             << pnh.resolveName("wait_for_subscribers")
+                             << "' is not a topic the simulator publishes");
+        throw ConfigError("unknown topic '" + name + "' in ~wait_for_subscribers");
+      }
+      wait_for_.emplace_back(it->first, it->second);
+    }
+    publish(markers_pub_, sim_ros::worldMarkers(sim_->world()));
     // world -> map: the tractor's start pose (the paper's global frame starts at the robot).
     static_tf_.sendTransform(
         sim_ros::planarTransform(sim_->world().start, "world", "map", ros::Time(0)));
+    stats_.add(nh.resolveName("/tf_static"));
     (void)p;
     running_ = true;
     thread_ = std::thread(&SimulatorNodelet::run, this);
@@ -184,9 +224,53 @@ class SimulatorNodelet : public nodelet::Nodelet {
   }
 #endif
 
+  /// Messages are published through here (and publishTf, renderCamera) to be counted.
+  template <class M>
+  void publish(ros::Publisher& pub, const M& m) {
+    pub.publish(m);
+    stats_.add(pub.getTopic());
+  }
+
+  void publishTf(const std::vector<geometry_msgs::TransformStamped>& ts) {
+    tf2_msgs::TFMessage m;
+    m.transforms = ts;
+    publish(tf_pub_, m);
+  }
+
+  /// ~wait_for_subscribers: blocks until each listed topic has a subscriber (or ROS shuts down).
+  void waitForSubscribers() {
+    auto last_log = std::chrono::steady_clock::now();
+    while (running_ && ros::ok()) {
+      std::string missing;
+      for (const auto& [topic, subscribers] : wait_for_)
+        if (subscribers() == 0) missing += (missing.empty() ? "" : ", ") + topic;
+      if (missing.empty()) {
+        if (!wait_for_.empty()) NODELET_INFO("simulator: subscribers present, starting");
+        return;
+      }
+      if (std::chrono::steady_clock::now() - last_log > std::chrono::seconds(5)) {
+        NODELET_INFO_STREAM("simulator: waiting for subscribers of " << missing);
+        last_log = std::chrono::steady_clock::now();
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+
+  /// Logs the published counts and writes ~stats_file.
+  void reportStats() {
+    NODELET_INFO_STREAM("simulator: published " << stats_.summary());
+    if (stats_file_.empty()) return;
+    try {
+      stats_.writeYaml(stats_file_);
+    } catch (const std::exception& e) {
+      NODELET_ERROR_STREAM("simulator: " << e.what());
+    }
+  }
+
   void run() {
     const auto& p = sim_->params();
     const double rtf = p.simulation.real_time_factor;
+    waitForSubscribers();
     auto wall0 = std::chrono::steady_clock::now();
     const std::size_t n_units = sim_->vehicle().numTrailers() + 1;
     std::vector<Pose2D> map_poses(n_units);
@@ -205,22 +289,22 @@ class SimulatorNodelet : public nodelet::Nodelet {
       if (e.clock) {
         rosgraph_msgs::Clock c;
         c.clock = stamp;
-        clock_pub_.publish(c);
+        publish(clock_pub_, c);
       }
       if (e.odom) {
-        odom_pub_.publish(sim_ros::toOdometry(sim_->odometry(), p.odometry, stamp));
-        tf_.sendTransform(sim_ros::odomTransform(sim_->odometry(), stamp));
+        publish(odom_pub_, sim_ros::toOdometry(sim_->odometry(), p.odometry, stamp));
+        publishTf({sim_ros::odomTransform(sim_->odometry(), stamp)});
         publishPtzTf(stamp);
       }
-      if (e.hitch) hitch_pub_.publish(sim_ros::toHitchAngles(sim_->hitchAngles(), stamp));
+      if (e.hitch) publish(hitch_pub_, sim_ros::toHitchAngles(sim_->hitchAngles(), stamp));
       if (e.scan)
-        scan_pub_.publish(sim_ros::toScan(sim_->scan(), sim_->laser().fan(), p.laser, stamp));
+        publish(scan_pub_, sim_ros::toScan(sim_->scan(), sim_->laser().fan(), p.laser, stamp));
       if (e.ground_truth) {
         const auto& poses = sim_->plant().poses();
         const auto& twists = sim_->plant().twists();
         for (std::size_t u = 0; u < n_units; ++u) {
           const Pose2D pm = sim_ros::worldToMap(sim_->world().start, poses[u]);
-          gt_pubs_[u].publish(sim_ros::toGroundTruth(pm, twists[u], u, stamp));
+          publish(gt_pubs_[u], sim_ros::toGroundTruth(pm, twists[u], u, stamp));
           if (u == 0) appendPath(pm, stamp);
         }
       }
@@ -238,6 +322,12 @@ class SimulatorNodelet : public nodelet::Nodelet {
         NODELET_INFO("simulator: simulated %.3f s (duration reached), %llu hitch-stop contacts; %s",
                      t, static_cast<unsigned long long>(sim_->plant().hitchContacts()),
                      standalone ? "shutting down" : "stopped stepping");
+        if (standalone && !wait_for_.empty()) {
+          // The last messages may still be in the publishers' queues: give them time to leave.
+          std::this_thread::sleep_for(std::chrono::seconds(1));
+        }
+        reportStats();
+        stopped_ = true;
         if (standalone) ros::requestShutdown();
         break;
       }
@@ -264,6 +354,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
         }
       }
     }
+    if (!stopped_) reportStats();  // ROS shut down or the nodelet unloaded before `duration`
   }
 
   /// Trail of the tractor's true axle midpoint in `map` (RViz), a pose every 0.1 s, published
@@ -281,7 +372,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     if (path_.poses.size() > 6000) path_.poses.erase(path_.poses.begin());
     if (path_.poses.size() % 10 == 1) {
       path_.header.stamp = stamp;
-      path_pub_.publish(path_);
+      publish(path_pub_, path_);
     }
   }
 
@@ -299,7 +390,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
       ts.push_back(sim_ros::jointTransform(s.pan, true, n + "_mount", n + "_pan_link", stamp));
       ts.push_back(sim_ros::jointTransform(s.tilt, false, n + "_pan_link", n + "_link", stamp));
     }
-    tf_.sendTransform(ts);
+    publishTf(ts);
 #else
     const auto& p = sim_->params();
     std::vector<geometry_msgs::TransformStamped> ts;
@@ -308,7 +399,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
       ts.push_back(sim_ros::jointTransform(cam->pan, true, n + "_mount", n + "_pan_link", stamp));
       ts.push_back(sim_ros::jointTransform(cam->tilt, false, n + "_pan_link", n + "_link", stamp));
     }
-    tf_.sendTransform(ts);
+    publishTf(ts);
 #endif
   }
 
@@ -350,6 +441,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     for (int i = 0; i < 12; ++i) info->P[i] = P[i];
     info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     cam.pub.publish(img, info);
+    stats_.add(cam.pub.getTopic());
+    stats_.add(cam.pub.getInfoTopic());
   }
 
   struct Camera {
@@ -368,7 +461,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   nav_msgs::Path path_;
   std::vector<ros::Publisher> gt_pubs_;
   ros::Subscriber cmd_sub_;
-  tf2_ros::TransformBroadcaster tf_;
+  ros::Publisher tf_pub_;  // /tf, counted (tf2_ros::TransformBroadcaster does not say)
   tf2_ros::StaticTransformBroadcaster static_tf_;
   std::mutex mutex_;
   Twist2D pending_cmd_;
@@ -378,6 +471,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
   double cmd_sync_ = 0.0, cmd_sync_timeout_ = 0.5;
   std::atomic<double> sim_time_{0.0};
   std::atomic<bool> running_{false};
+  std::vector<std::string> wait_names_;
+  std::vector<std::pair<std::string, std::function<std::uint32_t()>>> wait_for_;
+  std::string stats_file_;
+  sim_ros::PublishStats stats_;  // written by the simulation thread only (and before it starts)
+  bool stopped_ = false;
   std::thread thread_;
 };
 
