@@ -1,6 +1,7 @@
 <!-- The simulated Auriga-alpha with its trailers in a world (issue 3).
      roslaunch auriga_trailers simulation.launch vehicle:=auriga_off_on [world:=lane] [rviz:=true]
        [rate:=1.0] [seed:=1] [duration:=0] [sim:=default] [manager:=NAME] [map_odom:=true]
+       [stats_file:=PATH] [wait_for_subscribers:="[/scan, /odom]"]
      vehicle/world/sim: a name in config/vehicles|worlds|sim, or a path to a YAML file.
      rate: real-time factor (simulated s per wall s), 0 = as fast as possible (headless).
      Every node here runs on /clock (use_sim_time), which the simulator drives. -->
@@ -21,6 +22,10 @@
   <arg name="manager" default=""/>
   <!-- identity map -> odom while laser_odom is not running (set false when it runs) -->
   <arg name="map_odom" default="true"/>
+  <!-- the first step waits until each of these topics has a subscriber (e.g. a recorder) -->
+  <arg name="wait_for_subscribers" default="[]"/>
+  <!-- when the simulator stops, messages published per topic are written here (YAML) -->
+  <arg name="stats_file" default=""/>
 
   <arg name="config" value="$(find auriga_trailers)/../../../config"/>
   <arg name="vehicle_file" value="$(eval vehicle if '/' in vehicle else config + '/vehicles/' + vehicle + '.yaml')"/>
@@ -41,6 +46,8 @@
     <param name="cmd_sync" value="$(arg cmd_sync)"/>
     <param name="start" value="$(arg start)"/>
     <param name="duration" value="$(arg duration)"/>
+    <param name="stats_file" value="$(arg stats_file)"/>
+    <rosparam param="wait_for_subscribers" subst_value="true">$(arg wait_for_subscribers)</rosparam>
   </node>
   <node unless="$(eval manager == '')" pkg="nodelet" type="nodelet" name="simulator"
         args="load auriga_trailers/Simulator $(arg manager) --no-bond" output="screen" required="true">
@@ -52,6 +59,8 @@
     <param name="cmd_sync" value="$(arg cmd_sync)"/>
     <param name="start" value="$(arg start)"/>
     <param name="duration" value="$(arg duration)"/>
+    <param name="stats_file" value="$(arg stats_file)"/>
+    <rosparam param="wait_for_subscribers" subst_value="true">$(arg wait_for_subscribers)</rosparam>
   </node>
 
   <!-- trailer transforms from the hitch angles (hitch_i revolute about -z: position = beta_i) -->

@@ -16,9 +16,10 @@
 //                 it the simulation goes on, so a real loss of commands is simulated as such
 //   ~duration     (double, optional)  overrides simulation.duration [s] (0 = forever)
 //   ~wait_for_subscribers (string list, optional) topics of the simulator (e.g. /scan,
-//                 /front_camera/image_raw) that must each have a subscriber before the first step
-//                 (a recorder that must not miss the start); at `duration` a standalone simulator
-//                 then gives them 1 s of wall time to receive the last messages before it exits
+//                 /front_camera/image_raw): the first step waits until one node (a recorder that
+//                 must not miss the start) subscribes to all of them; at `duration` a standalone
+//                 simulator then gives it 1 s of wall time to receive the last messages before it
+//                 exits
 //   ~stats_file   (string, optional)  when the simulator stops, the number of messages published
 //                 per topic is written there as YAML {topic: count} (and logged in any case)
 // Subscribes: /cmd_vel (geometry_msgs/Twist: tractor v [m/s], yaw rate [rad/s]; stale after
@@ -33,21 +34,25 @@
 #include <geometry_msgs/Vector3.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
+#include <ros/network.h>
 #include <ros/ros.h>
+#include <ros/xmlrpc_manager.h>
 #include <rosgraph_msgs/Clock.h>
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
-#include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <pluginlib/class_list_macros.hpp>
+#include <set>
 #include <thread>
 
 #include "auriga_trailers/sim/simulation.h"
@@ -163,28 +168,23 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
 #endif
     // ~wait_for_subscribers: each name must be one of the topics above.
-    std::map<std::string, std::function<std::uint32_t()>> subscribers;
-    for (ros::Publisher* pub :
+    std::set<std::string> published;
+    for (const ros::Publisher* pub :
          {&clock_pub_, &odom_pub_, &hitch_pub_, &scan_pub_, &markers_pub_, &path_pub_, &tf_pub_})
-      subscribers[pub->getTopic()] = [pub] { return pub->getNumSubscribers(); };
-    for (auto& pub : gt_pubs_)
-      subscribers[pub.getTopic()] = [&pub] { return pub.getNumSubscribers(); };
+      published.insert(pub->getTopic());
+    for (const auto& pub : gt_pubs_) published.insert(pub.getTopic());
 #ifdef AURIGA_WITH_CAMERA
-    for (auto& cam : cams_) {  // the image (any transport) or its camera_info
-      subscribers[cam.pub.getTopic()] = [&cam] { return cam.pub.getNumSubscribers(); };
-      subscribers[cam.pub.getInfoTopic()] = [&cam] { return cam.pub.getNumSubscribers(); };
-    }
+    for (const auto& cam : cams_) published.insert({cam.pub.getTopic(), cam.pub.getInfoTopic()});
 #endif
     for (const auto& name : wait_names_) {
-      const auto it = subscribers.find(nh.resolveName(name));
-      if (it == subscribers.end()) {
+      if (!published.count(nh.resolveName(name))) {
         NODELET_FATAL_STREAM("simulator refused to start: '"
                              << name << "' in parameter '"
                              << pnh.resolveName("wait_for_subscribers")
                              << "' is not a topic the simulator publishes");
         throw ConfigError("unknown topic '" + name + "' in ~wait_for_subscribers");
       }
-      wait_for_.emplace_back(it->first, it->second);
+      wait_for_.insert(nh.resolveName(name));
     }
     publish(markers_pub_, sim_ros::worldMarkers(sim_->world()));
     // world -> map: the tractor's start pose (the paper's global frame starts at the robot).
@@ -237,19 +237,62 @@ class SimulatorNodelet : public nodelet::Nodelet {
     publish(tf_pub_, m);
   }
 
-  /// ~wait_for_subscribers: blocks until each listed topic has a subscriber (or ROS shuts down).
+  /// Topic -> nodes connected to it as subscribers, from this process's own slave API
+  /// (getBusInfo, as rosnode info asks it: roscpp has no public call for it).
+  static std::map<std::string, std::set<std::string>> subscriberNodes() {
+    std::map<std::string, std::set<std::string>> nodes;
+    std::string host;
+    std::uint32_t port = 0;
+    if (!ros::network::splitURI(ros::XMLRPCManager::instance()->getServerURI(), host, port))
+      return nodes;
+    XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+    XmlRpc::XmlRpcValue args, result;
+    args[0] = ros::this_node::getName();
+    if (!client.execute("getBusInfo", args, result) || result.getType() != result.TypeArray ||
+        result.size() < 3 || result[2].getType() != result.TypeArray)
+      return nodes;
+    XmlRpc::XmlRpcValue& info = result[2];
+    for (int i = 0; i < info.size(); ++i) {
+      XmlRpc::XmlRpcValue& c = info[i];  // [id, caller id, direction, transport, topic, ...]
+      if (c.getType() == c.TypeArray && c.size() >= 5 && c[1].getType() == c.TypeString &&
+          c[2].getType() == c.TypeString && c[4].getType() == c.TypeString &&
+          static_cast<std::string>(c[2]) == "o")
+        nodes[static_cast<std::string>(c[4])].insert(static_cast<std::string>(c[1]));
+    }
+    return nodes;
+  }
+
+  /// ~wait_for_subscribers: blocks until one node subscribes to every listed topic (a recorder:
+  /// another subscriber of some of them, e.g. robot_state_publisher of /hitch_angles, does not
+  /// count), or ROS shuts down.
   void waitForSubscribers() {
     auto last_log = std::chrono::steady_clock::now();
-    while (running_ && ros::ok()) {
-      std::string missing;
-      for (const auto& [topic, subscribers] : wait_for_)
-        if (subscribers() == 0) missing += (missing.empty() ? "" : ", ") + topic;
-      if (missing.empty()) {
-        if (!wait_for_.empty()) NODELET_INFO("simulator: subscribers present, starting");
+    while (!wait_for_.empty() && running_ && ros::ok()) {
+      const auto nodes = subscriberNodes();
+      const std::set<std::string> none;
+      auto of = [&](const std::string& topic) -> const std::set<std::string>& {
+        const auto it = nodes.find(topic);
+        return it == nodes.end() ? none : it->second;
+      };
+      std::set<std::string> common = of(*wait_for_.begin());  // subscribed to all of them
+      for (const auto& topic : wait_for_) {
+        std::set<std::string> both;
+        const auto& n = of(topic);
+        std::set_intersection(common.begin(), common.end(), n.begin(), n.end(),
+                              std::inserter(both, both.end()));
+        common.swap(both);
+      }
+      if (!common.empty()) {
+        NODELET_INFO_STREAM("simulator: " << *common.begin() << " subscribes to the "
+                                          << wait_for_.size() << " topics waited for, starting");
         return;
       }
       if (std::chrono::steady_clock::now() - last_log > std::chrono::seconds(5)) {
-        NODELET_INFO_STREAM("simulator: waiting for subscribers of " << missing);
+        std::string missing;
+        for (const auto& topic : wait_for_)
+          missing += (missing.empty() ? "" : ", ") + topic + " (" +
+                     std::to_string(of(topic).size()) + " subscribers)";
+        NODELET_INFO_STREAM("simulator: waiting for one node to subscribe to " << missing);
         last_log = std::chrono::steady_clock::now();
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -472,7 +515,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::atomic<double> sim_time_{0.0};
   std::atomic<bool> running_{false};
   std::vector<std::string> wait_names_;
-  std::vector<std::pair<std::string, std::function<std::uint32_t()>>> wait_for_;
+  std::set<std::string> wait_for_;  // resolved names
   std::string stats_file_;
   sim_ros::PublishStats stats_;  // written by the simulation thread only (and before it starts)
   bool stopped_ = false;
