@@ -99,6 +99,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_vehicle_config PRIVATE
     CONFIG_DIR="${AURIGA_CONFIG_DIR}")
 
+  # every field of every shipped vehicle, world and simulator file mutated: refused and named
+  catkin_add_gtest(test_config_mutations test/test_config_mutations.cpp)
+  target_link_libraries(test_config_mutations auriga_trailers_sim)
+  target_compile_definitions(test_config_mutations PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
+
   catkin_add_gtest(test_kinematics test/test_kinematics.cpp)
   target_link_libraries(test_kinematics auriga_trailers_core)
 

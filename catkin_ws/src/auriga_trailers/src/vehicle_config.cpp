@@ -105,7 +105,9 @@ BodyBox readBody(Section& parent, const std::string& k, const BodyBox& def) {
   b.width = body.number("width", def.width, 0, 10, "m", false, true);
   b.height = body.number("height", def.height, 0, 10, "m", false, true);
   body.rejectUnknown();
-  if (b.front + b.rear <= 0) parent.fail(parent.key(k), "has front + rear <= 0 (no length)");
+  if (b.front + b.rear <= 0)  // names both fields: either may be the wrong one
+    parent.fail(body.key("front") + "' + '" + body.key("rear"),
+                "<= 0 m: the box of '" + parent.key(k) + "' has no length");
   return b;
 }
 

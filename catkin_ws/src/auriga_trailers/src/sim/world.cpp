@@ -90,7 +90,8 @@ void buildLane(YamlReader& s, const std::string& key, World& w) {
       length = r * std::abs(a);
       curvature = (a > 0 ? 1.0 : -1.0) / r;
     } else {
-      e.fail(k, "must be {straight: m} or {arc: radius m, angle: deg}");
+      e.fail(e.key("straight") + "' or '" + e.key("arc"),
+             "is required: the element is {straight: m} or {arc: radius m, angle: deg}");
     }
     e.rejectUnknown();
     const int n = std::max(1, static_cast<int>(std::ceil(length / ds)));
@@ -232,11 +233,12 @@ World parseWorld(const std::string& text, const std::string& source) {
     Wall wall;
     s.markSeen("from");
     s.markSeen("to");
-    if (!s.has("from") || !s.has("to")) s.fail(k, "needs 'from' and 'to' points [x, y] in m");
+    for (const char* end : {"from", "to"})
+      if (!s.has(end)) s.fail(s.key(end), "is required: a point [x, y] in m");
     wall.a = readPoint(s, s.child("from"), k + ".from");
     wall.b = readPoint(s, s.child("to"), k + ".to");
     if (std::hypot(wall.b.x - wall.a.x, wall.b.y - wall.a.y) < 1e-6)
-      s.fail(k, "has 'from' equal to 'to' (zero length)");
+      s.fail(s.key("to"), "equals '" + s.key("from") + "' (a wall of zero length)");
     wall.height = s.number("height", wall.height, 0, 100, "m", false, true);
     wall.thickness = s.number("thickness", wall.thickness, 0, 10, "m", false, true);
     s.rejectUnknown();
