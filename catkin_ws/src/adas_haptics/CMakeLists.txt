@@ -88,8 +88,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_constant_reverse ${catkin_LIBRARIES})
   add_dependencies(test_constant_reverse ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
+  # two hosts in network namespaces (root): vehicle computer + interface PC, link faults
+  add_rostest(test/two_hosts.test)
   roslaunch_add_file_check(launch/vehicle.launch)
   roslaunch_add_file_check(launch/interface.launch)
+  roslaunch_add_file_check(launch/vehicle_computer.launch)
+  roslaunch_add_file_check(launch/interface_pc.launch)
 endif()
 
 # --- dashboard and keyboard driver (issue 8): their own CMake fragment -----------------------------

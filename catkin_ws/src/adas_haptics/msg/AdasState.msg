@@ -18,6 +18,8 @@ float64[] hitch_margins  # [rad] limit - |beta|
 bool stopped             # a safety stop is in force (zero speed)
 uint8 stop_reason        # one of the constants below
 string stop_detail       # human-readable reason, e.g. "hitch_2 NaN"
+float64 controls_age     # [s] age of the wheel/pedal data in use (older of stamp and arrival; -1: none)
+float64 hitch_age        # [s] age of the hitch angles in use (likewise)
 uint8 OK = 0
 uint8 WHEEL_STALE = 1
 uint8 HITCH_STALE = 2

@@ -114,6 +114,8 @@ class AdasTransform {
   const std::string& leadingUnit(int direction) const;
   const std::vector<double>& hitchAngles() const { return beta_; }
   const std::vector<double>& hitchLimits() const { return limits_; }
+  /// [s] time of the hitch angles in use (-1: none yet); controls().stamp likewise.
+  double hitchStamp() const { return hitch_stamp_; }
 
  private:
   StopReason checkInputs(double now, std::string* detail) const;

@@ -68,10 +68,18 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     timer_ = nh.createTimer(ros::Duration(p.control_period), &AdasTransformNodelet::onTimer, this);
   }
 
+  /// The age of an input counts from the older of its stamp and its arrival: a delayed message
+  /// (link delay, a backlog after an outage) is as old as its stamp, and a stamp from the future
+  /// (the interface PC's clock ahead of ours) cannot make an input look fresh for longer.
+  static double sampleTime(const ros::Time& stamp) {
+    const ros::Time arrival = ros::Time::now();
+    return (stamp.isZero() || stamp > arrival ? arrival : stamp).toSec();
+  }
+
   void onControls(const DriverControls::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex_);
     ControlsSample c;
-    c.stamp = (m->header.stamp.isZero() ? ros::Time::now() : m->header.stamp).toSec();
+    c.stamp = sampleTime(m->header.stamp);
     c.wheel_angle = m->wheel_angle;
     c.pedal = m->pedal;
     c.lever = m->lever;
@@ -91,8 +99,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
       }
     }
     if (found != hitch_names_.size()) beta_.resize(found);  // reported as a count mismatch
-    const ros::Time t = m->header.stamp.isZero() ? ros::Time::now() : m->header.stamp;
-    adas_->setHitchAngles(t.toSec(), beta_);
+    adas_->setHitchAngles(sampleTime(m->header.stamp), beta_);
   }
 
   void onCommandSeen(const ros::MessageEvent<geometry_msgs::Twist const>& ev) {
@@ -146,6 +153,9 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     state_.stopped = o.stopped;
     state_.stop_reason = static_cast<std::uint8_t>(o.reason);
     state_.stop_detail = o.detail;
+    const double t = now.toSec(), tc = adas_->controls().stamp, th = adas_->hitchStamp();
+    state_.controls_age = tc < 0 ? -1.0 : t - tc;
+    state_.hitch_age = th < 0 ? -1.0 : t - th;
     state_pub_.publish(state_);
   }
 

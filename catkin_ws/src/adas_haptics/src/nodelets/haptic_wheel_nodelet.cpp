@@ -31,7 +31,7 @@ namespace {
 struct WheelNodeParams {
   WheelFeel feel;
   double publish_rate = 200.0;  // [Hz]
-  double input_timeout = 0.2;   // [s] driver input older than that: hands off, pedal up
+  double input_timeout = 0.2;   // [s] driver input older than that: hands off, no controls
 };
 
 WheelNodeParams loadWheelParams(const std::string& path) {
@@ -166,10 +166,18 @@ class HapticWheelNodelet : public nodelet::Nodelet {
       c.wheel_angle = sim_->angle();
       c.wheel_rate = sim_->rate();
       c.at_limit = sim_->atLimit();
+      // Without driver input (the driver's node gone, or its clock stopped with a cut link) the
+      // pedal and lever are unknown: nothing is published, so the ADAS stops on stale controls,
+      // and only a real pedal release can lift its latch (a made-up "pedal up" would).
+      if (!fresh) {
+        if (!input_time_.isZero())
+          NODELET_WARN_THROTTLE(1.0, "no driver input for %.2f s: wheel/controls withheld",
+                                (now - input_time_).toSec());
+        return;
+      }
       // Pedal and lever pass through as the driver sets them (a bad value is the ADAS's to refuse).
-      c.pedal = fresh ? input_.pedal : 0.0;
-      c.lever = fresh ? input_.lever : lever_hold_;
-      if (fresh) lever_hold_ = input_.lever;
+      c.pedal = input_.pedal;
+      c.lever = input_.lever;
     } else {
       if (!device_ok_) return;  // nothing to report: the ADAS sees stale controls and stops
       c.wheel_angle = reading_.angle;
@@ -224,7 +232,6 @@ class HapticWheelNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   DriverInput input_;
   ros::Time input_time_, last_;
-  std::int8_t lever_hold_ = 0;
   ros::Publisher pub_;
   ros::Subscriber input_sub_, limit_sub_;
   ros::Timer timer_;
