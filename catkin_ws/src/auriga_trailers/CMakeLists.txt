@@ -136,6 +136,8 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   add_rostest(test/sim_off_off.test DEPENDENCIES test_simulator_ros)
   add_rostest(test/sim_bad_files.test)
+  # the recorder keeps up with every sensor at full rate in real time (zero messages lost)
+  add_rostest(test/record_full_rate.test)
 
   catkin_add_gtest(test_curvature_limits test/test_curvature_limits.cpp)
   target_link_libraries(test_curvature_limits auriga_trailers_core)
