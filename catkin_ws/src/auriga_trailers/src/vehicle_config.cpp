@@ -79,6 +79,8 @@ class Section {
   void rejectUnknown() const {
     if (!node_) return;
     for (const auto& kv : node_) {
+      if (kv.first.IsSequence() || kv.first.IsMap())
+        fail(path_.empty() ? "(top level)" : path_, "has a list or a mapping as a key, not a name");
       const std::string k = kv.first.as<std::string>();
       if (!seen_.count(k)) {
         std::string allowed;

@@ -564,6 +564,47 @@ default_terrain: paved
   expectConfigError([&] { sim::loadWorld("/nonexistent/world.yaml"); }, {"cannot open"});
 }
 
+// Found by fuzz/fuzz_world (reproducers in fuzz/corpus/world/regress_*).
+TEST(WorldLoader, ListKeysOverlongLanesAndATinyLastElement) {
+  const std::string start = "start: {x: 0, y: 0, yaw: 0}\n";
+  // a list or a mapping as a key: ConfigError, not yaml-cpp's TypedBadConversion
+  expectConfigError(
+      [&] {
+        sim::parseWorld(start + "terrains: {paved: {? [a]: 1}}\ndefault_terrain: paved\n",
+                        "w.yaml");
+      },
+      {"w.yaml", "'terrains.paved'", "a list or a mapping as a key"});
+  expectConfigError(
+      [&] { sim::parseWorld(start + "terrains: {? {a: 1}: {}}\ndefault_terrain: a\n", "w.yaml"); },
+      {"'terrains'", "a list or a mapping as a key"});
+  const std::string ok = start + "terrains: {p: {}}\ndefault_terrain: p\n";
+  expectConfigError([&] { sim::parseWorld(ok + "? [x]\n: 1\n", "w.yaml"); }, {"(top level)"});
+  // 20 full circles of 10 km radius (600 bytes) made 500k samples and 1.2M cones: refused
+  std::string circles;
+  for (int i = 0; i < 20; ++i) circles += "{arc: 1e4, angle: 360}, ";
+  expectConfigError(
+      [&] {
+        sim::parseWorld(ok +
+                            "lanes: [{width: 3, cone_spacing: 2, start: {x: 0, y: 0, yaw: 0}, "
+                            "path: [" +
+                            circles + "{straight: 1}]}]\n",
+                        "w.yaml");
+      },
+      {"lanes[0].path[0]", "allowed <= 10000 m"});
+  // a last element shorter than the coordinates' resolution: the lane-end start was NaN
+  const sim::World w =
+      sim::parseWorld(ok + "lanes: [{width: 3, cone_spacing: 2, start: {x: 5, y: 0, yaw: 0}, "
+                           "path: [{straight: 10}, {straight: 1e-300}]}]\n",
+                      "w.yaml");
+  const auto v = vehicle("auriga_off_on");
+  const at::Pose2D p = sim::laneEndStart(w, v);
+  double total = 0.0;
+  for (std::size_t i = 1; i <= v.numTrailers(); ++i) total += v.hitchOffset(i - 1) + v.length(i);
+  EXPECT_NEAR(p.x, 15.0 - total, 1e-9);
+  EXPECT_NEAR(p.y, 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(p.theta), M_PI, 1e-12);  // facing back along the lane
+}
+
 TEST(SimParamsLoader, ShippedFileLoadsForBothVehicles) {
   for (const std::string name : {"auriga_off_off", "auriga_off_on"}) {
     const auto v = vehicle(name);

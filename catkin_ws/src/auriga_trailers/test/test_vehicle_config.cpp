@@ -151,6 +151,17 @@ TEST(VehicleConfig, MissingFileIsAClearError) {
   }
 }
 
+// Found by fuzz/fuzz_vehicle_config: a list or a mapping as a key threw yaml-cpp's
+// TypedBadConversion, which compute_limits (it catches ConfigError) did not survive.
+TEST(VehicleConfig, ListOrMappingKeysAreConfigErrors) {
+  expectRejected(variant("hitch_offset: 0.6", "hitch_offset: 0.6\n  [x]: 1"),
+                 {"'tractor'", "a list or a mapping as a key"});
+  expectRejected(variant("hitch_limit: 68.0", "hitch_limit: 68.0\n    ? {a: 1}\n    : 2"),
+                 {"'trailers[0]'", "a list or a mapping as a key"});
+  expectRejected(std::string(kMinimal) + "? [reverse]\n: {}\n",
+                 {"'(top level)'", "a list or a mapping as a key"});
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

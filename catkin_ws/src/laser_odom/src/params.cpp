@@ -183,15 +183,25 @@ IcpOdometryParams loadParamsYaml(const std::string& path) {
   };
   src.text = [&](const std::string& key, std::string& v) {
     if (!root[key]) return false;
+    if (root[key].IsSequence() || root[key].IsMap())
+      throw ParamError("laser_odom parameter '" + key + "' must be a string, not a list or a map");
     v = root[key].as<std::string>();
     return true;
   };
   src.keys = [&]() {
     std::vector<std::string> keys;
-    for (const auto& kv : root) keys.push_back(kv.first.as<std::string>());
+    for (const auto& kv : root) {
+      if (kv.first.IsSequence() || kv.first.IsMap())
+        throw ParamError("'" + path + "': a key is a list or a map, not a parameter name");
+      keys.push_back(kv.first.as<std::string>());
+    }
     return keys;
   };
-  return loadParams(src);
+  try {
+    return loadParams(src);
+  } catch (const ParamError& e) {
+    throw ParamError(path + ": " + e.what());
+  }
 }
 
 std::string describe(const IcpOdometryParams& p) {

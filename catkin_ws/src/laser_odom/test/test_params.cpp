@@ -84,6 +84,9 @@ TEST(Params, YamlRefusesUnknownKeysNonIntegersAndNonNumbers) {
   expectRefused("record_period: -0.27\n", "record_period");
   expectRefused("keyframe_rot: 120\n", "keyframe_rot");  // deg
   expectRefused("- a list\n", "not a YAML map");
+  // found by fuzz/fuzz_laser_odom_params: yaml-cpp's TypedBadConversion escaped for these
+  expectRefused("icp_algorithm: {lm: 1}\n", "icp_algorithm");
+  expectRefused("icp_max_iterations: 10\n? [a, b]\n: 1\n", "not a parameter name");
   EXPECT_THROW(laser_odom::loadParamsYaml("/nonexistent/laser_odom.yaml"), ParamError);
   // degrees at the edge, radians inside
   const std::string f = writeTemp("keyframe_rot: 20\nicp_algorithm: lm\n");

@@ -11,7 +11,8 @@ namespace {
 using sim_detail::fmt;
 using sim_detail::YamlReader;
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kBig = 1e4;  // [m] world coordinates allowed in [-kBig, kBig]
+constexpr double kBig = 1e4;       // [m] world coordinates allowed in [-kBig, kBig]
+constexpr double kMaxLanes = 1e4;  // [m] total length of a world's lanes (bounds their samples)
 
 Vec2 readPoint(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence() || n.size() != 2) r.fail(key, "must be a point [x, y] in m");
@@ -94,6 +95,11 @@ void buildLane(YamlReader& s, const std::string& key, World& w) {
              "is required: the element is {straight: m} or {arc: radius m, angle: deg}");
     }
     e.rejectUnknown();
+    double total = lane.length + length;
+    for (const auto& other : w.lanes) total += other.length;
+    if (total > kMaxLanes)
+      e.fail(k, "makes the lanes " + fmt(total) + " m long in all: allowed <= " + fmt(kMaxLanes) +
+                    " m");
     const int n = std::max(1, static_cast<int>(std::ceil(length / ds)));
     const double h = length / n;
     for (int j = 0; j < n; ++j) {
@@ -162,7 +168,7 @@ World parseWorld(const std::string& text, const std::string& source) {
   if (!top.has("terrains") || !top.child("terrains").IsMap() || top.child("terrains").size() == 0)
     top.fail("terrains", "is required: a mapping of terrain names to their properties");
   for (const auto& kv : top.child("terrains")) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = sim_detail::keyName(kv.first, "terrains", source);
     w.terrains.push_back(readTerrain(kv.second, name, "terrains." + name, source));
   }
   auto terrainIndex = [&](const std::string& name, const std::string& key) {
@@ -262,7 +268,14 @@ Pose2D laneEndStart(const World& world, const VehicleConfig& vehicle, std::size_
     throw ConfigError("world '" + world.name + "': no lane " + std::to_string(lane) +
                       " to start at the end of");
   const auto& c = world.lanes[lane].centre_line;
-  const Vec2 end = c.back(), before = c[c.size() - 2];
+  // The last sample distinct from the end gives the direction (a path element may be shorter
+  // than the resolution of the coordinates).
+  std::size_t j = c.size() - 1;
+  while (j > 0 && c[j - 1].x == c.back().x && c[j - 1].y == c.back().y) --j;
+  if (j == 0)
+    throw ConfigError("world '" + world.name + "': lane " + std::to_string(lane) +
+                      " has no length to start at the end of");
+  const Vec2 end = c.back(), before = c[j - 1];
   const double len = std::hypot(end.x - before.x, end.y - before.y);
   const double dx = (end.x - before.x) / len, dy = (end.y - before.y) / len;
   // Tractor axle to the last trailer's axle, the vehicle straight.

@@ -23,6 +23,16 @@ inline std::string fmt(double x) {
   return s.str();
 }
 
+/// The name of a mapping key; a list or a mapping used as a key is refused with ConfigError.
+/// `where` names the mapping in the message.
+inline std::string keyName(const YAML::Node& key, const std::string& where,
+                           const std::string& source) {
+  if (key.IsSequence() || key.IsMap())
+    throw ConfigError(source + ": '" + (where.empty() ? "(top level)" : where) +
+                      "' has a list or a mapping as a key, not a name");
+  return key.as<std::string>();
+}
+
 class YamlReader {
  public:
   YamlReader(const YAML::Node& node, std::string path, std::string source)
@@ -101,7 +111,7 @@ class YamlReader {
   void rejectUnknown() const {
     if (!node_ || !node_.IsMap()) return;
     for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = keyName(kv.first, path_, source_);
       if (!seen_.count(k)) {
         std::string allowed;
         for (const auto& s : seen_) allowed += (allowed.empty() ? "" : ", ") + s;

@@ -64,7 +64,8 @@ struct Zone {
   std::vector<Vec2> polygon;
 };
 
-/// A lane of cones generated from a centre line made of straights and arcs.
+/// A lane of cones generated from a centre line made of straights and arcs. The lanes of a world
+/// total at most 10 km (the loader refuses longer ones: their samples and cones would not fit).
 struct Lane {
   std::string name;
   double width = 3.0;             ///< [m] between the two rows of cones
