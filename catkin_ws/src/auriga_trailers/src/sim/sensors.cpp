@@ -97,7 +97,9 @@ void HitchSensors::measure(const std::vector<double>& beta, double time, std::ve
     double m = wire_.angle(l);
     for (const auto& fault : faults_.hitch) {
       if (fault.hitch != i + 1 || time < fault.start) continue;
-      m = fault.mode == HitchFaultMode::kNan ? kNaN : last_[i];
+      m = fault.mode == HitchFaultMode::kNan          ? kNaN
+          : fault.mode == HitchFaultMode::kOutOfRange ? fault.value
+                                                      : last_[i];
     }
     out[i] = m;
     last_[i] = m;

@@ -187,6 +187,15 @@ void validateSimParams(const SimParams& p, const VehicleConfig& v, const std::st
            "allowed 1.." + std::to_string(v.numTrailers()));
     if (!(hf.start >= 0))
       fail("faults.hitch_sensors[" + std::to_string(i) + "].start", hf.start, "allowed >= 0 s");
+    if (!std::isfinite(hf.value))
+      fail("faults.hitch_sensors[" + std::to_string(i) + "].value_deg", hf.value, "must be finite");
+  }
+  for (std::size_t i = 0; i < f.outages.size(); ++i) {
+    const auto& o = f.outages[i];
+    if (!(o.start >= 0))
+      fail("faults.outages[" + std::to_string(i) + "].start", o.start, "allowed >= 0 s");
+    if (!(o.duration > 0))
+      fail("faults.outages[" + std::to_string(i) + "].duration", o.duration, "allowed > 0 s");
   }
 }
 
@@ -297,12 +306,45 @@ SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
         hf.mode = HitchFaultMode::kStuck;
       } else if (mode == "nan") {
         hf.mode = HitchFaultMode::kNan;
+      } else if (mode == "out_of_range") {
+        hf.mode = HitchFaultMode::kOutOfRange;
       } else {
-        h.fail(k + ".mode", "= '" + mode + "' is not one of: stuck, nan");
+        h.fail(k + ".mode", "= '" + mode + "' is not one of: stuck, nan, out_of_range");
       }
       hf.start = h.number("start", 0, 0, 1e7, "s");
+      hf.value = h.number("value_deg", hf.mode == HitchFaultMode::kOutOfRange ? 120.0 : 0.0, -1e3,
+                          1e3, "deg", false, false, kDeg);
+      if (hf.mode != HitchFaultMode::kOutOfRange && h.has("value_deg"))
+        h.fail(k + ".value_deg", "is only for mode: out_of_range");
       h.rejectUnknown();
       f.hitch.push_back(hf);
+    }
+    s.markSeen("outages");
+    const YAML::Node os = s.child("outages");
+    if (s.has("outages") && !os.IsSequence())
+      s.fail("faults.outages",
+             "must be a list of {sensor: odom|hitch_angles|scan|cameras, start, duration}");
+    for (std::size_t i = 0; os.IsSequence() && i < os.size(); ++i) {
+      const std::string k = "faults.outages[" + std::to_string(i) + "]";
+      YamlReader o(os[i], k, source);
+      SensorOutage so;
+      const std::string sensor = o.text("sensor", "", true);
+      if (sensor == "odom") {
+        so.sensor = SensorOutage::Sensor::kOdom;
+      } else if (sensor == "hitch_angles") {
+        so.sensor = SensorOutage::Sensor::kHitch;
+      } else if (sensor == "scan") {
+        so.sensor = SensorOutage::Sensor::kScan;
+      } else if (sensor == "cameras") {
+        so.sensor = SensorOutage::Sensor::kCameras;
+      } else {
+        o.fail(k + ".sensor",
+               "= '" + sensor + "' is not one of: odom, hitch_angles, scan, cameras");
+      }
+      so.start = o.number("start", 0, 0, 1e7, "s", true);
+      so.duration = o.number("duration", 0, 0, 1e7, "s", true);
+      o.rejectUnknown();
+      f.outages.push_back(so);
     }
     s.rejectUnknown();
   }

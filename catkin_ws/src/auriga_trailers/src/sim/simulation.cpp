@@ -80,13 +80,13 @@ const StepEvents& Simulation::step() {
   events_.clock = clock_s_.due(t);
   if (odom_s_.due(t)) {
     odom_reading_ = odom_.sample(t);  // the DSP integrates even when a message is lost
-    events_.odom = kept(f.dropout_odom);
+    events_.odom = kept(f.dropout_odom) && !f.silent(SensorOutage::Sensor::kOdom, t);
   }
   if (hitch_s_.due(t)) {
     hitch_.measure(plant_.state().beta, t, hitch_reading_);
-    events_.hitch = kept(f.dropout_hitch);
+    events_.hitch = kept(f.dropout_hitch) && !f.silent(SensorOutage::Sensor::kHitch, t);
   }
-  if (scan_s_.due(t) && kept(f.dropout_scan)) {
+  if (scan_s_.due(t) && kept(f.dropout_scan) && !f.silent(SensorOutage::Sensor::kScan, t)) {
     if (params_.laser.see_vehicle)
       vehicleSegments(dynamic_, false);
     else
@@ -96,9 +96,11 @@ const StepEvents& Simulation::step() {
     events_.scan = true;
   }
   events_.ground_truth = gt_s_.due(t);
+  const bool cameras = !f.silent(SensorOutage::Sensor::kCameras, t);
   if (params_.front_camera.enabled && front_s_.due(t))
-    events_.front_camera = kept(f.dropout_camera);
-  if (params_.rear_camera.enabled && rear_s_.due(t)) events_.rear_camera = kept(f.dropout_camera);
+    events_.front_camera = cameras && kept(f.dropout_camera);
+  if (params_.rear_camera.enabled && rear_s_.due(t))
+    events_.rear_camera = cameras && kept(f.dropout_camera);
   return events_;
 }
 

@@ -92,13 +92,23 @@ struct CameraParams {
   double rate = 12.0;                      ///< [Hz] 10-15 Hz like the IP cameras
 };
 
-enum class HitchFaultMode { kStuck, kNan };
+enum class HitchFaultMode { kStuck, kNan, kOutOfRange };
 
-/// A hitch sensor that fails from `start` on: stuck at its last value, or NaN.
+/// A hitch sensor that fails from `start` on: stuck at its last value, NaN, or reading `value`
+/// (out of range: a broken wire reads beyond the sensor's span).
 struct HitchFault {
   std::size_t hitch = 1;  ///< 1..N
   HitchFaultMode mode = HitchFaultMode::kStuck;
   double start = 0.0;  ///< [s] of simulated time
+  double value = 0.0;  ///< [rad] reading of kOutOfRange
+};
+
+/// A sensor silent from `start` for `duration` (a cable, a driver crash): no message at all.
+struct SensorOutage {
+  enum class Sensor { kOdom, kHitch, kScan, kCameras } sensor = Sensor::kScan;
+  double start = 0.0;     ///< [s] of simulated time
+  double duration = 0.0;  ///< [s]
+  bool covers(double t) const { return t >= start && t < start + duration; }
 };
 
 /// Faults for the reliability tests (section `faults`).
@@ -107,6 +117,13 @@ struct FaultParams {
   /// Probability that one message is lost, per topic family.
   double dropout_odom = 0.0, dropout_hitch = 0.0, dropout_scan = 0.0, dropout_camera = 0.0;
   std::vector<HitchFault> hitch;
+  std::vector<SensorOutage> outages;
+  /// True when `s` has an outage at time t.
+  bool silent(SensorOutage::Sensor s, double t) const {
+    for (const auto& o : outages)
+      if (o.sensor == s && o.covers(t)) return true;
+    return false;
+  }
 };
 
 struct SimParams {
