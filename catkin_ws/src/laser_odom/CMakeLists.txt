@@ -87,6 +87,16 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_laser_odom_core PRIVATE
     CONFIG_DIR="${LO_CONFIG_DIR}" SHARED_DATA_DIR="${LO_SHARED_DATA_DIR}")
 
+  # every key of config/laser_odom.yaml mutated: refused and named (the mutation engine is
+  # auriga_trailers' test header, header-only; the test is skipped when it is not there)
+  get_filename_component(_lo_mutations_dir "${PROJECT_SOURCE_DIR}/../auriga_trailers/test" ABSOLUTE)
+  if(EXISTS ${_lo_mutations_dir}/config_mutations.h)
+    catkin_add_gtest(test_lo_config_mutations test/test_lo_config_mutations.cpp)
+    target_include_directories(test_lo_config_mutations PRIVATE ${_lo_mutations_dir})
+    target_link_libraries(test_lo_config_mutations laser_odom_ros)
+    target_compile_definitions(test_lo_config_mutations PRIVATE CONFIG_DIR="${LO_CONFIG_DIR}")
+  endif()
+
   catkin_add_gtest(test_offline test/test_offline.cpp)
   add_dependencies(test_offline offline)
   target_compile_definitions(test_offline PRIVATE

@@ -201,7 +201,12 @@ int main(int argc, char** argv) {
   try {
     ros::Time::init();
     laser_odom::IcpOdometryParams params;
-    if (a.count("--params")) params = laser_odom::loadParamsYaml(a["--params"]);
+    if (a.count("--params")) {
+      // The file's adapter keys are checked as the node checks them, but not used here (the
+      // offline runs keep the adapter's defaults).
+      laser_odom::AdapterParams file_adapter;
+      laser_odom::loadParamsYaml(a["--params"], params, file_adapter);
+    }
     Outputs out;
     out.tum.open(a["--out-tum"]);
     if (!out.tum) throw std::runtime_error("cannot write " + a["--out-tum"]);

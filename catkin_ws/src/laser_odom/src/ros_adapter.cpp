@@ -6,6 +6,7 @@
 #include <ros/param.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <set>
@@ -36,6 +37,68 @@ std::vector<std::string> validate(const AdapterParams& p) {
   if (p.map_frame == p.odom_frame || p.odom_frame == p.base_frame || p.map_frame == p.base_frame)
     e.push_back("laser_odom parameters 'map_frame', 'odom_frame', 'base_frame' must differ");
   return e;
+}
+
+AdapterParams loadAdapterParams(const ParamSource& src) {
+  AdapterParams adapter;
+  auto get_double = [&](const std::string& key, double& v) {
+    double d = 0.0;
+    bool is_int = false;
+    if (src.number(key, d, is_int)) v = d;
+  };
+  src.text("map_frame", adapter.map_frame);
+  src.text("odom_frame", adapter.odom_frame);
+  src.text("base_frame", adapter.base_frame);
+  if (src.flag) src.flag("publish_tf", adapter.publish_tf);
+  get_double("transform_tolerance", adapter.transform_tolerance);
+  get_double("odom_buffer_duration", adapter.odom_buffer_duration);
+  get_double("max_scan_wait", adapter.max_scan_wait);
+  const auto errors = validate(adapter);
+  if (!errors.empty()) {
+    std::string msg;
+    for (const auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
+    throw ParamError(msg);
+  }
+  return adapter;
+}
+
+void loadParamsYaml(const std::string& path, IcpOdometryParams& core, AdapterParams& adapter) {
+  core = loadParamsYaml(path);  // the file is a readable YAML mapping from here on
+  const YAML::Node root = YAML::LoadFile(path);
+  ParamSource src;
+  src.number = [&](const std::string& key, double& v, bool& is_int) {
+    if (!root[key]) return false;
+    try {
+      v = root[key].as<double>();
+    } catch (const YAML::Exception&) {
+      throw ParamError("laser_odom parameter '" + key + "' = '" +
+                       (root[key].IsScalar() ? root[key].Scalar() : "<list or map>") +
+                       "' is not a number");
+    }
+    is_int = false;
+    return true;
+  };
+  src.text = [&](const std::string& key, std::string& v) {
+    if (!root[key]) return false;
+    if (!root[key].IsScalar())
+      throw ParamError("laser_odom parameter '" + key + "' is not a string");
+    v = root[key].Scalar();
+    return true;
+  };
+  src.flag = [&](const std::string& key, bool& v) {
+    if (!root[key]) return false;
+    try {
+      v = root[key].as<bool>();
+    } catch (const YAML::Exception&) {
+      throw ParamError("laser_odom parameter '" + key + "' is not a boolean");
+    }
+    return true;
+  };
+  try {
+    adapter = loadAdapterParams(src);
+  } catch (const ParamError& e) {
+    throw ParamError(path + ": " + e.what());
+  }
 }
 
 void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core,
@@ -74,32 +137,16 @@ void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core,
     }
     return keys;
   };
-  core = loadParams(src);
-
-  auto get_double = [&](const std::string& key, double& v) {
-    double d = 0.0;
-    bool is_int = false;
-    if (src.number(key, d, is_int)) v = d;
+  src.flag = [&](const std::string& key, bool& v) {
+    XmlRpc::XmlRpcValue x;
+    if (!pnh.getParam(key, x)) return false;
+    if (x.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
+      throw ParamError("laser_odom parameter '" + key + "' is not a boolean");
+    v = static_cast<bool>(x);
+    return true;
   };
-  auto get_string = [&](const std::string& key, std::string& v) { src.text(key, v); };
-  get_string("map_frame", adapter.map_frame);
-  get_string("odom_frame", adapter.odom_frame);
-  get_string("base_frame", adapter.base_frame);
-  XmlRpc::XmlRpcValue b;
-  if (pnh.getParam("publish_tf", b)) {
-    if (b.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
-      throw ParamError("laser_odom parameter 'publish_tf' is not a boolean");
-    adapter.publish_tf = static_cast<bool>(b);
-  }
-  get_double("transform_tolerance", adapter.transform_tolerance);
-  get_double("odom_buffer_duration", adapter.odom_buffer_duration);
-  get_double("max_scan_wait", adapter.max_scan_wait);
-  const auto errors = validate(adapter);
-  if (!errors.empty()) {
-    std::string msg;
-    for (const auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
-    throw ParamError(msg);
-  }
+  core = loadParams(src);
+  adapter = loadAdapterParams(src);
 }
 
 std::string convertScan(const sensor_msgs::LaserScan& msg,

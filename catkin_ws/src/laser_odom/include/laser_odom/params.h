@@ -94,6 +94,8 @@ void validateOrThrow(const IcpOdometryParams& p);
 struct ParamSource {
   std::function<bool(const std::string& key, double& value, bool& is_integer)> number;
   std::function<bool(const std::string& key, std::string& value)> text;
+  /// Booleans (the adapter's publish_tf); may be empty when the source has none to give.
+  std::function<bool(const std::string& key, bool& value)> flag;
   std::function<std::vector<std::string>()> keys;  ///< all keys present (for unknown-key checks)
 };
 
@@ -104,7 +106,9 @@ IcpOdometryParams loadParams(const ParamSource& src);
 /// Keys of the ROS adapter (frames, timing) that may share the YAML file; ignored by the core.
 const std::vector<std::string>& adapterKeys();
 
-/// Reads the YAML file `path` (a map of key: value, angles in deg). Throws ParamError.
+/// Reads the YAML file `path` (a map of key: value, angles in deg). Throws ParamError, its message
+/// prefixed with "<path>: ". The adapter's keys are accepted but not read (ros_adapter.h reads
+/// and checks both).
 IcpOdometryParams loadParamsYaml(const std::string& path);
 
 /// The parameters echoed one per line ("key: value unit"), in YAML units.

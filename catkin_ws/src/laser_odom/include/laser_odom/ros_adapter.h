@@ -35,6 +35,15 @@ struct AdapterParams {
 
 std::vector<std::string> validate(const AdapterParams& p);
 
+/// Reads the adapter's keys present in `src` (absent ones keep their defaults) and validates
+/// them: wrong types and out-of-range values throw ParamError naming the parameter.
+AdapterParams loadAdapterParams(const ParamSource& src);
+
+/// The core's and the adapter's parameters from the YAML file `path` (config/laser_odom.yaml, the
+/// file laser_odom.launch loads into the node's namespace): the same checks as the node makes,
+/// without a parameter server. Throws ParamError naming the file and the parameter.
+void loadParamsYaml(const std::string& path, IcpOdometryParams& core, AdapterParams& adapter);
+
 /// Reads the core's and the adapter's parameters from the private namespace `pnh`; unknown keys,
 /// wrong types and out-of-range values throw ParamError naming the parameter.
 void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core, AdapterParams& adapter);
