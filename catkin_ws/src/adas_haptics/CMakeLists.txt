@@ -101,6 +101,18 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
 endif()
 
+# --- negative tests of every parameter file (config/adas): gtest of the loaders, node rostest ------
+if(CATKIN_ENABLE_TESTING AND TARGET adas_haptics_dashboard_core)
+  get_filename_component(_adas_src_real "${PROJECT_SOURCE_DIR}" REALPATH)
+  catkin_add_gtest(test_adas_config_mutations test/test_adas_config_mutations.cpp)
+  target_link_libraries(test_adas_config_mutations adas_haptics_dashboard_core)
+  # the mutation engine is shared with auriga_trailers' loaders test (header-only, test only)
+  target_include_directories(test_adas_config_mutations PRIVATE
+    ${_adas_src_real}/../auriga_trailers/test)
+  target_compile_definitions(test_adas_config_mutations PRIVATE
+    CONFIG_DIR="${ADAS_CONFIG_DIR}")
+endif()
+
 add_executable(bench_haptic_jitter bench/bench_haptic_jitter.cpp)
 target_link_libraries(bench_haptic_jitter adas_haptics_core)
 set_target_properties(bench_haptic_jitter PROPERTIES

@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
+
+#include "param_check.h"
 
 namespace adas_haptics {
 
@@ -21,10 +24,12 @@ std::string str(double x) {
   return s.str();
 }
 
+// `key` is the parameter's name in adas.yaml ("wheel_limit_deg"), reported as 'adas.<key>'.
 void require(bool ok, const std::string& source, const std::string& key, double value,
              const std::string& range) {
   if (!ok)
-    throw ConfigError(source + ": '" + key + "' = " + str(value) + " is out of range: " + range);
+    throw ConfigError(source + ": 'adas." + key + "' = " + str(value) +
+                      " is out of range: " + range);
 }
 }  // namespace
 
@@ -48,6 +53,8 @@ const char* toString(StopReason r) {
       return "waiting for the pedal to be released";
     case StopReason::kNoDirection:
       return "no direction selected";
+    case StopReason::kHitchStuck:
+      return "hitch sensor stuck";
   }
   return "unknown";
 }
@@ -56,7 +63,7 @@ void validate(const AdasParams& p, const std::string& src) {
   require(p.control_period > 0 && p.control_period <= 0.1, src, "control_period", p.control_period,
           "(0, 0.1] s");
   require(p.max_speed > 0 && p.max_speed <= 10, src, "max_speed", p.max_speed, "(0, 10] m/s");
-  require(p.wheel_limit > 0 && p.wheel_limit <= M_PI, src, "wheel_limit", p.wheel_limit / kDeg,
+  require(p.wheel_limit > 0 && p.wheel_limit <= M_PI, src, "wheel_limit_deg", p.wheel_limit / kDeg,
           "(0, 180] deg");
   require(p.forward_limit >= 0 && std::isfinite(p.forward_limit), src, "forward_limit",
           p.forward_limit, "[0, inf) 1/m (0 = computed)");
@@ -68,16 +75,18 @@ void validate(const AdasParams& p, const std::string& src) {
           p.controls_timeout, "(0, 2] s");
   require(p.hitch_timeout > 0 && p.hitch_timeout <= 2, src, "hitch_timeout", p.hitch_timeout,
           "(0, 2] s");
-  require(p.hitch_stop_margin >= 0 && p.hitch_stop_margin < 0.5, src, "hitch_stop_margin",
+  require(p.hitch_stop_margin >= 0 && p.hitch_stop_margin < 0.5, src, "hitch_stop_margin_deg",
           p.hitch_stop_margin / kDeg, "[0, 28.6) deg");
-  require(p.hitch_sensor_range > 0 && p.hitch_sensor_range <= M_PI, src, "hitch_sensor_range",
+  require(p.hitch_sensor_range > 0 && p.hitch_sensor_range <= M_PI, src, "hitch_sensor_range_deg",
           p.hitch_sensor_range / kDeg, "(0, 180] deg");
-  require(p.wheel_tolerance >= 0 && p.wheel_tolerance < 0.5, src, "wheel_tolerance",
+  require(p.wheel_tolerance >= 0 && p.wheel_tolerance < 0.5, src, "wheel_tolerance_deg",
           p.wheel_tolerance / kDeg, "[0, 28.6) deg");
   require(p.standstill_time >= 0 && p.standstill_time <= 5, src, "standstill_time",
           p.standstill_time, "[0, 5] s");
   require(p.pedal_release >= 0 && p.pedal_release < 1, src, "pedal_release", p.pedal_release,
           "[0, 1)");
+  require(p.hitch_stuck_change >= 0 && p.hitch_stuck_change <= 0.5, src, "hitch_stuck_deg",
+          p.hitch_stuck_change / kDeg, "[0, 28.6] deg (0 = no check)");
 }
 
 AdasParams parseAdasParams(const std::string& text, const std::string& src) {
@@ -87,8 +96,14 @@ AdasParams parseAdasParams(const std::string& text, const std::string& src) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(src + ": not valid YAML: " + e.what());
   }
-  const YAML::Node n = root["adas"] ? root["adas"] : root;
-  if (!n.IsMap()) throw ConfigError(src + ": expected a mapping 'adas:'");
+  // Beside the section, nothing: a sibling (a misspelt second section) would be ignored.
+  if (root.IsMap() && root["adas"])
+    for (const auto& kv : root)
+      if (!kv.first.IsScalar() || kv.first.Scalar() != "adas")
+        throw ConfigError(src + ": '" + (kv.first.IsScalar() ? kv.first.Scalar() : "?") +
+                          "' is not a known key (known here: adas)");
+  const YAML::Node n = root.IsMap() && root["adas"] ? root["adas"] : root;
+  if (!n.IsMap()) throw ConfigError(src + ": 'adas' must be a mapping");
   AdasParams p;
   struct Key {
     const char* name;
@@ -109,8 +124,11 @@ AdasParams parseAdasParams(const std::string& text, const std::string& src) {
       {"wheel_tolerance_deg", &p.wheel_tolerance, kDeg},
       {"standstill_time", &p.standstill_time, 1},
       {"pedal_release", &p.pedal_release, 1},
+      {"hitch_stuck_deg", &p.hitch_stuck_change, kDeg},
   };
   for (const auto& kv : n) {
+    if (kv.first.IsSequence() || kv.first.IsMap())
+      throw ConfigError(src + ": 'adas' has a list or a mapping as a key, not a name");
     const std::string k = kv.first.as<std::string>();
     if (k == "assist") {
       try {
@@ -139,18 +157,15 @@ AdasParams parseAdasParams(const std::string& text, const std::string& src) {
 }
 
 AdasParams loadAdasParams(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open ADAS parameter file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parseAdasParams(s.str(), path);
+  return parseAdasParams(detail::readFile(path, "ADAS parameter"), path);
 }
 
 AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
                              const AdasParams& params)
     : vehicle_(vehicle),
       params_(params),
-      propagator_(auriga_trailers::TrailerChain(vehicle), vehicle.reverse.on_axle_gain) {
+      propagator_(auriga_trailers::TrailerChain(vehicle), vehicle.reverse.on_axle_gain),
+      chain_(vehicle) {
   validate(params_);
   g_forward_ = params_.forward_limit;
   g_backward_ = params_.backward_limit;
@@ -168,6 +183,9 @@ AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
     hitch_names_.push_back("hitch_" + std::to_string(i + 1));
   }
   beta_.assign(limits_.size(), 0.0);
+  stuck_reading_.assign(limits_.size(), std::numeric_limits<double>::quiet_NaN());
+  stuck_predicted_.assign(limits_.size(), 0.0);
+  beta_dot_.assign(limits_.size(), 0.0);
   out_.margins.assign(limits_.size(), 0.0);
   out_.detail.reserve(128);
 }
@@ -240,6 +258,14 @@ StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
       return StopReason::kOutOfRangeInput;
     }
   }
+  for (std::size_t i = 0; p.hitch_stuck_change > 0 && i < beta_.size(); ++i) {
+    if (std::abs(stuck_predicted_[i]) >= p.hitch_stuck_change) {
+      *detail = hitch_names_[i] + " reads " + str(beta_[i] / kDeg) +
+                " deg unchanged while the kinematics predict " + str(stuck_predicted_[i] / kDeg) +
+                " deg of change";
+      return StopReason::kHitchStuck;
+    }
+  }
   if (params_.assist) {
     for (std::size_t i = 0; i < beta_.size(); ++i) {
       if (std::abs(beta_[i]) >= limits_[i] - p.hitch_stop_margin) {
@@ -264,7 +290,31 @@ double AdasTransform::saturationFactor(const Twist2D& t) const {
   return peak > tr.max_track_speed ? tr.max_track_speed / peak : 1.0;
 }
 
+void AdasTransform::updateStuckCheck(double now) {
+  const double dt = stuck_last_time_ < 0 ? 0.0 : std::clamp(now - stuck_last_time_, 0.0, 0.1);
+  stuck_last_time_ = now;
+  if (params_.hitch_stuck_change <= 0 || hitch_count_received_ != beta_.size()) return;
+  for (double b : beta_)
+    if (!std::isfinite(b)) return;
+  // The tractor does what was commanded last cycle (the motors' lag is small against the
+  // threshold). The predicted change is integrated with a forgetting time of kStuckWindow, so a
+  // model bias (track slip: a few hundredths of a rad/s) stays far below the threshold while a
+  // frozen reading under a real hitch rate of a few deg/s crosses it within a second.
+  constexpr double kStuckWindow = 1.0;  // [s]
+  chain_.hitchRates(out_.cmd, beta_.data(), beta_dot_.data());
+  const double keep = std::exp(-dt / kStuckWindow);
+  for (std::size_t i = 0; i < beta_.size(); ++i) {
+    if (beta_[i] != stuck_reading_[i]) {
+      stuck_reading_[i] = beta_[i];
+      stuck_predicted_[i] = 0.0;
+    } else if (std::isfinite(beta_dot_[i])) {
+      stuck_predicted_[i] = keep * stuck_predicted_[i] + beta_dot_[i] * dt;
+    }
+  }
+}
+
 const AdasOutput& AdasTransform::step(double now) {
+  updateStuckCheck(now);
   for (std::size_t i = 0; i < beta_.size(); ++i) out_.margins[i] = limits_[i] - std::abs(beta_[i]);
 
   std::string detail;

@@ -75,32 +75,35 @@ const char* toString(Level l) {
 }
 
 void validate(const DashboardParams& p, const std::string& src) {
-  check(std::isfinite(p.rate) && p.rate >= 1 && p.rate <= 60, src, "rate", p.rate, "[1, 60] Hz");
-  check(p.width >= 160 && p.width <= 3840, src, "width", p.width, "[160, 3840] px");
-  check(p.height >= 120 && p.height <= 2160, src, "height", p.height, "[120, 2160] px");
+  // The fields as in dashboard.yaml: 'dashboard.<key>'.
+  check(std::isfinite(p.rate) && p.rate >= 1 && p.rate <= 60, src, "dashboard.rate", p.rate,
+        "[1, 60] Hz");
+  check(p.width >= 160 && p.width <= 3840, src, "dashboard.width", p.width, "[160, 3840] px");
+  check(p.height >= 120 && p.height <= 2160, src, "dashboard.height", p.height, "[120, 2160] px");
   check(std::isfinite(p.camera_timeout) && p.camera_timeout > 0 && p.camera_timeout <= 10, src,
-        "camera_timeout", p.camera_timeout, "(0, 10] s");
+        "dashboard.camera_timeout", p.camera_timeout, "(0, 10] s");
   check(std::isfinite(p.state_timeout) && p.state_timeout > 0 && p.state_timeout <= 10, src,
-        "state_timeout", p.state_timeout, "(0, 10] s");
+        "dashboard.state_timeout", p.state_timeout, "(0, 10] s");
   check(std::isfinite(p.hitch_danger_margin) && p.hitch_danger_margin >= 0 &&
             p.hitch_danger_margin <= 45 * kDeg,
-        src, "hitch_danger_margin_deg", p.hitch_danger_margin / kDeg, "[0, 45] deg");
+        src, "dashboard.hitch_danger_margin_deg", p.hitch_danger_margin / kDeg, "[0, 45] deg");
   check(std::isfinite(p.hitch_warn_margin) && p.hitch_warn_margin >= p.hitch_danger_margin &&
             p.hitch_warn_margin <= 90 * kDeg,
-        src, "hitch_warn_margin_deg", p.hitch_warn_margin / kDeg,
+        src, "dashboard.hitch_warn_margin_deg", p.hitch_warn_margin / kDeg,
         "[hitch_danger_margin_deg, 90] deg");
   check(std::isfinite(p.wheel_warn_fraction) && p.wheel_warn_fraction > 0 &&
             p.wheel_warn_fraction <= 1,
-        src, "wheel_warn_fraction", p.wheel_warn_fraction, "(0, 1]");
+        src, "dashboard.wheel_warn_fraction", p.wheel_warn_fraction, "(0, 1]");
   check(std::isfinite(p.wheel_danger_fraction) &&
             p.wheel_danger_fraction >= p.wheel_warn_fraction && p.wheel_danger_fraction <= 1,
-        src, "wheel_danger_fraction", p.wheel_danger_fraction, "[wheel_warn_fraction, 1]");
+        src, "dashboard.wheel_danger_fraction", p.wheel_danger_fraction,
+        "[wheel_warn_fraction, 1]");
   check(std::isfinite(p.path_length) && p.path_length > 0 && p.path_length <= 50, src,
-        "path_length", p.path_length, "(0, 50] m");
+        "dashboard.path_length", p.path_length, "(0, 50] m");
   check(std::isfinite(p.path_step) && p.path_step > 0 && p.path_step <= p.path_length / 2, src,
-        "path_step", p.path_step, "(0, path_length / 2] m");
-  check(std::isfinite(p.path_width) && p.path_width > 0 && p.path_width <= 2, src, "path_width",
-        p.path_width, "(0, 2] m");
+        "dashboard.path_step", p.path_step, "(0, path_length / 2] m");
+  check(std::isfinite(p.path_width) && p.path_width > 0 && p.path_width <= 2, src,
+        "dashboard.path_width", p.path_width, "(0, 2] m");
 }
 
 DashboardParams parseDashboardParams(const std::string& text, const std::string& src) {
@@ -110,15 +113,25 @@ DashboardParams parseDashboardParams(const std::string& text, const std::string&
   } catch (const YAML::Exception& e) {
     throw ConfigError(src + ": " + e.what());
   }
-  if (n["dashboard"]) n = n["dashboard"];
+  // Beside the section, nothing: a sibling (a misspelt second section) would be ignored.
+  if (n.IsMap() && n["dashboard"])
+    for (const auto& kv : n)
+      if (!kv.first.IsScalar() || kv.first.Scalar() != "dashboard")
+        throw ConfigError(src + ": '" + (kv.first.IsScalar() ? kv.first.Scalar() : "?") +
+                          "' is not a known key (known here: dashboard)");
+  if (n.IsMap() && n["dashboard"]) n = n["dashboard"];
   DashboardParams p;
   if (!n.IsMap()) {
     if (n.IsNull()) return p;
     throw ConfigError(src + ": 'dashboard' is not a mapping");
   }
   for (const auto& kv : n) {
+    if (kv.first.IsSequence() || kv.first.IsMap())
+      throw ConfigError(src + ": 'dashboard' has a list or a mapping as a key, not a name");
     const std::string k = kv.first.as<std::string>();
     if (k == "view") {
+      if (kv.second.IsSequence() || kv.second.IsMap())
+        throw ConfigError(src + ": 'dashboard.view' is not one of auto, front, rear, both");
       p.view = parseView(kv.second.as<std::string>(), src + ": 'dashboard.view'");
       continue;
     }
@@ -164,15 +177,7 @@ DashboardParams parseDashboardParams(const std::string& text, const std::string&
 }
 
 DashboardParams loadDashboardParams(const std::string& path) {
-  std::string text;
-  try {
-    std::stringstream s;
-    s << YAML::LoadFile(path);
-    text = s.str();
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
-  return parseDashboardParams(text, path);
+  return parseDashboardParams(detail::readFile(path, "dashboard parameter"), path);
 }
 
 Level hitchLevel(double margin, const DashboardParams& p) {

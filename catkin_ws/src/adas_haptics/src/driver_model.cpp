@@ -6,6 +6,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "param_check.h"
+
 namespace adas_haptics {
 
 DriverMode parseDriverMode(const std::string& s) {
@@ -24,22 +26,58 @@ void validate(const DriverParams& p, const std::string& src) {
     throw auriga_trailers::ConfigError(s.str());
   };
   check(p.lever == 1 || p.lever == -1, "lever", p.lever, "+1 (forward) or -1 (reverse)");
-  check(p.reaction_delay >= 0 && p.reaction_delay <= 2, "reaction_delay", p.reaction_delay,
+  check(p.reaction_delay >= 0 && p.reaction_delay <= 2, "driver.reaction_delay", p.reaction_delay,
         "[0, 2] s");
-  check(p.lookahead > 0.2 && p.lookahead <= 20, "lookahead", p.lookahead, "(0.2, 20] m");
-  check(p.max_torque > 0 && p.max_torque <= 20, "max_torque", p.max_torque, "(0, 20] N m");
-  check(p.torque_rate > 0, "torque_rate", p.torque_rate, "(0, inf) N m/s");
-  check(p.arm_stiffness > 0 && p.arm_stiffness < 100, "arm_stiffness", p.arm_stiffness,
+  check(p.lookahead > 0.2 && p.lookahead <= 20, "driver.lookahead", p.lookahead, "(0.2, 20] m");
+  check(p.max_torque > 0 && p.max_torque <= 20, "driver.max_torque", p.max_torque, "(0, 20] N m");
+  check(p.torque_rate > 0 && std::isfinite(p.torque_rate), "driver.torque_rate", p.torque_rate,
+        "(0, inf) N m/s");
+  check(p.arm_stiffness > 0 && p.arm_stiffness < 100, "driver.arm_stiffness", p.arm_stiffness,
         "(0, 100) N m/rad");
-  check(p.arm_damping >= 0 && p.arm_damping < 10, "arm_damping", p.arm_damping,
+  check(p.arm_damping >= 0 && p.arm_damping < 10, "driver.arm_damping", p.arm_damping,
         "[0, 10) N m s/rad");
-  check(p.cruise_pedal >= 0 && p.cruise_pedal <= 1, "cruise_pedal", p.cruise_pedal, "[0, 1]");
-  check(p.turn_pedal >= 0 && p.turn_pedal <= 1, "turn_pedal", p.turn_pedal, "[0, 1]");
-  check(p.start_delay >= 0 && p.start_delay <= 10, "start_delay", p.start_delay, "[0, 10] s");
-  check(p.end_distance >= 0, "end_distance", p.end_distance, "[0, inf) m");
+  check(p.cruise_pedal >= 0 && p.cruise_pedal <= 1, "driver.cruise_pedal", p.cruise_pedal,
+        "[0, 1]");
+  check(p.turn_pedal >= 0 && p.turn_pedal <= 1, "driver.turn_pedal", p.turn_pedal, "[0, 1]");
+  check(p.start_delay >= 0 && p.start_delay <= 10, "driver.start_delay", p.start_delay,
+        "[0, 10] s");
+  check(p.end_distance >= 0 && std::isfinite(p.end_distance), "driver.end_distance", p.end_distance,
+        "[0, inf) m");
   check(std::abs(p.constant_wheel) <= M_PI, "constant_wheel", p.constant_wheel, "[-180, 180] deg");
   check(p.constant_pedal >= 0 && p.constant_pedal <= 1, "constant_pedal", p.constant_pedal,
         "[0, 1]");
+}
+
+DriverParams parseDriverParams(const std::string& text, const std::string& src) {
+  DriverParams p;
+  struct Key {
+    const char* name;
+    double* field;
+  };
+  const Key keys[] = {{"reaction_delay", &p.reaction_delay}, {"lookahead", &p.lookahead},
+                      {"max_torque", &p.max_torque},         {"torque_rate", &p.torque_rate},
+                      {"arm_stiffness", &p.arm_stiffness},   {"arm_damping", &p.arm_damping},
+                      {"cruise_pedal", &p.cruise_pedal},     {"turn_pedal", &p.turn_pedal},
+                      {"start_delay", &p.start_delay},       {"end_distance", &p.end_distance}};
+  for (const auto& kv : detail::sectionOf(text, src, "driver")) {
+    const std::string k = detail::keyName(kv.first, src, "driver");
+    const Key* key = nullptr;
+    for (const auto& c : keys)
+      if (k == c.name) key = &c;
+    if (!key) {
+      std::string known;
+      for (const auto& c : keys) known += std::string(known.empty() ? "" : ", ") + c.name;
+      throw auriga_trailers::ConfigError(src + ": 'driver." + k +
+                                         "' is not a known key (known: " + known + ")");
+    }
+    *key->field = detail::number(kv.second, src, "driver." + k);
+  }
+  validate(p, src);
+  return p;
+}
+
+DriverParams loadDriverParams(const std::string& path) {
+  return parseDriverParams(detail::readFile(path, "driver parameter"), path);
 }
 
 double LanePath::length() const {

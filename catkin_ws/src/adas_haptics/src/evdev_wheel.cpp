@@ -88,8 +88,15 @@ const std::map<std::string, int>& codeNames() {
   return names;
 }
 
+/// A scalar as text; a list or a mapping is refused with ConfigError naming `key`.
+std::string scalarText(const YAML::Node& n, const std::string& key, const std::string& src) {
+  if (n.IsSequence() || n.IsMap())
+    throw ConfigError(src + ": '" + key + "' must be a single value, not a list or a mapping");
+  return n.as<std::string>();
+}
+
 int parseCode(const YAML::Node& n, const std::string& key, const std::string& src) {
-  const std::string s = n.as<std::string>();
+  const std::string s = scalarText(n, key, src);
   const auto it = codeNames().find(s);
   if (it != codeNames().end()) return it->second;
   try {
@@ -114,7 +121,7 @@ EvdevMapping parseEvdevMapping(const std::string& text, const std::string& src) 
   if (!root.IsMap()) throw ConfigError(src + ": expected a mapping");
   EvdevMapping m;
   for (const auto& kv : root) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = scalarText(kv.first, "(a key)", src);
     const YAML::Node& v = kv.second;
     auto num = [&](double lo, double hi, const char* unit) {
       double x;
@@ -131,21 +138,26 @@ EvdevMapping parseEvdevMapping(const std::string& text, const std::string& src) 
       }
       return x;
     };
+    auto integer = [&](double lo, double hi, const char* unit) {
+      const double x = num(lo, hi, unit);
+      if (x != std::floor(x)) throw ConfigError(src + ": '" + k + "' must be an integer");
+      return static_cast<int>(x);
+    };
     if (k == "device") {
-      m.device = v.as<std::string>();
+      m.device = scalarText(v, k, src);
     } else if (k == "steering_axis") {
       m.steering_axis = parseCode(v, k, src);
     } else if (k == "steering_range_deg") {
       m.steering_range = num(10, 3600, "deg") * M_PI / 180.0;
     } else if (k == "steering_sign") {
-      m.steering_sign = static_cast<int>(num(-1, 1, "(+1 or -1)"));
+      m.steering_sign = integer(-1, 1, "(+1 or -1)");
       if (m.steering_sign == 0) throw ConfigError(src + ": 'steering_sign' must be +1 or -1");
     } else if (k == "pedal_axis") {
       m.pedal_axis = parseCode(v, k, src);
     } else if (k == "pedal_released") {
-      m.pedal_released = static_cast<int>(num(-65536, 65536, "raw"));
+      m.pedal_released = integer(-65536, 65536, "raw");
     } else if (k == "pedal_pressed") {
-      m.pedal_pressed = static_cast<int>(num(-65536, 65536, "raw"));
+      m.pedal_pressed = integer(-65536, 65536, "raw");
     } else if (k == "forward_button") {
       m.forward_button = parseCode(v, k, src);
     } else if (k == "reverse_button") {
@@ -155,7 +167,7 @@ EvdevMapping parseEvdevMapping(const std::string& text, const std::string& src) 
     } else if (k == "lever_threshold") {
       m.lever_threshold = num(0.05, 0.95, "of the half-range");
     } else if (k == "ff_mode") {
-      const std::string s = v.as<std::string>();
+      const std::string s = scalarText(v, k, src);
       if (s == "auto")
         m.ff_mode = FfMode::kAuto;
       else if (s == "condition")
@@ -180,6 +192,10 @@ EvdevMapping parseEvdevMapping(const std::string& text, const std::string& src) 
   if (m.pedal_released == m.pedal_pressed)
     throw ConfigError(src + ": 'pedal_released' and 'pedal_pressed' must differ");
   if (m.steering_axis < 0) throw ConfigError(src + ": 'steering_axis' is required");
+  // The device path has no sensible default: without it another wheel's path would be opened.
+  bool has_device = false;
+  for (const auto& kv : root) has_device |= kv.first.IsScalar() && kv.first.Scalar() == "device";
+  if (!has_device) throw ConfigError(src + ": 'device' is required (the /dev/input path)");
   return m;
 }
 

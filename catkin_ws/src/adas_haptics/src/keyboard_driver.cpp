@@ -124,16 +124,17 @@ std::vector<Key> KeyDecoder::feed(const char* data, std::size_t n) {
 }
 
 void validate(const KeyboardParams& p, const std::string& src) {
+  // The fields as in keyboard.yaml: 'keyboard.<key>'.
   check(std::isfinite(p.steer_step) && p.steer_step > 0 && p.steer_step <= 30 * kDeg, src,
-        "steer_step_deg", p.steer_step / kDeg, "(0, 30] deg");
+        "keyboard.steer_step_deg", p.steer_step / kDeg, "(0, 30] deg");
   check(std::isfinite(p.release_delay) && p.release_delay > 0 && p.release_delay <= 2, src,
-        "release_delay", p.release_delay, "(0, 2] s");
-  check(std::isfinite(p.return_time) && p.return_time > 0 && p.return_time <= 5, src, "return_time",
-        p.return_time, "(0, 5] s");
-  check(std::isfinite(p.pedal_step) && p.pedal_step > 0 && p.pedal_step <= 1, src, "pedal_step",
-        p.pedal_step, "(0, 1]");
+        "keyboard.release_delay", p.release_delay, "(0, 2] s");
+  check(std::isfinite(p.return_time) && p.return_time > 0 && p.return_time <= 5, src,
+        "keyboard.return_time", p.return_time, "(0, 5] s");
+  check(std::isfinite(p.pedal_step) && p.pedal_step > 0 && p.pedal_step <= 1, src,
+        "keyboard.pedal_step", p.pedal_step, "(0, 1]");
   check(std::isfinite(p.publish_rate) && p.publish_rate >= 10 && p.publish_rate <= 1000, src,
-        "publish_rate", p.publish_rate, "[10, 1000] Hz");
+        "keyboard.publish_rate", p.publish_rate, "[10, 1000] Hz");
 }
 
 KeyboardParams parseKeyboardParams(const std::string& text, const std::string& src) {
@@ -143,11 +144,19 @@ KeyboardParams parseKeyboardParams(const std::string& text, const std::string& s
   } catch (const YAML::Exception& e) {
     throw ConfigError(src + ": " + e.what());
   }
-  if (n["keyboard"]) n = n["keyboard"];
+  // Beside the section, nothing: a sibling (a misspelt second section) would be ignored.
+  if (n.IsMap() && n["keyboard"])
+    for (const auto& kv : n)
+      if (!kv.first.IsScalar() || kv.first.Scalar() != "keyboard")
+        throw ConfigError(src + ": '" + (kv.first.IsScalar() ? kv.first.Scalar() : "?") +
+                          "' is not a known key (known here: keyboard)");
+  if (n.IsMap() && n["keyboard"]) n = n["keyboard"];
   KeyboardParams p;
   if (n.IsNull()) return p;
   if (!n.IsMap()) throw ConfigError(src + ": 'keyboard' is not a mapping");
   for (const auto& kv : n) {
+    if (kv.first.IsSequence() || kv.first.IsMap())
+      throw ConfigError(src + ": 'keyboard' has a list or a mapping as a key, not a name");
     const std::string k = kv.first.as<std::string>();
     double v;
     try {
@@ -175,13 +184,7 @@ KeyboardParams parseKeyboardParams(const std::string& text, const std::string& s
 }
 
 KeyboardParams loadKeyboardParams(const std::string& path) {
-  try {
-    std::stringstream s;
-    s << YAML::LoadFile(path);
-    return parseKeyboardParams(s.str(), path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
+  return parseKeyboardParams(detail::readFile(path, "keyboard parameter"), path);
 }
 
 KeyboardDriver::KeyboardDriver(const KeyboardParams& params, double limit)

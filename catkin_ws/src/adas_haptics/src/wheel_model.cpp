@@ -6,6 +6,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "param_check.h"
+
 namespace adas_haptics {
 
 void validate(const WheelFeel& f, const std::string& src) {
@@ -15,10 +17,42 @@ void validate(const WheelFeel& f, const std::string& src) {
     s << src << ": '" << key << "' = " << v << " is out of range: " << range;
     throw auriga_trailers::ConfigError(s.str());
   };
-  check(f.inertia > 0 && f.inertia < 1, "inertia", f.inertia, "(0, 1) kg m^2");
-  check(f.damping >= 0 && f.damping < 10, "damping", f.damping, "[0, 10) kg m^2/s");
-  check(f.stiffness >= 0 && f.stiffness < 100, "stiffness", f.stiffness, "[0, 100) kg m^2/s^2");
-  check(f.limit > 0 && f.limit <= M_PI, "limit", f.limit * 180 / M_PI, "(0, 180] deg");
+  check(f.inertia > 0 && f.inertia < 1, "wheel.inertia", f.inertia, "(0, 1) kg m^2");
+  check(f.damping >= 0 && f.damping < 10, "wheel.damping", f.damping, "[0, 10) kg m^2/s");
+  check(f.stiffness >= 0 && f.stiffness < 100, "wheel.stiffness", f.stiffness,
+        "[0, 100) kg m^2/s^2");
+  check(f.limit > 0 && f.limit <= M_PI, "wheel.limit_deg", f.limit * 180 / M_PI, "(0, 180] deg");
+}
+
+WheelParams parseWheelParams(const std::string& text, const std::string& src) {
+  WheelParams p;
+  const YAML::Node n = detail::sectionOf(text, src, "wheel");
+  for (const auto& kv : n) {
+    const std::string k = detail::keyName(kv.first, src, "wheel");
+    const std::string field = "wheel." + k;
+    double* target = k == "inertia"         ? &p.feel.inertia
+                     : k == "damping"       ? &p.feel.damping
+                     : k == "stiffness"     ? &p.feel.stiffness
+                     : k == "limit_deg"     ? &p.feel.limit
+                     : k == "publish_rate"  ? &p.publish_rate
+                     : k == "input_timeout" ? &p.input_timeout
+                                            : nullptr;
+    if (!target)
+      throw auriga_trailers::ConfigError(src + ": '" + field +
+                                         "' is not a known key (inertia, damping, stiffness, "
+                                         "limit_deg, publish_rate, input_timeout)");
+    *target = detail::number(kv.second, src, field) * (k == "limit_deg" ? M_PI / 180.0 : 1.0);
+  }
+  validate(p.feel, src);
+  detail::check(p.publish_rate >= 50 && p.publish_rate <= 1000, src, "wheel.publish_rate",
+                p.publish_rate, "[50, 1000] Hz");
+  detail::check(p.input_timeout > 0 && p.input_timeout <= 2, src, "wheel.input_timeout",
+                p.input_timeout, "(0, 2] s");
+  return p;
+}
+
+WheelParams loadWheelParams(const std::string& path) {
+  return parseWheelParams(detail::readFile(path, "wheel parameter"), path);
 }
 
 SimulatedWheel::SimulatedWheel(const WheelFeel& feel, double step) : feel_(feel), step_(step) {

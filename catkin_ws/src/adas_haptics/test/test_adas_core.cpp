@@ -59,6 +59,15 @@ TEST(AdasCore, ParamsFileLoadsAndBadValuesAreRefused) {
   }
 }
 
+// Found by fuzz/fuzz_adas_params: a scalar document or a list key threw yaml-cpp's BadSubscript or
+// TypedBadConversion instead of ConfigError.
+TEST(AdasCore, ScalarDocumentsAndListKeysAreConfigErrors) {
+  EXPECT_THROW(parseAdasParams("5"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseAdasParams("adas"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseAdasParams("adas: {? [max_speed]: 1}"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseAdasParams("adas: {? {a: 1}: 1}"), auriga_trailers::ConfigError);
+}
+
 TEST(AdasCore, LimitsAreComputedFromTheVehicleWhenNotGiven) {
   AdasTransform a(vehicle("auriga_off_on"), AdasParams{});
   EXPECT_NEAR(a.forwardLimit(), 0.46, 0.02);

@@ -85,6 +85,10 @@ TEST(DashboardParams, ShippedFileLoadsAndBadValuesNameTheKey) {
   EXPECT_TRUE(refused("dashboard: {camera_timeout: .nan}", "camera_timeout"));
   EXPECT_TRUE(refused("dashboard: {colour: red}", "colour"));
   EXPECT_TRUE(refused("dashboard: {height: 400.5}", "height"));
+  // found by fuzz/fuzz_adas_params: yaml-cpp exceptions, not ConfigError, escaped for these
+  EXPECT_TRUE(refused("both", "dashboard"));
+  EXPECT_TRUE(refused("dashboard: {view: [front, rear]}", "dashboard.view"));
+  EXPECT_TRUE(refused("dashboard: {[rate]: 10}", "dashboard"));
   db::DashboardParams bad = p;
   bad.path_step = -1;
   EXPECT_THROW(db::DashboardComposer{bad}, auriga_trailers::ConfigError);

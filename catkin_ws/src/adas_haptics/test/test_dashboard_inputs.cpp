@@ -124,6 +124,10 @@ TEST(KeyboardDriver, DocumentedWheelPedalAndLeverValues) {
     EXPECT_NE(std::string(e.what()).find("return_time"), std::string::npos);
   }
   EXPECT_THROW(kb::parseKeyboardParams("keyboard: {turbo: 1}"), auriga_trailers::ConfigError);
+  // found by fuzz/fuzz_adas_params: yaml-cpp exceptions, not ConfigError, escaped for these
+  EXPECT_THROW(kb::parseKeyboardParams("keyboard"), auriga_trailers::ConfigError);
+  EXPECT_THROW(kb::parseKeyboardParams("keyboard: {[pedal_step]: 0.1}"),
+               auriga_trailers::ConfigError);
 }
 
 TEST(RawTerminal, ReadsKeysFromARealPseudoTerminalAndRestoresIt) {

@@ -93,6 +93,11 @@ TEST(EvdevWheel, ShippedMappingsLoadAndBadOnesAreRefused) {
   EXPECT_THROW(parseEvdevMapping("update_rate: 100"), auriga_trailers::ConfigError);
   EXPECT_THROW(parseEvdevMapping("ff_mode: rumble"), auriga_trailers::ConfigError);
   EXPECT_THROW(parseEvdevMapping("steering_axs: ABS_X"), auriga_trailers::ConfigError);
+  // found by fuzz/fuzz_adas_params: yaml-cpp exceptions, not ConfigError, escaped for these
+  EXPECT_THROW(parseEvdevMapping("device: {path: /dev/input/x}"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseEvdevMapping("steering_axis: [ABS_X]"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseEvdevMapping("ff_mode: [auto]"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseEvdevMapping("? [steering_axis]\n: ABS_X"), auriga_trailers::ConfigError);
 }
 
 TEST(EvdevWheel, ConditionDeviceGetsSpringDamperAndEndStop) {

@@ -41,6 +41,7 @@ enum class StopReason : std::uint8_t {  // values match AdasState.msg
   kSecondPublisher = 6,
   kWaitingPedalRelease = 7,
   kNoDirection = 8,
+  kHitchStuck = 9,
 };
 const char* toString(StopReason r);
 
@@ -61,6 +62,9 @@ struct AdasParams {
   double wheel_tolerance = 0.0349066;        ///< [rad] accepted overshoot past theta_m (2 deg)
   double standstill_time = 0.3;              ///< [s] zero command before the direction may change
   double pedal_release = 0.05;               ///< pedal below it counts as released
+  /// [rad] a hitch reading that stays bit-identical while the kinematics predict this much change
+  /// is a stuck sensor (0: no check). Real readings jitter with noise and quantisation.
+  double hitch_stuck_change = 0.0349066;  // 2 deg
 };
 
 /// Checks every field; throws auriga_trailers::ConfigError naming the field, value and range.
@@ -119,11 +123,14 @@ class AdasTransform {
 
  private:
   StopReason checkInputs(double now, std::string* detail) const;
+  /// Accumulates the predicted change of every hitch whose reading has not changed.
+  void updateStuckCheck(double now);
   double saturationFactor(const Twist2D& t) const;
 
   auriga_trailers::VehicleConfig vehicle_;
   AdasParams params_;
   auriga_trailers::SetpointPropagator propagator_;
+  auriga_trailers::TrailerChain chain_;
   double g_forward_ = 0.0, g_backward_ = 0.0;
   std::vector<double> limits_;
   std::vector<std::string> hitch_names_;
@@ -133,6 +140,10 @@ class AdasTransform {
   double hitch_stamp_ = -1.0;
   std::vector<double> beta_;
   std::size_t hitch_count_received_ = 0;
+  std::vector<double> stuck_reading_;    // [rad] reading last seen changing
+  std::vector<double> stuck_predicted_;  // [rad] predicted change since then (1 s forgetting)
+  std::vector<double> beta_dot_;         // [rad/s] scratch
+  double stuck_last_time_ = -1.0;        // [s]
   bool second_publisher_ = false;
   std::string second_publisher_name_;
 

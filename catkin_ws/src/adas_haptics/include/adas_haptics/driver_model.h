@@ -39,7 +39,13 @@ struct DriverParams {
   double constant_wheel = 0.0;   ///< [rad] kConstant
   double constant_pedal = 0.0;   ///< [0..1] kConstant
 };
+/// Throws auriga_trailers::ConfigError naming the field ('driver.lookahead', as in the file).
 void validate(const DriverParams& p, const std::string& source = "driver params");
+/// Parses a `driver:` mapping (config/adas/driver.yaml): the human-like limits; mode, lever and
+/// the constant-mode values come from the node's parameters. Missing keys keep the defaults;
+/// unknown keys, non-numbers and out-of-range values throw ConfigError naming source and field.
+DriverParams parseDriverParams(const std::string& yaml_text, const std::string& source = "<yaml>");
+DriverParams loadDriverParams(const std::string& path);
 
 struct DriverCommand {
   double torque = 0.0;  ///< [N m] on the wheel

@@ -18,8 +18,20 @@ struct WheelFeel {
   double limit = 60.0 * M_PI / 180.0;  ///< theta_m [rad] (paper: 60 deg)
 };
 
-/// Throws auriga_trailers::ConfigError naming the field.
+/// Throws auriga_trailers::ConfigError naming the field ('wheel.limit_deg', as in the file).
 void validate(const WheelFeel& f, const std::string& source = "wheel feel");
+
+/// The haptic wheel's parameter file (config/adas/wheel.yaml, section `wheel:`).
+struct WheelParams {
+  WheelFeel feel;
+  double publish_rate = 200.0;  ///< [Hz] wheel/controls, [50, 1000]
+  double input_timeout = 0.2;   ///< [s] older simulated driver input: hands off, (0, 2]
+};
+
+/// Parses a `wheel:` mapping (limit_deg in degrees). Missing keys keep the defaults; unknown keys,
+/// non-numbers and out-of-range values throw ConfigError naming the source and the field.
+WheelParams parseWheelParams(const std::string& yaml_text, const std::string& source = "<yaml>");
+WheelParams loadWheelParams(const std::string& path);
 
 /// One reading of the driver's controls, whatever the device.
 struct WheelReading {

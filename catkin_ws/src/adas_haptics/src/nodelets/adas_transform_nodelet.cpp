@@ -26,12 +26,9 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string vehicle_file, adas_file;
-    if (!pnh.getParam("vehicle_file", vehicle_file) || !pnh.getParam("adas_file", adas_file)) {
-      NODELET_FATAL("parameters ~vehicle_file and ~adas_file are required; not starting");
-      ros::shutdown();
-      return;
-    }
     try {
+      if (!pnh.getParam("vehicle_file", vehicle_file) || !pnh.getParam("adas_file", adas_file))
+        throw auriga_trailers::ConfigError("parameters ~vehicle_file and ~adas_file are required");
       const auto vehicle = auriga_trailers::loadVehicleConfig(vehicle_file);
       AdasParams params = loadAdasParams(adas_file);
       bool assist;
@@ -47,8 +44,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
         hitch_names_.push_back("hitch_" + std::to_string(i + 1));
     } catch (const std::exception& e) {
       NODELET_FATAL("invalid configuration, not starting: %s", e.what());
-      ros::shutdown();
-      return;
+      throw;  // the loader reports the failure: nodelet standalone / load exit non-zero
     }
     const auto& p = adas_->params();
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);

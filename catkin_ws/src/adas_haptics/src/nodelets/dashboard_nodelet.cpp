@@ -53,19 +53,15 @@ class DashboardNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string file, view;
-    if (!pnh.getParam("dashboard_file", file)) {
-      NODELET_FATAL("parameter ~dashboard_file is required; not starting");
-      ros::shutdown();
-      return;
-    }
     try {
+      if (!pnh.getParam("dashboard_file", file))
+        throw auriga_trailers::ConfigError("parameter ~dashboard_file is required");
       params_ = db::loadDashboardParams(file);
       if (pnh.getParam("view", view) && !view.empty()) params_.view = db::parseView(view, "~view");
       composer_ = std::make_unique<db::DashboardComposer>(params_);
     } catch (const std::exception& e) {
       NODELET_FATAL("invalid configuration, not starting: %s", e.what());
-      ros::shutdown();
-      return;
+      throw;  // the loader reports the failure: nodelet standalone / load exit non-zero
     }
     cams_[0].name = "front camera";
     cams_[0].topic = "front_camera";

@@ -80,8 +80,7 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
                    p.max_duration);
     } catch (const std::exception& e) {
       NODELET_FATAL("invalid configuration, not starting: %s", e.what());
-      ros::shutdown();
-      return;
+      throw;  // the loader reports the failure: nodelet standalone / load exit non-zero
     }
     outcome_pub_ = nh.advertise<std_msgs::String>("experiment/outcome", 1, true);
     state_sub_ = nh.subscribe("adas/state", 20, &ExperimentMonitorNodelet::onState, this);

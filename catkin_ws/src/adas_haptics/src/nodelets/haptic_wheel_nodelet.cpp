@@ -14,7 +14,6 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
-#include <yaml-cpp/yaml.h>
 
 #include <atomic>
 #include <chrono>
@@ -26,57 +25,6 @@
 #include "adas_haptics/wheel_model.h"
 
 namespace adas_haptics {
-
-namespace {
-struct WheelNodeParams {
-  WheelFeel feel;
-  double publish_rate = 200.0;  // [Hz]
-  double input_timeout = 0.2;   // [s] driver input older than that: hands off, no controls
-};
-
-WheelNodeParams loadWheelParams(const std::string& path) {
-  WheelNodeParams p;
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw auriga_trailers::ConfigError(path + ": " + e.what());
-  }
-  if (n["wheel"]) n = n["wheel"];
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    double v;
-    try {
-      v = kv.second.as<double>();
-    } catch (const YAML::Exception&) {
-      throw auriga_trailers::ConfigError(path + ": 'wheel." + k + "' is not a number");
-    }
-    if (k == "inertia")
-      p.feel.inertia = v;
-    else if (k == "damping")
-      p.feel.damping = v;
-    else if (k == "stiffness")
-      p.feel.stiffness = v;
-    else if (k == "limit_deg")
-      p.feel.limit = v * M_PI / 180.0;
-    else if (k == "publish_rate")
-      p.publish_rate = v;
-    else if (k == "input_timeout")
-      p.input_timeout = v;
-    else
-      throw auriga_trailers::ConfigError(path + ": 'wheel." + k +
-                                         "' is not a known key (inertia, damping, stiffness, "
-                                         "limit_deg, publish_rate, input_timeout)");
-  }
-  validate(p.feel, path);
-  if (!(p.publish_rate >= 50 && p.publish_rate <= 1000))
-    throw auriga_trailers::ConfigError(path + ": 'wheel.publish_rate' = " +
-                                       std::to_string(p.publish_rate) + " outside [50, 1000] Hz");
-  if (!(p.input_timeout > 0 && p.input_timeout <= 2))
-    throw auriga_trailers::ConfigError(path + ": 'wheel.input_timeout' outside (0, 2] s");
-  return p;
-}
-}  // namespace
 
 class HapticWheelNodelet : public nodelet::Nodelet {
  public:
@@ -91,12 +39,9 @@ class HapticWheelNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string wheel_file, backend = "sim";
     pnh.param<std::string>("backend", backend, backend);
-    if (!pnh.getParam("wheel_file", wheel_file)) {
-      NODELET_FATAL("parameter ~wheel_file is required; not starting");
-      ros::shutdown();
-      return;
-    }
     try {
+      if (!pnh.getParam("wheel_file", wheel_file))
+        throw auriga_trailers::ConfigError("parameter ~wheel_file is required");
       params_ = loadWheelParams(wheel_file);
       if (backend == "sim") {
         sim_ = std::make_unique<SimulatedWheel>(params_.feel);
@@ -111,8 +56,7 @@ class HapticWheelNodelet : public nodelet::Nodelet {
       }
     } catch (const std::exception& e) {
       NODELET_FATAL("invalid configuration, not starting: %s", e.what());
-      ros::shutdown();
-      return;
+      throw;  // the loader reports the failure: nodelet standalone / load exit non-zero
     }
     NODELET_INFO("haptic wheel (%s): J %.3g kg m^2, b %.3g, k %.3g, limit +-%.1f deg, %0.f Hz",
                  backend.c_str(), params_.feel.inertia, params_.feel.damping,
@@ -220,7 +164,7 @@ class HapticWheelNodelet : public nodelet::Nodelet {
     }
   }
 
-  WheelNodeParams params_;
+  WheelParams params_;
   std::unique_ptr<SimulatedWheel> sim_;
   LinuxEvdevIo io_;
   EvdevMapping mapping_;

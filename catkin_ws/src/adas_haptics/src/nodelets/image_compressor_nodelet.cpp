@@ -16,6 +16,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <pluginlib/class_list_macros.hpp>
+#include <stdexcept>
 
 namespace adas_haptics {
 
@@ -33,8 +34,7 @@ class ImageCompressorNodelet : public nodelet::Nodelet {
           "invalid parameters: ~rate = %g (0, 100] Hz, ~quality = %d [1, 100], ~scale = %g [0.1, "
           "1]",
           rate_, quality_, scale_);
-      ros::shutdown();
-      return;
+      throw std::invalid_argument("invalid parameters of the image compressor");  // exit non-zero
     }
     const std::string in = nh.resolveName("image");
     pub_ = nh.advertise<sensor_msgs::CompressedImage>(

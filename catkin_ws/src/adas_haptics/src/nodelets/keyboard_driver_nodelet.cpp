@@ -12,6 +12,7 @@
 // A terminal that cannot be opened stops the nodelet with the reason; a terminal that closes
 // releases everything (pedal 0, wheel centred, lever neutral) and the ADAS then stands still.
 #include <adas_haptics/DriverControls.h>
+#include <auriga_trailers/vehicle_config.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
@@ -44,19 +45,15 @@ class KeyboardDriverNodelet : public nodelet::Nodelet {
     double limit_deg = 60.0;
     pnh.param<std::string>("tty", tty, "");
     pnh.param("wheel_limit_deg", limit_deg, limit_deg);
-    if (!pnh.getParam("keyboard_file", file)) {
-      NODELET_FATAL("parameter ~keyboard_file is required; not starting");
-      ros::shutdown();
-      return;
-    }
     try {
+      if (!pnh.getParam("keyboard_file", file))
+        throw auriga_trailers::ConfigError("parameter ~keyboard_file is required");
       params_ = kb::loadKeyboardParams(file);
       driver_ = std::make_unique<kb::KeyboardDriver>(params_, limit_deg * M_PI / 180.0);
       terminal_ = std::make_unique<kb::RawTerminal>(tty);
     } catch (const std::exception& e) {
       NODELET_FATAL("keyboard driver not starting: %s", e.what());
-      ros::shutdown();
-      return;
+      throw;  // the loader reports the failure: nodelet standalone exits non-zero
     }
     terminal_->write(
         "\r\nkeyboard driver: Left/Right or A/D steer (springs back), Up/Down or W/S pedal,\r\n"

@@ -15,7 +15,6 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <std_msgs/Bool.h>
-#include <yaml-cpp/yaml.h>
 
 #include <mutex>
 #include <pluginlib/class_list_macros.hpp>
@@ -24,41 +23,6 @@
 #include "adas_haptics/wheel_model.h"
 
 namespace adas_haptics {
-
-namespace {
-DriverParams loadDriverParams(const std::string& path) {
-  DriverParams p;
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw auriga_trailers::ConfigError(path + ": " + e.what());
-  }
-  if (n["driver"]) n = n["driver"];
-  struct Key {
-    const char* name;
-    double* field;
-  };
-  const Key keys[] = {{"reaction_delay", &p.reaction_delay}, {"lookahead", &p.lookahead},
-                      {"max_torque", &p.max_torque},         {"torque_rate", &p.torque_rate},
-                      {"arm_stiffness", &p.arm_stiffness},   {"arm_damping", &p.arm_damping},
-                      {"cruise_pedal", &p.cruise_pedal},     {"turn_pedal", &p.turn_pedal},
-                      {"start_delay", &p.start_delay},       {"end_distance", &p.end_distance}};
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    const Key* key = nullptr;
-    for (const auto& c : keys)
-      if (k == c.name) key = &c;
-    if (!key) throw auriga_trailers::ConfigError(path + ": 'driver." + k + "' is not a known key");
-    try {
-      *key->field = kv.second.as<double>();
-    } catch (const YAML::Exception&) {
-      throw auriga_trailers::ConfigError(path + ": 'driver." + k + "' is not a number");
-    }
-  }
-  return p;
-}
-}  // namespace
 
 class SimDriverNodelet : public nodelet::Nodelet {
  private:
@@ -141,7 +105,7 @@ class SimDriverNodelet : public nodelet::Nodelet {
       timer_ = nh.createTimer(ros::Duration(1.0 / rate), &SimDriverNodelet::onTimer, this);
     } catch (const std::exception& e) {
       NODELET_FATAL("invalid configuration, not starting: %s", e.what());
-      ros::shutdown();
+      throw;  // the loader reports the failure: nodelet standalone / load exit non-zero
     }
   }
 
