@@ -90,6 +90,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
   # two hosts in network namespaces (root): vehicle computer + interface PC, link faults
   add_rostest(test/two_hosts.test)
+  # sensor faults injected by the simulator (test/faults/*.yaml): stop, cause, numbers
+  foreach(_fault hitch_stuck hitch_nan hitch_out_of_range hitch_dropout odom_scan_dropout)
+    add_rostest(test/fault_${_fault}.test)
+  endforeach()
   roslaunch_add_file_check(launch/vehicle.launch)
   roslaunch_add_file_check(launch/interface.launch)
   roslaunch_add_file_check(launch/vehicle_computer.launch)

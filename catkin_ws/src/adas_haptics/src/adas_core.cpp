@@ -185,6 +185,7 @@ AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
   beta_.assign(limits_.size(), 0.0);
   stuck_reading_.assign(limits_.size(), std::numeric_limits<double>::quiet_NaN());
   stuck_predicted_.assign(limits_.size(), 0.0);
+  stuck_found_.assign(limits_.size(), 0.0);
   beta_dot_.assign(limits_.size(), 0.0);
   out_.margins.assign(limits_.size(), 0.0);
   out_.detail.reserve(128);
@@ -259,9 +260,9 @@ StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
     }
   }
   for (std::size_t i = 0; p.hitch_stuck_change > 0 && i < beta_.size(); ++i) {
-    if (std::abs(stuck_predicted_[i]) >= p.hitch_stuck_change) {
+    if (stuck_found_[i] != 0.0) {
       *detail = hitch_names_[i] + " reads " + str(beta_[i] / kDeg) +
-                " deg unchanged while the kinematics predict " + str(stuck_predicted_[i] / kDeg) +
+                " deg unchanged while the kinematics predicted " + str(stuck_found_[i] / kDeg) +
                 " deg of change";
       return StopReason::kHitchStuck;
     }
@@ -299,7 +300,9 @@ void AdasTransform::updateStuckCheck(double now) {
   // The tractor does what was commanded last cycle (the motors' lag is small against the
   // threshold). The predicted change is integrated with a forgetting time of kStuckWindow, so a
   // model bias (track slip: a few hundredths of a rad/s) stays far below the threshold while a
-  // frozen reading under a real hitch rate of a few deg/s crosses it within a second.
+  // frozen reading under a real hitch rate of a few deg/s crosses it within a second. Once found,
+  // the sensor stays stuck until its reading changes: the stop (zero command, no predicted change)
+  // must not clear the fault it was made for.
   constexpr double kStuckWindow = 1.0;  // [s]
   chain_.hitchRates(out_.cmd, beta_.data(), beta_dot_.data());
   const double keep = std::exp(-dt / kStuckWindow);
@@ -307,8 +310,11 @@ void AdasTransform::updateStuckCheck(double now) {
     if (beta_[i] != stuck_reading_[i]) {
       stuck_reading_[i] = beta_[i];
       stuck_predicted_[i] = 0.0;
+      stuck_found_[i] = 0.0;
     } else if (std::isfinite(beta_dot_[i])) {
       stuck_predicted_[i] = keep * stuck_predicted_[i] + beta_dot_[i] * dt;
+      if (stuck_found_[i] == 0.0 && std::abs(stuck_predicted_[i]) >= params_.hitch_stuck_change)
+        stuck_found_[i] = stuck_predicted_[i];
     }
   }
 }

@@ -273,6 +273,68 @@ TEST(AdasCore, ConstantReverseCommandGivesTheLastTrailerItsCurvature) {
   }
 }
 
+TEST(AdasCore, AStuckHitchSensorStopsAndStaysStoppedUntilItsReadingMoves) {
+  // Closed loop, constant reverse command: hitch 2's reading freezes at t_fault while the real
+  // hitch angles keep building up.
+  const VehicleConfig v = vehicle("auriga_off_off");
+  AdasTransform a(v, fastParams());
+  const auriga_trailers::TrailerChain chain(v);
+  auriga_trailers::ChainIntegrator integ(chain);
+  auriga_trailers::TractorActuator act(v.tractor);
+  auriga_trailers::ChainState s{{0, 0, 0}, {0, 0}};
+  double t = start(a, -1);
+  const double t_fault = t + 1.0;
+  std::vector<double> reading;
+  double found = -1.0;
+  auto run = [&](double until, double pedal, bool frozen) {
+    for (; t < until; t += 0.01) {
+      if (!frozen || reading.empty()) reading = s.beta;
+      std::vector<double> r = s.beta;
+      if (frozen) r[1] = reading[1];
+      feed(a, t, 30 * kDeg, pedal, -1, r);
+      const AdasOutput& o = a.step(t);
+      if (found < 0 && o.reason == StopReason::kHitchStuck) found = t;
+      for (int j = 0; j < 10; ++j) integ.step(s, act.step(o.cmd, 1e-3), 1e-3);
+    }
+    return a.output();
+  };
+  const AdasOutput& before = run(t_fault, 0.5, false);
+  ASSERT_FALSE(before.stopped) << before.detail;
+  reading.clear();
+  run(t_fault + 3.0, 0.5, true);
+  ASSERT_GT(found, 0.0) << "a frozen hitch_2 under a turning vehicle was not found";
+  EXPECT_LT(found - t_fault, 1.5);
+  EXPECT_TRUE(a.output().stopped);
+  EXPECT_EQ(a.output().reason, StopReason::kHitchStuck);
+  EXPECT_NE(a.output().detail.find("hitch_2"), std::string::npos) << a.output().detail;
+  EXPECT_EQ(a.output().cmd.v, 0.0);
+  // Releasing the pedal does not clear it: the sensor is still stuck.
+  const AdasOutput& released = run(t + 1.0, 0.0, true);
+  EXPECT_EQ(released.reason, StopReason::kHitchStuck);
+  run(t + 1.0, 0.5, true);
+  EXPECT_EQ(a.output().cmd.v, 0.0);
+  // The reading moves again (sensor repaired/reconnected): latched until the pedal is released.
+  const AdasOutput& back = run(t + 0.1, 0.5, false);
+  EXPECT_EQ(back.reason, StopReason::kWaitingPedalRelease) << back.detail;
+  run(t + 0.1, 0.0, false);
+  const AdasOutput& resumed = run(t + 0.5, 0.5, false);
+  EXPECT_FALSE(resumed.stopped) << resumed.detail;
+  EXPECT_LT(resumed.cmd.v, 0.0);
+}
+
+TEST(AdasCore, AConstantReadingIsNotStuckWhenNoChangeIsPredicted) {
+  // Standing still, or driving straight with the trailers aligned: the readings may stay
+  // bit-identical for ever.
+  AdasTransform a(vehicle("auriga_off_on"), fastParams());
+  double t = start(a, -1);
+  for (; t < 20.0; t += 0.01) {
+    feed(a, t, 0.0, t < 10.0 ? 0.0 : 0.6, -1, {0.0, 0.0});
+    const AdasOutput& o = a.step(t);
+    ASSERT_NE(o.reason, StopReason::kHitchStuck) << "t = " << t << ": " << o.detail;
+  }
+  EXPECT_FALSE(a.output().stopped) << a.output().detail;
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

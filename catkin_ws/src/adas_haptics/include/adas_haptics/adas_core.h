@@ -142,6 +142,7 @@ class AdasTransform {
   std::size_t hitch_count_received_ = 0;
   std::vector<double> stuck_reading_;    // [rad] reading last seen changing
   std::vector<double> stuck_predicted_;  // [rad] predicted change since then (1 s forgetting)
+  std::vector<double> stuck_found_;      // [rad] predicted change when found stuck; 0: not stuck
   std::vector<double> beta_dot_;         // [rad/s] scratch
   double stuck_last_time_ = -1.0;        // [s]
   bool second_publisher_ = false;
