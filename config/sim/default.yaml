@@ -51,4 +51,7 @@ rear_camera:
 faults:                     # for the reliability tests
   noise_scale: 1.0          # multiplies every sensor noise std (0 = ideal sensors)
   dropout: {odom: 0.0, hitch_angles: 0.0, scan: 0.0, cameras: 0.0}   # probability per message
-  hitch_sensors: []         # e.g. [{hitch: 2, mode: stuck, start: 10.0}] or mode: nan
+  hitch_sensors: []         # e.g. [{hitch: 2, mode: stuck, start: 10.0}], mode: nan, or
+                            # {hitch: 1, mode: out_of_range, value_deg: 120, start: 4.0}
+  outages: []               # sensors silent for a window, e.g. [{sensor: scan, start: 6.0,
+                            # duration: 2.0}]; sensor: odom, hitch_angles, scan or cameras

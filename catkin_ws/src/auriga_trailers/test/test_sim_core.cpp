@@ -646,6 +646,50 @@ TEST(SimParamsLoader, InvalidValuesAreRefusedWithNameValueAndRange) {
                     {"laser.range_max", "100", "80"});
 }
 
+TEST(SimFaults, OutagesSilenceTheirSensorOnlyAndOutOfRangeReadsItsValue) {
+  const auto v = vehicle("auriga_off_off");
+  auto p = sim::parseSimParams(
+      "faults:\n"
+      "  hitch_sensors: [{hitch: 2, mode: out_of_range, start: 1.0}]\n"
+      "  outages: [{sensor: scan, start: 0.5, duration: 0.5}, {sensor: odom, start: 1.2, "
+      "duration: 0.3}]\n",
+      v, "s.yaml");
+  ASSERT_EQ(p.faults.outages.size(), 2u);
+  EXPECT_NEAR(p.faults.hitch[0].value, 120.0 * kDeg, 1e-12);  // the default beyond +-90 deg
+  sim::Simulation s(v, flatWorld(), p);
+  int scans_in = 0, scans_out = 0, odom_in = 0, odom_out = 0, hitch_in = 0;
+  while (s.time() < 2.0) {
+    s.setCommand({0.3, 0.1}, s.time());
+    const auto& e = s.step();
+    const double t = s.time();
+    const bool scan_off = t >= 0.5 && t < 1.0, odom_off = t >= 1.2 && t < 1.5;
+    (scan_off ? scans_in : scans_out) += e.scan;
+    (odom_off ? odom_in : odom_out) += e.odom;
+    if (scan_off) hitch_in += e.hitch;  // the other sensors go on
+    if (e.hitch && t >= 1.0) {
+      EXPECT_NEAR(s.hitchAngles()[1], 120.0 * kDeg, 1e-12) << t;
+    } else if (e.hitch) {
+      EXPECT_LT(std::abs(s.hitchAngles()[1]), 0.5) << t;
+    }
+  }
+  EXPECT_EQ(scans_in, 0);
+  EXPECT_EQ(odom_in, 0);
+  EXPECT_GT(scans_out, 50);  // 37.5 Hz (0.5 deg resolution) over 1.5 s
+  EXPECT_GT(odom_out, 40);
+  EXPECT_GT(hitch_in, 10);
+  auto bad = [&](const std::string& yaml, const std::vector<std::string>& parts) {
+    expectConfigError([&] { sim::parseSimParams(yaml, v, "s.yaml"); }, parts);
+  };
+  bad("faults: {outages: [{sensor: gps, start: 1, duration: 1}]}\n",
+      {"faults.outages[0].sensor", "gps", "odom, hitch_angles, scan, cameras"});
+  bad("faults: {outages: [{sensor: scan, start: 1}]}\n", {"faults.outages[0]", "duration"});
+  bad("faults: {outages: [{sensor: scan, start: 1, duration: 0}]}\n",
+      {"faults.outages[0].duration", "> 0"});
+  bad("faults: {outages: {sensor: scan}}\n", {"faults.outages", "must be a list"});
+  bad("faults: {hitch_sensors: [{hitch: 1, mode: nan, value_deg: 3}]}\n",
+      {"value_deg", "only for mode: out_of_range"});
+}
+
 // ------------------------------------------------------------------------------------------------
 // URDF
 // ------------------------------------------------------------------------------------------------
