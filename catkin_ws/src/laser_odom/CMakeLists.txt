@@ -81,7 +81,8 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
 
   catkin_add_gtest(test_laser_odom_core test/test_core.cpp test/test_params.cpp
-    test/test_recorder.cpp test/test_carmen.cpp test/test_ros_adapter.cpp)
+    test/test_recorder.cpp test/test_carmen.cpp test/test_ros_adapter.cpp
+    test/test_sensor_faults.cpp)
   target_include_directories(test_laser_odom_core PRIVATE test)
   target_link_libraries(test_laser_odom_core laser_odom_ros)
   target_compile_definitions(test_laser_odom_core PRIVATE

@@ -21,6 +21,8 @@ const char* toString(MatchStatus s) {
       return "DEGENERATE";
     case MatchStatus::kFallback:
       return "ODOM_FALLBACK";
+    case MatchStatus::kOdomOnly:
+      return "ODOM_ONLY";
   }
   return "UNKNOWN";
 }
@@ -208,10 +210,13 @@ IcpOdometry::Refinement IcpOdometry::refine(const Pose2D& start, const Pose2D& p
 }
 
 Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRangeScan& scan,
-                              const Pose2D& odom) {
+                              const Pose2D& odom, const std::optional<MotionPrior>& prior) {
   if (!std::isfinite(stamp) || !std::isfinite(odom.x) || !std::isfinite(odom.y) ||
       !std::isfinite(odom.yaw))
     throw std::invalid_argument("laser_odom: non-finite scan stamp or odometry pose");
+  if (prior && (!prior->increment.vec().allFinite() || !(prior->cov_inflation > 0.0) ||
+                !std::isfinite(prior->cov_inflation)))
+    throw std::invalid_argument("laser_odom: non-finite motion prior or cov_inflation <= 0");
   if (initialised_ && stamp <= last_.stamp) {
     std::ostringstream os;
     os << "laser_odom: scan at t=" << stamp
@@ -241,8 +246,10 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
     return e;
   }
 
-  const Pose2D d_odom = between(last_odom_, odom);
-  const Eigen::Matrix3d q = odomIncrementCovariance(d_odom);
+  // the motion since the previous scan: odometry's, or the caller's prior when odometry is silent
+  const Pose2D d_odom = prior ? prior->increment : between(last_odom_, odom);
+  const Eigen::Matrix3d q = odomIncrementCovariance(d_odom) * (prior ? prior->cov_inflation : 1.0);
+  e.odometry_prior = !prior;
   const Pose2D x_pred = rel_ * d_odom;
   const Eigen::Matrix3d p_pred = composeCovariance(rel_, rel_cov_, d_odom, q);
 

@@ -95,8 +95,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
         std_msgs::String s;
         s.data = o.status;
         pub_status_.publish(s);
-        if (o.estimate.status == MatchStatus::kFallback ||
-            o.estimate.status == MatchStatus::kDegenerate)
+        if (o.warn)  // DEGENERATE, ODOM_FALLBACK, ODOM_ONLY (no scan), ICP_ONLY (no odometry)
           NODELET_WARN("laser_odom: %s", o.status.c_str());
         else
           NODELET_INFO("laser_odom: %s", o.status.c_str());

@@ -91,8 +91,9 @@ const std::vector<ParamSpec>& paramSpecs() {
 
 const std::vector<std::string>& adapterKeys() {
   static const std::vector<std::string> keys{
-      "map_frame",           "odom_frame",           "base_frame",   "publish_tf",
-      "transform_tolerance", "odom_buffer_duration", "max_scan_wait"};
+      "map_frame",     "odom_frame",          "base_frame",
+      "publish_tf",    "transform_tolerance", "odom_buffer_duration",
+      "max_scan_wait", "scan_timeout",        "odom_timeout"};
   return keys;
 }
 

@@ -1,6 +1,7 @@
 #include "laser_odom/pose_recorder.h"
 
 #include <cmath>
+#include <iterator>
 
 namespace laser_odom {
 bool OdomBuffer::add(double t, const Pose2D& pose) {
@@ -13,8 +14,9 @@ bool OdomBuffer::add(double t, const Pose2D& pose) {
   return true;
 }
 
-bool OdomBuffer::at(double t, Pose2D& out) const {
+bool OdomBuffer::at(double t, Pose2D& out, double* gap) const {
   if (buf_.empty() || t < buf_.front().first || t > buf_.back().first) return false;
+  if (gap) *gap = 0.0;
   if (buf_.size() == 1) {
     out = buf_.front().second;
     return true;
@@ -35,7 +37,25 @@ bool OdomBuffer::at(double t, Pose2D& out) const {
   const auto& a = buf_[lo - 1];
   const auto& b = buf_[lo];
   out = interpolate(a.second, b.second, (t - a.first) / (b.first - a.first));
+  if (gap) *gap = b.first - a.first;
   return true;
+}
+
+bool OdomBuffer::before(double t, Pose2D& out) const {
+  for (auto it = buf_.rbegin(); it != buf_.rend(); ++it)
+    if (it->first <= t) {
+      out = it->second;
+      return true;
+    }
+  return false;
+}
+
+std::vector<std::pair<double, Pose2D>> OdomBuffer::after(double t) const {
+  std::vector<std::pair<double, Pose2D>> out;
+  auto it = buf_.end();
+  while (it != buf_.begin() && std::prev(it)->first > t) --it;
+  out.assign(it, buf_.end());
+  return out;
 }
 
 std::vector<RecordedPose> PoseRecorder::add(double t, const Pose2D& pose) {

@@ -9,10 +9,22 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
 namespace laser_odom {
+namespace {
+/// [s] the constant-velocity prior (ICP_ONLY) is the mean motion of the outputs of this window
+constexpr double kVelocityWindow = 0.25;
+
+std::string seconds(double s) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(2) << s;
+  return os.str();
+}
+}  // namespace
+
 std::vector<std::string> validate(const AdapterParams& p) {
   std::vector<std::string> e;
   auto frame = [&](const char* key, const std::string& v) {
@@ -34,6 +46,8 @@ std::vector<std::string> validate(const AdapterParams& p) {
   range("transform_tolerance", p.transform_tolerance, 0.0, 10.0);
   range("odom_buffer_duration", p.odom_buffer_duration, 0.1, 600.0);
   range("max_scan_wait", p.max_scan_wait, 0.0, 10.0);
+  range("scan_timeout", p.scan_timeout, 0.02, 10.0);
+  range("odom_timeout", p.odom_timeout, 0.02, 10.0);
   if (p.map_frame == p.odom_frame || p.odom_frame == p.base_frame || p.map_frame == p.base_frame)
     e.push_back("laser_odom parameters 'map_frame', 'odom_frame', 'base_frame' must differ");
   return e;
@@ -53,6 +67,8 @@ AdapterParams loadAdapterParams(const ParamSource& src) {
   get_double("transform_tolerance", adapter.transform_tolerance);
   get_double("odom_buffer_duration", adapter.odom_buffer_duration);
   get_double("max_scan_wait", adapter.max_scan_wait);
+  get_double("scan_timeout", adapter.scan_timeout);
+  get_double("odom_timeout", adapter.odom_timeout);
   const auto errors = validate(adapter);
   if (!errors.empty()) {
     std::string msg;
@@ -221,9 +237,12 @@ std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg) {
   const double qn = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "odometry has a non-unit orientation";
   const Pose2D p = toPose2D(msg.pose.pose);
+  const bool had = !odom_.empty();
+  const double newest = odom_.newest();
   if (!odom_.add(t, p))
     return "odometry at t=" + std::to_string(t) +
-           " s is not finite or not newer than t=" + std::to_string(odom_.newest()) + " s";
+           " s is not finite or not newer than t=" + std::to_string(newest) + " s";
+  if (had && t - newest > params_.odom_timeout) odom_gap_ = t - newest;
   return "";
 }
 
@@ -233,9 +252,11 @@ std::string LaserOdomRos::addScan(const sensor_msgs::LaserScan& msg,
   p.stamp = msg.header.stamp.toSec();
   if (!scans_.empty() && p.stamp <= scans_.back().stamp)
     return "scan is not newer than the last one";
-  if (prev_ && p.stamp <= prev_->stamp) return "scan is not newer than the last processed one";
+  if (core_.initialised() && p.stamp <= core_.last().stamp)
+    return "scan is not newer than the last processed one";
   const std::string err = convertScan(msg, laser_in_base, p.obs);
   if (!err.empty()) return err;
+  newest_scan_ = std::max(newest_scan_, p.stamp);
   scans_.push_back(std::move(p));
   return "";
 }
@@ -244,9 +265,47 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   if (scans_.empty()) return false;
   Pending& s = scans_.front();
   Pose2D odom;
-  if (odom_.at(s.stamp, odom)) {
-    out.push_back(makeOutputs(core_.process(s.stamp, s.obs, odom)));
+  double gap = 0.0;
+  const bool covered = odom_.at(s.stamp, odom, &gap);
+  // odometry silent for longer than odom_timeout around this scan (interpolating across such a
+  // gap would be a guess): matched without odometry
+  const double silence = covered ? gap : scans_.back().stamp - odom_.newest();
+  const bool silent = core_.initialised() && !odom_.empty() &&
+                      (covered || s.stamp > odom_.newest()) && silence > params_.odom_timeout;
+  if (covered && !silent) {
+    const double since = core_.initialised() ? s.stamp - core_.last().stamp : 0.0;
+    std::optional<MotionPrior> prior;
+    if (reanchor_ && odom_ref_)  // scans stopped as odometry came back: odometry from there
+      prior = MotionPrior{between(*odom_ref_, odom), 1.0};
+    else if (reanchor_)  // the core's odometry reference is from before the silence
+      prior = MotionPrior{constantVelocity(since), core_params_.fallback_cov_inflation};
+    const Estimate e = core_.process(s.stamp, s.obs, odom, prior);
+    if (mode_ == SensorMode::kOdomOnly)
+      notice_ = "scans back after " + seconds(since) + " s: scan matching again";
+    else if (mode_ == SensorMode::kIcpOnly)
+      notice_ = "odometry back after " + seconds(odom_gap_) + " s: odometry prior again";
+    mode_ = SensorMode::kNormal;
+    reanchor_ = false;
+    odom_ref_.reset();
     scans_.pop_front();
+    emit(e, out);
+    return true;
+  }
+  if (silent) {
+    Pose2D last_odom;  // the odometry reference: the last pose before the silence
+    if (!odom_.before(s.stamp, last_odom)) last_odom = core_.last().odom;
+    const MotionPrior prior{constantVelocity(s.stamp - core_.last().stamp),
+                            core_params_.fallback_cov_inflation};
+    const Estimate e = core_.process(s.stamp, s.obs, last_odom, prior);
+    if (mode_ != SensorMode::kIcpOnly) {
+      mode_ = SensorMode::kIcpOnly;
+      mode_detail_ = "no odometry for " + seconds(silence) +
+                     " s: scan matching alone (constant-velocity prior)";
+    }
+    reanchor_ = true;
+    odom_ref_.reset();
+    scans_.pop_front();
+    emit(e, out);
     return true;
   }
   const bool too_old = !odom_.empty() && s.stamp < odom_.oldest();
@@ -264,7 +323,55 @@ std::vector<ScanOutputs> LaserOdomRos::processReady() {
   std::vector<ScanOutputs> out;
   while (processOne(false, out)) {
   }
+  deadReckon(out);
   return out;
+}
+
+void LaserOdomRos::deadReckon(std::vector<ScanOutputs>& out) {
+  if (!core_.initialised() || odom_.empty()) return;
+  if (mode_ != SensorMode::kOdomOnly) {
+    const double silence = odom_.newest() - newest_scan_;
+    if (!(silence > params_.scan_timeout)) return;
+    mode_ = SensorMode::kOdomOnly;
+    mode_detail_ = "no scan for " + seconds(silence) + " s: odometry only";
+  }
+  const Estimate& anchor = core_.last();
+  if (reanchor_ && !odom_ref_) {
+    // scans stopped as odometry came back: the last scan's odometry is unknown, the first pose
+    // after it stands in for it
+    const auto next = odom_.after(anchor.stamp);
+    if (next.empty()) return;
+    odom_ref_ = next.front().second;
+  }
+  const Pose2D ref = odom_ref_ ? *odom_ref_ : anchor.odom;
+  for (const auto& [t, o] : odom_.after(prev_ ? prev_->stamp : anchor.stamp)) {
+    Estimate e;
+    e.stamp = t;
+    e.odom = o;
+    const Pose2D d = between(ref, o);
+    e.pose = anchor.pose * d;
+    e.covariance =
+        composeCovariance(anchor.pose, anchor.covariance, d, core_.odomIncrementCovariance(d));
+    e.status = MatchStatus::kOdomOnly;
+    e.detail = mode_detail_;
+    out.push_back(makeOutputs(e));
+  }
+}
+
+Pose2D LaserOdomRos::constantVelocity(double dt) const {
+  if (recent_.size() < 2 || !(dt > 0.0)) return Pose2D();
+  const double span = recent_.back().first - recent_.front().first;
+  if (!(span > 1e-6)) return Pose2D();
+  const Pose2D d = between(recent_.front().second, recent_.back().second);
+  const double k = dt / span;
+  return Pose2D(d.x * k, d.y * k, d.yaw * k);
+}
+
+void LaserOdomRos::emit(const Estimate& e, std::vector<ScanOutputs>& out) {
+  // a scan that arrived after outputs made from odometry alone with later stamps (ODOM_ONLY)
+  // updates the core only: the outputs stay in time order
+  if (prev_ && e.stamp <= prev_->stamp) return;
+  out.push_back(makeOutputs(e));
 }
 
 std::vector<ScanOutputs> LaserOdomRos::flush() {
@@ -288,15 +395,19 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
     for (int k = 0; k < 3; ++k) c[idx[r] * 6 + idx[k]] = e.covariance(r, k);
   c[2 * 6 + 2] = c[3 * 6 + 3] = c[4 * 6 + 4] = 1e-9;  // planar: z, roll, pitch held at 0
   if (prev_ && e.stamp > prev_->stamp) {
-    const double dt = e.stamp - prev_->stamp;
     // twist of base_link from the odometry increment: the laser corrects the pose, and
-    // differentiating its sub-millimetre corrections at 75 Hz would only add noise
-    const Pose2D d = between(prev_->odom, e.odom);  // in the previous base frame
+    // differentiating its sub-millimetre corrections at 75 Hz would only add noise; without
+    // odometry (ICP_ONLY), the mean of the poses' motion over kVelocityWindow
+    Pose2D d = between(prev_->odom, e.odom);  // in the previous base frame
+    double dt = e.stamp - prev_->stamp;
+    if (!e.odometry_prior || !prev_->odometry_prior) {
+      d = between(recent_.front().second, e.pose);
+      dt = e.stamp - recent_.front().first;
+    }
     o.odom.twist.twist.linear.x = d.x / dt;
     o.odom.twist.twist.linear.y = d.y / dt;
     o.odom.twist.twist.angular.z = d.yaw / dt;
-    const Eigen::Matrix3d q =
-        core_.odomIncrementCovariance(between(prev_->odom, e.odom)) / (dt * dt);
+    const Eigen::Matrix3d q = core_.odomIncrementCovariance(d) / (dt * dt);
     auto& tc = o.odom.twist.covariance;
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 3; ++k) tc[idx[r] * 6 + idx[k]] = q(r, k);
@@ -321,13 +432,24 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
     ps.pose = toPoseMsg(r.pose);
     o.recorded.push_back(ps);
   }
-  o.status = toString(e.status);
+  std::string state = toString(e.status);
+  o.status = state;
   if (!e.detail.empty()) o.status += ": " + e.detail;
+  if (!e.odometry_prior && mode_ == SensorMode::kIcpOnly) {
+    o.status = "ICP_ONLY: " + mode_detail_ + (e.status == MatchStatus::kOk ? "" : "; " + o.status);
+    state = e.status == MatchStatus::kOk ? "ICP_ONLY" : "ICP_ONLY+" + state;
+  } else if (!notice_.empty()) {  // the first output after a sensor came back
+    o.status = state + ": " + notice_ + (e.detail.empty() ? "" : "; " + e.detail);
+    notice_.clear();
+  }
+  o.warn = state != toString(MatchStatus::kOk) && state != toString(MatchStatus::kInitialised);
   // a change of state (not of the numbers in the detail) is what is reported
-  const std::string state = toString(e.status);
   o.status_changed = state != last_status_;
   last_status_ = state;
   prev_ = e;
+  recent_.emplace_back(e.stamp, e.pose);
+  while (recent_.size() > 2 && recent_.front().first < e.stamp - kVelocityWindow)
+    recent_.pop_front();
   return o;
 }
 }  // namespace laser_odom

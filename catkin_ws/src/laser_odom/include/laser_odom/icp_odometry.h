@@ -9,6 +9,7 @@
 #include <mrpt/slam/CICP.h>
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ enum class MatchStatus {
   kOk,           ///< ICP accepted, well constrained in every direction
   kDegenerate,   ///< ICP accepted but weak along one direction: odometry fills that direction
   kFallback,     ///< ICP rejected: pose follows odometry, covariance inflated
+  kOdomOnly,     ///< no scan (set by the ROS adapter, never by the core): the last scan's pose
+                 ///< composed with the odometry since then (dead reckoning)
 };
 
 const char* toString(MatchStatus s);
@@ -40,6 +43,15 @@ struct Estimate {
   double residual_rms{0.0};         ///< [m] point-to-line RMS at the solution
   double weakest_constraints{0.0};  ///< smallest eigenvalue of the translational information [pts]
   bool new_keyframe{false};         ///< this scan became the reference
+  bool odometry_prior{
+      true};  ///< false: matched with a MotionPrior instead of the odometry increment
+};
+
+/// Motion prior of a scan when odometry cannot give one (odometry silent): the increment of
+/// base_link since the previous scan from a constant-velocity model, trusted less than odometry.
+struct MotionPrior {
+  Pose2D increment;            ///< T_prev_base: base_link now in base_link at the previous scan
+  double cov_inflation{10.0};  ///< [-] factor on odomIncrementCovariance(increment)
 };
 
 /// Points of a scan in the robot frame, in beam order, with unit normals where available.
@@ -67,9 +79,12 @@ class IcpOdometry {
 
   /// Processes one scan taken at `stamp` [s] with the robot at `odom` (T_odom_base at the scan's
   /// time). Scans must come in time order; an older or equal stamp is refused
-  /// (std::invalid_argument).
-  Estimate process(double stamp, const mrpt::obs::CObservation2DRangeScan& scan,
-                   const Pose2D& odom);
+  /// (std::invalid_argument). With `prior`, the motion since the previous scan is
+  /// `prior->increment` instead of the odometry increment (odometry silent); `odom` is then only
+  /// the odometry reference of this scan (the last odometry pose known), from which the next
+  /// odometry increment starts. The first scan ignores `prior`.
+  Estimate process(double stamp, const mrpt::obs::CObservation2DRangeScan& scan, const Pose2D& odom,
+                   const std::optional<MotionPrior>& prior = std::nullopt);
 
   /// Forgets everything; the next scan re-initialises map = odom at that scan.
   void reset();

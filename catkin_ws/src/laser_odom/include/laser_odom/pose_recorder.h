@@ -3,6 +3,7 @@
 #pragma once
 
 #include <deque>
+#include <utility>
 #include <vector>
 
 #include "laser_odom/pose2d.h"
@@ -18,8 +19,15 @@ class OdomBuffer {
   /// newest pose or a value is not finite.
   bool add(double t, const Pose2D& pose);
 
-  /// T_odom_base at `t` [s]; false when `t` is outside [oldest, newest].
-  bool at(double t, Pose2D& out) const;
+  /// T_odom_base at `t` [s]; false when `t` is outside [oldest, newest]. `gap` [s], when given,
+  /// receives the time between the two poses interpolated (0 at the oldest pose).
+  bool at(double t, Pose2D& out, double* gap = nullptr) const;
+
+  /// The newest pose at or before `t` [s]; false when there is none.
+  bool before(double t, Pose2D& out) const;
+
+  /// The poses newer than `t` [s], oldest first.
+  std::vector<std::pair<double, Pose2D>> after(double t) const;
 
   bool empty() const { return buf_.empty(); }
   double newest() const { return buf_.empty() ? -1e300 : buf_.back().first; }

@@ -31,6 +31,10 @@ struct AdapterParams {
   double transform_tolerance{0.1};   ///< [s] map->odom is stamped scan time + this (REP-105 use)
   double odom_buffer_duration{5.0};  ///< [s] odometry history kept for interpolation
   double max_scan_wait{0.5};         ///< [s] a scan waits at most this for odometry to cover it
+  double scan_timeout{0.5};  ///< [s] no scan for longer (odometry's time): ODOM_ONLY, poses from
+                             ///< odometry composed on the last scan's pose
+  double odom_timeout{0.5};  ///< [s] no odometry for longer (the scans' time): ICP_ONLY, scans
+                             ///< matched with a constant-velocity prior
 };
 
 std::vector<std::string> validate(const AdapterParams& p);
@@ -69,6 +73,15 @@ struct ScanOutputs {
   std::vector<geometry_msgs::PoseStamped> recorded;  ///< /recorded_pose (0..n)
   bool status_changed{false};
   std::string status;  ///< "STATUS[: detail]" (/laser_odom/status)
+  bool warn{false};    ///< the status is a degraded state (logged as a warning)
+};
+
+/// Which sensors the pose comes from.
+enum class SensorMode {
+  kNormal,    ///< scans matched with the odometry prior
+  kOdomOnly,  ///< no scan for more than scan_timeout: odometry composed on the last scan's pose
+  kIcpOnly,   ///< no odometry for more than odom_timeout: scans matched with a constant-velocity
+              ///< prior from the last poses
 };
 
 class LaserOdomRos {
@@ -82,11 +95,19 @@ class LaserOdomRos {
   std::string addScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CPose3D& laser_in_base);
   /// Processes the queued scans that odometry covers; scans older than the odometry history or
   /// waiting longer than max_scan_wait are dropped (counted in dropped()).
+  /// Sensor faults, judged on the messages' stamps (simulated time or a bag's time alike):
+  /// - the newest odometry more than scan_timeout newer than the newest scan: ODOM_ONLY, one
+  ///   output per odometry pose from the last output on (dead reckoning on the last scan's pose;
+  ///   map -> odom held), until a scan is matched again ("OK: scans back after ...");
+  /// - the newest scan more than odom_timeout newer than the newest odometry (or a scan inside a
+  ///   gap of odometry longer than that): ICP_ONLY, scans matched with a constant-velocity prior,
+  ///   until odometry covers a scan again ("OK: odometry back after ...").
   std::vector<ScanOutputs> processReady();
   /// Processes what is left (end of a bag); scans odometry does not cover are dropped.
   std::vector<ScanOutputs> flush();
 
   int dropped() const { return dropped_; }
+  SensorMode mode() const { return mode_; }
   const IcpOdometry& core() const { return core_; }
   const AdapterParams& params() const { return params_; }
 
@@ -95,6 +116,11 @@ class LaserOdomRos {
 
  private:
   bool processOne(bool final_flush, std::vector<ScanOutputs>& out);
+  /// ODOM_ONLY: outputs for the odometry poses newer than the last output.
+  void deadReckon(std::vector<ScanOutputs>& out);
+  /// Constant-velocity increment of base_link over `dt` [s], from the recent outputs.
+  Pose2D constantVelocity(double dt) const;
+  void emit(const Estimate& e, std::vector<ScanOutputs>& out);
 
   IcpOdometryParams core_params_;
   AdapterParams params_;
@@ -109,5 +135,13 @@ class LaserOdomRos {
   int dropped_{0};
   std::string last_status_;
   std::optional<Estimate> prev_;
+  SensorMode mode_{SensorMode::kNormal};
+  std::string mode_detail_;         ///< why the mode ("no scan for 0.52 s: odometry only")
+  std::string notice_;              ///< said with the next output ("scans back after 3.10 s: ...")
+  double newest_scan_{-1e300};      ///< [s] stamp of the newest accepted scan
+  double odom_gap_{0.0};            ///< [s] the last silence of odometry longer than odom_timeout
+  bool reanchor_{false};            ///< the core's odometry reference is stale (after ICP_ONLY)
+  std::optional<Pose2D> odom_ref_;  ///< T_odom_base standing in for the last scan's, if reanchor_
+  std::deque<std::pair<double, Pose2D>> recent_;  ///< outputs of the last kVelocityWindow s
 };
 }  // namespace laser_odom
