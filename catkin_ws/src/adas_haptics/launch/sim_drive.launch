@@ -15,6 +15,7 @@
   <arg name="rate" default="3.0" doc="real-time factor of the simulation"/>
   <arg name="seed" default="1"/>
   <arg name="cmd_sync" default="0.03" doc="[s] lockstep of the simulator with /cmd_vel (0 = off)"/>
+  <arg name="wait_for_subscribers" default="[]" doc="topics one node must subscribe to before the simulation starts"/>
   <arg name="rviz" default="false"/>
   <arg name="trailers" default="2" doc="number of trailers: the last one leads in reverse"/>
   <arg name="start" default="$(eval 'lane_end' if direction == 'forward' else 'world')"
@@ -33,6 +34,7 @@
     <arg name="rate" value="$(arg rate)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="cmd_sync" value="$(arg cmd_sync)"/>
+    <arg name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="manager" value="sim_manager"/>
     <arg name="map_odom" value="$(arg map_odom)"/>

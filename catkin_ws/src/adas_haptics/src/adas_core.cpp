@@ -186,6 +186,7 @@ AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
   stuck_reading_.assign(limits_.size(), std::numeric_limits<double>::quiet_NaN());
   stuck_predicted_.assign(limits_.size(), 0.0);
   stuck_found_.assign(limits_.size(), 0.0);
+  stuck_model_.assign(limits_.size(), 0.0);
   beta_dot_.assign(limits_.size(), 0.0);
   out_.margins.assign(limits_.size(), 0.0);
   out_.detail.reserve(128);
@@ -297,25 +298,28 @@ void AdasTransform::updateStuckCheck(double now) {
   if (params_.hitch_stuck_change <= 0 || hitch_count_received_ != beta_.size()) return;
   for (double b : beta_)
     if (!std::isfinite(b)) return;
-  // The tractor does what was commanded last cycle (the motors' lag is small against the
-  // threshold). The predicted change is integrated with a forgetting time of kStuckWindow, so a
-  // model bias (track slip: a few hundredths of a rad/s) stays far below the threshold while a
-  // frozen reading under a real hitch rate of a few deg/s crosses it within a second. Once found,
-  // the sensor stays stuck until its reading changes: the stop (zero command, no predicted change)
-  // must not clear the fault it was made for.
-  constexpr double kStuckWindow = 1.0;  // [s]
-  chain_.hitchRates(out_.cmd, beta_.data(), beta_dot_.data());
-  const double keep = std::exp(-dt / kStuckWindow);
+  // An observer from the last change of each reading: the model's angle (reading + predicted
+  // change) moves with the hitch rates of the twist commanded last cycle (the motors' lag is small
+  // against the threshold), the other hitches at the model's angles too. It follows the real hitch
+  // while the reading is frozen, including the open-loop divergence of reversing on a stale
+  // reading; a reading frozen at the very angle the kinematics expect cannot be told apart until
+  // they expect a change. Once found, the sensor stays stuck until its reading changes: the stop
+  // (zero command, no predicted change) must not clear the fault it was made for.
   for (std::size_t i = 0; i < beta_.size(); ++i) {
     if (beta_[i] != stuck_reading_[i]) {
       stuck_reading_[i] = beta_[i];
       stuck_predicted_[i] = 0.0;
       stuck_found_[i] = 0.0;
-    } else if (std::isfinite(beta_dot_[i])) {
-      stuck_predicted_[i] = keep * stuck_predicted_[i] + beta_dot_[i] * dt;
-      if (stuck_found_[i] == 0.0 && std::abs(stuck_predicted_[i]) >= params_.hitch_stuck_change)
-        stuck_found_[i] = stuck_predicted_[i];
     }
+    stuck_model_[i] = beta_[i] + stuck_predicted_[i];
+  }
+  if (dt <= 0) return;
+  chain_.hitchRates(out_.cmd, stuck_model_.data(), beta_dot_.data());
+  for (std::size_t i = 0; i < beta_.size(); ++i) {
+    if (!std::isfinite(beta_dot_[i]) || beta_[i] != stuck_reading_[i]) continue;
+    stuck_predicted_[i] += beta_dot_[i] * dt;
+    if (stuck_found_[i] == 0.0 && std::abs(stuck_predicted_[i]) >= params_.hitch_stuck_change)
+      stuck_found_[i] = stuck_predicted_[i];
   }
 }
 

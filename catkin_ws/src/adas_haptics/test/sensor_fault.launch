@@ -5,6 +5,7 @@
   <arg name="fault"/>
   <arg name="expect" doc="AdasState stop reason expected (-1: no stop)"/>
   <arg name="max_time_to_stop" default="0.3"/>
+  <arg name="max_distance" default="0.3" doc="[m] travelled after the fault"/>
   <arg name="fault_time" default="4.0" doc="[s] as in the fault's YAML"/>
   <arg name="fault_duration" default="-1" doc="[s] as in the fault's YAML (-1: the fault stays)"/>
   <arg name="vehicle" default="auriga_off_off"/>
@@ -17,6 +18,8 @@
     <arg name="rate" value="2.0"/>
     <arg name="world" value="flat"/>
     <arg name="sim" value="$(find adas_haptics)/test/faults/$(arg fault).yaml"/>
+    <!-- the test node sees the run from its first step -->
+    <arg name="wait_for_subscribers" value="[/ground_truth/base_link, /ground_truth/trailer_1, /ground_truth/trailer_2]"/>
   </include>
   <test test-name="fault_$(arg fault)" pkg="adas_haptics" type="test_sensor_faults.py" time-limit="120">
     <param name="fault" value="$(arg fault)"/>
@@ -25,5 +28,6 @@
     <param name="observe" value="5.0"/>
     <param name="expect_reason" value="$(arg expect)"/>
     <param name="max_time_to_stop" value="$(arg max_time_to_stop)"/>
+    <param name="max_distance" value="$(arg max_distance)"/>
   </test>
 </launch>

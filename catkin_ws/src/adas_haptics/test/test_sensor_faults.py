@@ -4,8 +4,8 @@ up; measures what the ADAS does, against the ground truth.
 
 Parameters: ~fault (name), ~fault_time [s], ~fault_duration [s] (-1: the fault stays),
 ~observe [s after the fault], ~expect_reason (AdasState stop reason, -1 = the ADAS must keep
-driving), ~max_time_to_stop [s]. The simulated driver releases the pedal when the dashboard asks
-for it (WAITING_PEDAL_RELEASE), so after a transient fault the vehicle moves again, never before.
+driving), ~max_time_to_stop [s], ~max_distance [m] (0.3) after the fault. The simulated driver
+releases the pedal when the dashboard asks for it (WAITING_PEDAL_RELEASE), so after a transient fault the vehicle moves again, never before.
 Prints: time to the stop (reason reported), time to zero command, time to standstill, distance
 travelled after the fault, largest true hitch angle reached against its limit.
 """
@@ -70,8 +70,13 @@ class SensorFault(unittest.TestCase):
             self.assertLess(rospy.Time.now(), deadline, "simulation did not reach the fault")
         tractor = self.truth["base_link"]
         before = [s for s in tractor if t_fault - 0.5 <= s[0] <= t_fault]
+        early = next((s for s in self.states if s[2] and s[1] != AdasState.NO_DIRECTION and
+                      s[0] < t_fault), None)
         self.assertTrue(before and abs(before[-1][4]) > 0.1,
-                        "%s: the vehicle was not moving when the fault came" % name)
+                        "%s: the vehicle was not moving when the fault came (%d ground-truth "
+                        "samples in the 0.5 s before it, last %s; first stop before it: %s; last "
+                        "state before it: %s)" % (name, len(before), before[-1:], early,
+                                                  [s for s in self.states if s[0] < t_fault][-1:]))
         after = [s for s in self.states if s[0] >= t_fault]
         limits = after[0][6]
         peaks = self.true_hitches(t_fault, t_fault + observe)
@@ -96,6 +101,8 @@ class SensorFault(unittest.TestCase):
         self.assertLessEqual(stop[0] - t_fault, max_stop, "%s: stop too late" % name)
         self.assertLessEqual(t_zero - stop[0], 0.011, "%s: command not zero at the stop" % name)
         self.assertFalse(math.isnan(still), "%s: the vehicle did not come to a standstill" % name)
+        self.assertLessEqual(dist, rospy.get_param("~max_distance", 0.3),
+                             "%s: travelled too far after the fault" % name)
         for i in range(2):
             self.assertLess(peaks[i], limits[i], "%s: hitch_%d reached its limit" % (name, i + 1))
         late = [s for s in after if s[0] > stop[0]]

@@ -62,8 +62,9 @@ struct AdasParams {
   double wheel_tolerance = 0.0349066;        ///< [rad] accepted overshoot past theta_m (2 deg)
   double standstill_time = 0.3;              ///< [s] zero command before the direction may change
   double pedal_release = 0.05;               ///< pedal below it counts as released
-  /// [rad] a hitch reading that stays bit-identical while the kinematics predict this much change
-  /// is a stuck sensor (0: no check). Real readings jitter with noise and quantisation.
+  /// [rad] a hitch reading that stays bit-identical while the kinematics, driven by the commanded
+  /// twist from the reading's last change, predict this much change is a stuck sensor (0: no
+  /// check). Real readings jitter with noise and quantisation.
   double hitch_stuck_change = 0.0349066;  // 2 deg
 };
 
@@ -141,8 +142,9 @@ class AdasTransform {
   std::vector<double> beta_;
   std::size_t hitch_count_received_ = 0;
   std::vector<double> stuck_reading_;    // [rad] reading last seen changing
-  std::vector<double> stuck_predicted_;  // [rad] predicted change since then (1 s forgetting)
+  std::vector<double> stuck_predicted_;  // [rad] predicted change since then
   std::vector<double> stuck_found_;      // [rad] predicted change when found stuck; 0: not stuck
+  std::vector<double> stuck_model_;      // [rad] reading + predicted change (scratch)
   std::vector<double> beta_dot_;         // [rad/s] scratch
   double stuck_last_time_ = -1.0;        // [s]
   bool second_publisher_ = false;
