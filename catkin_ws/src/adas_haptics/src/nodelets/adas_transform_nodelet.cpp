@@ -17,6 +17,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adas_haptics/adas_core.h"
+#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -27,12 +28,13 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string vehicle_file, adas_file;
     try {
-      if (!pnh.getParam("vehicle_file", vehicle_file) || !pnh.getParam("adas_file", adas_file))
+      namespace pp = private_params;
+      if (!pp::get(pnh, "vehicle_file", vehicle_file) || !pp::get(pnh, "adas_file", adas_file))
         throw auriga_trailers::ConfigError("parameters ~vehicle_file and ~adas_file are required");
       const auto vehicle = auriga_trailers::loadVehicleConfig(vehicle_file);
       AdasParams params = loadAdasParams(adas_file);
       bool assist;
-      if (pnh.getParam("assist", assist)) params.assist = assist;
+      if (pp::get(pnh, "assist", assist)) params.assist = assist;
       adas_ = std::make_unique<AdasTransform>(vehicle, params);
       NODELET_INFO(
           "ADAS for '%s' (%zu trailers), assist %s: g_m forward %.3f 1/m, backward %.3f 1/m, "

@@ -30,6 +30,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adas_haptics/dashboard.h"
+#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -54,10 +55,15 @@ class DashboardNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string file, view;
     try {
-      if (!pnh.getParam("dashboard_file", file))
+      namespace pp = private_params;
+      if (!pp::get(pnh, "dashboard_file", file))
         throw auriga_trailers::ConfigError("parameter ~dashboard_file is required");
       params_ = db::loadDashboardParams(file);
-      if (pnh.getParam("view", view) && !view.empty()) params_.view = db::parseView(view, "~view");
+      if (pp::get(pnh, "view", view) && !view.empty()) params_.view = db::parseView(view, "~view");
+      cams_[0].unit_frame = "base_link";
+      cams_[1].unit_frame = "trailer_2";
+      pp::get(pnh, "front_unit_frame", cams_[0].unit_frame);
+      pp::get(pnh, "rear_unit_frame", cams_[1].unit_frame);
       composer_ = std::make_unique<db::DashboardComposer>(params_);
     } catch (const std::exception& e) {
       NODELET_FATAL("invalid configuration, not starting: %s", e.what());
@@ -67,8 +73,6 @@ class DashboardNodelet : public nodelet::Nodelet {
     cams_[0].topic = "front_camera";
     cams_[1].name = "rear camera";
     cams_[1].topic = "rear_camera";
-    pnh.param<std::string>("front_unit_frame", cams_[0].unit_frame, "base_link");
-    pnh.param<std::string>("rear_unit_frame", cams_[1].unit_frame, "trailer_2");
     NODELET_INFO("dashboard: %dx%d px at %.1f Hz, view %s, hitch margins %.1f/%.1f deg",
                  params_.width, params_.height, params_.rate, db::toString(params_.view),
                  params_.hitch_warn_margin * 180 / M_PI, params_.hitch_danger_margin * 180 / M_PI);

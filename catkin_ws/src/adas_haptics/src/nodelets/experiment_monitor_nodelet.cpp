@@ -21,6 +21,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adas_haptics/experiment_monitor.h"
+#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -30,20 +31,29 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     try {
+      namespace pp = private_params;
       std::string vehicle_file, world_file, direction = "reverse";
-      if (!pnh.getParam("vehicle_file", vehicle_file) || !pnh.getParam("world_file", world_file))
+      if (!pp::get(pnh, "vehicle_file", vehicle_file) || !pp::get(pnh, "world_file", world_file))
         throw auriga_trailers::ConfigError("~vehicle_file and ~world_file are required");
       const auto vehicle = auriga_trailers::loadVehicleConfig(vehicle_file);
       auto world = auriga_trailers::sim::loadWorld(world_file);
       std::string start = "world";
-      pnh.param<std::string>("start", start, start);
+      pp::get(pnh, "start", start);
       world.start = auriga_trailers::sim::namedStart(world, vehicle, start);
-      pnh.param<std::string>("direction", direction, direction);
+      pp::get(pnh, "direction", direction);
+      if (direction != "forward" && direction != "reverse")
+        throw auriga_trailers::ConfigError("~direction = '" + direction +
+                                           "' is not one of forward, reverse");
       MonitorParams p;
       p.direction = direction == "forward" ? 1 : -1;
-      pnh.param("max_duration", p.max_duration, p.max_duration);
-      pnh.param("lane_tolerance", p.lane_tolerance, p.lane_tolerance);
-      pnh.param<std::string>("outcome_file", outcome_file_, "");
+      pp::get(pnh, "max_duration", p.max_duration);
+      pp::check(p.max_duration > 0 && std::isfinite(p.max_duration), "max_duration", p.max_duration,
+                "(0, inf) s");
+      pp::get(pnh, "lane_tolerance", p.lane_tolerance);
+      pp::check(p.lane_tolerance >= 0 && p.lane_tolerance <= 10, "lane_tolerance", p.lane_tolerance,
+                "[0, 10] m");
+      outcome_file_.clear();
+      pp::get(pnh, "outcome_file", outcome_file_);
       if (!outcome_file_.empty()) {
         const auto dir = std::filesystem::path(outcome_file_).parent_path();
         std::error_code ec;
@@ -53,8 +63,8 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
       }
       int lane = 0;
       bool reversed = false;
-      pnh.param("lane", lane, 0);
-      pnh.param("path_reversed", reversed, false);
+      pp::get(pnh, "lane", lane);
+      pp::get(pnh, "path_reversed", reversed);
       if (lane < 0 || lane >= static_cast<int>(world.lanes.size()))
         throw auriga_trailers::ConfigError(world_file + ": no lane " + std::to_string(lane));
       p.lane_half_width = 0.5 * world.lanes[lane].width;

@@ -23,6 +23,7 @@
 
 #include "adas_haptics/evdev_wheel.h"
 #include "adas_haptics/wheel_model.h"
+#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -38,16 +39,17 @@ class HapticWheelNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string wheel_file, backend = "sim";
-    pnh.param<std::string>("backend", backend, backend);
     try {
-      if (!pnh.getParam("wheel_file", wheel_file))
+      namespace pp = private_params;
+      pp::get(pnh, "backend", backend);
+      if (!pp::get(pnh, "wheel_file", wheel_file))
         throw auriga_trailers::ConfigError("parameter ~wheel_file is required");
       params_ = loadWheelParams(wheel_file);
       if (backend == "sim") {
         sim_ = std::make_unique<SimulatedWheel>(params_.feel);
       } else if (backend == "evdev") {
         std::string device_file;
-        if (!pnh.getParam("device_file", device_file))
+        if (!pp::get(pnh, "device_file", device_file))
           throw auriga_trailers::ConfigError("~device_file is required with backend 'evdev'");
         mapping_ = loadEvdevMapping(device_file);
         evdev_ = std::make_unique<EvdevWheel>(io_, mapping_, params_.feel);

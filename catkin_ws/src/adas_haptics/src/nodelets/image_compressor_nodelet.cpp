@@ -18,6 +18,8 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <stdexcept>
 
+#include "private_params.h"
+
 namespace adas_haptics {
 
 class ImageCompressorNodelet : public nodelet::Nodelet {
@@ -25,9 +27,14 @@ class ImageCompressorNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    pnh.param("rate", rate_, 2.0);
-    pnh.param("quality", quality_, 80);
-    pnh.param("scale", scale_, 1.0);
+    try {
+      private_params::get(pnh, "rate", rate_);
+      private_params::get(pnh, "quality", quality_);
+      private_params::get(pnh, "scale", scale_);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("invalid parameters: %s", e.what());
+      throw;  // exit non-zero
+    }
     if (!(rate_ > 0 && rate_ <= 100) || quality_ < 1 || quality_ > 100 ||
         !(scale_ >= 0.1 && scale_ <= 1)) {
       NODELET_FATAL(

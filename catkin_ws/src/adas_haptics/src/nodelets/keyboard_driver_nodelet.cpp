@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "adas_haptics/keyboard_driver.h"
+#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -43,12 +44,14 @@ class KeyboardDriverNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string file, tty;
     double limit_deg = 60.0;
-    pnh.param<std::string>("tty", tty, "");
-    pnh.param("wheel_limit_deg", limit_deg, limit_deg);
     try {
-      if (!pnh.getParam("keyboard_file", file))
+      namespace pp = private_params;
+      if (!pp::get(pnh, "keyboard_file", file))
         throw auriga_trailers::ConfigError("parameter ~keyboard_file is required");
       params_ = kb::loadKeyboardParams(file);
+      pp::get(pnh, "tty", tty);
+      pp::get(pnh, "wheel_limit_deg", limit_deg);
+      pp::check(limit_deg > 0 && limit_deg <= 180, "wheel_limit_deg", limit_deg, "(0, 180] deg");
       driver_ = std::make_unique<kb::KeyboardDriver>(params_, limit_deg * M_PI / 180.0);
       terminal_ = std::make_unique<kb::RawTerminal>(tty);
     } catch (const std::exception& e) {

@@ -21,6 +21,7 @@
 
 #include "adas_haptics/driver_model.h"
 #include "adas_haptics/wheel_model.h"
+#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -30,40 +31,47 @@ class SimDriverNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     try {
+      namespace pp = private_params;
       std::string driver_file, mode = "sim", direction = "reverse", world_file;
-      if (!pnh.getParam("driver_file", driver_file))
+      if (!pp::get(pnh, "driver_file", driver_file))
         throw auriga_trailers::ConfigError("~driver_file is required");
       DriverParams p = loadDriverParams(driver_file);
-      pnh.param<std::string>("mode", mode, mode);
-      pnh.param<std::string>("direction", direction, direction);
+      pp::get(pnh, "mode", mode);
+      pp::get(pnh, "direction", direction);
       p.mode = parseDriverMode(mode);
       if (direction != "forward" && direction != "reverse")
         throw auriga_trailers::ConfigError("~direction = '" + direction +
                                            "' is not one of forward, reverse");
       p.lever = direction == "forward" ? 1 : -1;
       double wheel_deg = 0.0;
-      pnh.param("wheel_deg", wheel_deg, 0.0);
-      pnh.param("pedal", p.constant_pedal, 0.0);
-      pnh.param("start_delay", p.start_delay, p.start_delay);  // overrides the driver file
+      pp::get(pnh, "wheel_deg", wheel_deg);
+      pp::check(std::abs(wheel_deg) <= 180, "wheel_deg", wheel_deg, "[-180, 180] deg");
+      p.constant_pedal = 0.0;
+      pp::get(pnh, "pedal", p.constant_pedal);
+      pp::check(p.constant_pedal >= 0 && p.constant_pedal <= 1, "pedal", p.constant_pedal,
+                "[0, 1]");
+      if (pp::get(pnh, "start_delay", p.start_delay))  // overrides the driver file
+        pp::check(p.start_delay >= 0 && p.start_delay <= 10, "start_delay", p.start_delay,
+                  "[0, 10] s");
       p.constant_wheel = wheel_deg * M_PI / 180.0;
       double rate = 100.0;
-      pnh.param("rate", rate, rate);
+      pp::get(pnh, "rate", rate);
       if (!(rate >= 10 && rate <= 1000))
         throw auriga_trailers::ConfigError("~rate must be in [10, 1000] Hz");
 
       LanePath path;
       if (p.mode != DriverMode::kConstant) {
-        if (!pnh.getParam("world_file", world_file))
+        if (!pp::get(pnh, "world_file", world_file))
           throw auriga_trailers::ConfigError("~world_file is required with mode '" + mode + "'");
         int lane = 0;
         bool reversed = false;
-        pnh.param("lane", lane, 0);
-        pnh.param("path_reversed", reversed, false);
+        pp::get(pnh, "lane", lane);
+        pp::get(pnh, "path_reversed", reversed);
         auto world = auriga_trailers::sim::loadWorld(world_file);
         std::string start = "world", vehicle_file;
-        pnh.param<std::string>("start", start, start);
+        pp::get(pnh, "start", start);
         if (start != "world") {
-          if (!pnh.getParam("vehicle_file", vehicle_file))
+          if (!pp::get(pnh, "vehicle_file", vehicle_file))
             throw auriga_trailers::ConfigError("~vehicle_file is required with ~start = " + start);
           world.start = auriga_trailers::sim::namedStart(
               world, auriga_trailers::loadVehicleConfig(vehicle_file), start);
@@ -87,7 +95,8 @@ class SimDriverNodelet : public nodelet::Nodelet {
       }
       WheelFeel feel;  // the stiffness the driver's arm holds against (paper value)
       double k = feel.stiffness;
-      pnh.param("wheel_stiffness", k, k);
+      pp::get(pnh, "wheel_stiffness", k);
+      pp::check(k >= 0 && k < 100, "wheel_stiffness", k, "[0, 100) N m/rad");
       constant_mode_ = p.mode == DriverMode::kConstant;
       driver_ = std::make_unique<SimDriver>(p, path, k);
       NODELET_INFO("simulated driver: mode %s, %s, reaction %.2f s, max torque %.2f N m",
@@ -98,7 +107,8 @@ class SimDriverNodelet : public nodelet::Nodelet {
       f.data = false;
       finished_pub_.publish(f);
       std::string lead_topic;
-      pnh.param<std::string>("lead_topic", lead_topic, "ground_truth/base_link");
+      lead_topic = "ground_truth/base_link";
+      pp::get(pnh, "lead_topic", lead_topic);
       controls_sub_ = nh.subscribe("wheel/controls", 10, &SimDriverNodelet::onControls, this);
       state_sub_ = nh.subscribe("adas/state", 10, &SimDriverNodelet::onState, this);
       lead_sub_ = nh.subscribe(lead_topic, 10, &SimDriverNodelet::onLead, this);
