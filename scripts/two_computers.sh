@@ -33,25 +33,66 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-# vehicle address, vehicle interface, interface-PC address, master port
-read -r v_addr v_iface i_addr port < <(/usr/bin/python3 - "$link" <<'PY'
-import sys, ipaddress, yaml
+# vehicle address, vehicle interface, interface-PC address, master port. A bad, missing or unknown
+# field is refused naming it ('vehicle_computer.address'), before anything starts.
+fields="$(/usr/bin/python3 - "$link" <<'PY'
+import ipaddress, re, sys, yaml
 path = sys.argv[1]
+KNOWN = {"vehicle_computer": ("address", "interface"), "interface_pc": ("address",),
+         "master_port": None}
+
+
+def fail(msg):
+    sys.stderr.write("two_computers: %s: %s\n" % (path, msg))
+    sys.exit(2)
+
+
 try:
     with open(path) as f:
         y = yaml.safe_load(f)
-    v, i = y["vehicle_computer"], y["interface_pc"]
-    for who, addr in (("vehicle_computer.address", v["address"]), ("interface_pc.address", i["address"])):
-        ipaddress.ip_address(str(addr))
-    port = int(y.get("master_port", 11311))
-    if not 1 <= port <= 65535:
-        raise ValueError("master_port %d not in 1..65535" % port)
-    print(v["address"], v["interface"], i["address"], port)
-except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as e:
-    sys.stderr.write("two_computers: %s: %s\n" % (path, e))
-    sys.exit(2)
+except (OSError, yaml.YAMLError) as e:
+    fail(e)
+if not isinstance(y, dict):
+    fail("expected a mapping with %s" % ", ".join(KNOWN))
+for k in y:
+    if k not in KNOWN:
+        fail("'%s' is not a known key (known: %s)" % (k, ", ".join(KNOWN)))
+
+
+def field(section, key):
+    s = y.get(section)
+    if not isinstance(s, dict):
+        fail("'%s' is missing or not a mapping" % section)
+    for k in s:
+        if k not in KNOWN[section]:
+            fail("'%s.%s' is not a known key (known: %s)" % (section, k, ", ".join(KNOWN[section])))
+    if key not in s:
+        fail("'%s.%s' is missing" % (section, key))
+    return s[key]
+
+
+def address(section):
+    a = field(section, "address")
+    try:
+        if not isinstance(a, str):
+            raise ValueError
+        ipaddress.ip_address(a)
+    except ValueError:
+        fail("'%s.address' = %r is not an IP address" % (section, a))
+    return a
+
+
+v_addr, i_addr = address("vehicle_computer"), address("interface_pc")
+iface = field("vehicle_computer", "interface")
+if not isinstance(iface, str) or not re.fullmatch(r"[A-Za-z0-9_.:@-]{1,15}", iface):
+    fail("'vehicle_computer.interface' = %r is not a network interface name" % (iface,))
+port = y.get("master_port", 11311)
+if isinstance(port, bool) or not isinstance(port, int) or not 1 <= port <= 65535:
+    fail("'master_port' = %r is not an integer in 1..65535" % (port,))
+print(v_addr, iface, i_addr, port)
 PY
-)
+)"
+read -r v_addr v_iface i_addr port <<<"$fields"
 
 if [ "$role" = vehicle ]; then my_addr="$v_addr"; else my_addr="$i_addr"; fi
 export ROS_MASTER_URI="http://$v_addr:$port"
