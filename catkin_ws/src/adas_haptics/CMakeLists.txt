@@ -90,6 +90,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
   # two hosts in network namespaces (root): vehicle computer + interface PC, link faults
   add_rostest(test/two_hosts.test)
+  # bad configuration files and parameters: every nodelet refuses to start, naming the field
+  add_rostest(test/bad_config.test)
   # sensor faults injected by the simulator (test/faults/*.yaml): stop, cause, numbers
   foreach(_fault hitch_stuck hitch_nan hitch_out_of_range hitch_dropout odom_scan_dropout)
     add_rostest(test/fault_${_fault}.test)
