@@ -53,6 +53,7 @@
 #include <mutex>
 #include <pluginlib/class_list_macros.hpp>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "auriga_trailers/sim/simulation.h"
@@ -90,33 +91,59 @@ class SimulatorNodelet : public nodelet::Nodelet {
                             "' is required (path of a YAML file)");
         return v;
       };
+      // Optional parameters with their type checked: roscpp's getParam()/param() silently keep
+      // the default when a parameter has another type (`_real_time_factor:=fast`).
+      auto kind = [&](const std::string& name, XmlRpc::XmlRpcValue::Type a,
+                      XmlRpc::XmlRpcValue::Type b, const char* what) {
+        XmlRpc::XmlRpcValue x;
+        if (!pnh.getParam(name, x)) return false;
+        if (x.getType() == a || x.getType() == b) return true;
+        std::ostringstream shown;
+        x.write(shown);
+        throw ConfigError("parameter '" + pnh.resolveName(name) + "' = '" + shown.str() +
+                          "' is not " + what);
+      };
+      auto number = [&](const std::string& name, double& v) {
+        return kind(name, XmlRpc::XmlRpcValue::TypeDouble, XmlRpc::XmlRpcValue::TypeInt,
+                    "a number") &&
+               pnh.getParam(name, v);
+      };
+      auto text = [&](const std::string& name, std::string& v) {
+        return kind(name, XmlRpc::XmlRpcValue::TypeString, XmlRpc::XmlRpcValue::TypeString,
+                    "a string") &&
+               pnh.getParam(name, v);
+      };
       const std::string vehicle_file = required("vehicle_file");
       const std::string world_file = required("world_file");
       const std::string sim_file = required("sim_file");
       const VehicleConfig vehicle = loadVehicleConfig(vehicle_file);
       sim::World world = sim::loadWorld(world_file);
       std::string start = "world";
-      pnh.param<std::string>("start", start, start);
+      text("start", start);
       world.start = sim::namedStart(world, vehicle, start);
       sim::SimParams params = sim::loadSimParams(sim_file, vehicle);
       double rtf;
-      if (pnh.getParam("real_time_factor", rtf)) params.simulation.real_time_factor = rtf;
+      if (number("real_time_factor", rtf)) params.simulation.real_time_factor = rtf;
       double duration;
-      if (pnh.getParam("duration", duration)) params.simulation.duration = duration;
-      pnh.param<std::string>("stats_file", stats_file_, "");
+      if (number("duration", duration)) params.simulation.duration = duration;
+      stats_file_.clear();
+      text("stats_file", stats_file_);
       if (pnh.hasParam("wait_for_subscribers") &&
           !pnh.getParam("wait_for_subscribers", wait_names_))
         throw ConfigError("parameter '" + pnh.resolveName("wait_for_subscribers") +
                           "' must be a list of topic names");
-      pnh.param("cmd_sync", cmd_sync_, 0.0);
-      pnh.param("cmd_sync_timeout", cmd_sync_timeout_, 0.5);
+      cmd_sync_ = 0.0;
+      cmd_sync_timeout_ = 0.5;
+      number("cmd_sync", cmd_sync_);
+      number("cmd_sync_timeout", cmd_sync_timeout_);
       if (!(cmd_sync_ >= 0 && cmd_sync_ <= 1) ||
           !(cmd_sync_timeout_ > 0 && cmd_sync_timeout_ <= 10))
         throw ConfigError("parameters '~cmd_sync' = " + std::to_string(cmd_sync_) +
                           " (allowed [0, 1] s) / '~cmd_sync_timeout' = " +
                           std::to_string(cmd_sync_timeout_) + " (allowed (0, 10] s)");
       int seed;
-      if (pnh.getParam("seed", seed)) {
+      if (kind("seed", XmlRpc::XmlRpcValue::TypeInt, XmlRpc::XmlRpcValue::TypeInt, "an integer") &&
+          pnh.getParam("seed", seed)) {
         if (seed < 0)
           throw ConfigError("parameter '" + pnh.resolveName("seed") +
                             "' = " + std::to_string(seed) + " is invalid: allowed >= 0");
