@@ -1,0 +1,1 @@
+aadas: {? [max_speed]: 1}

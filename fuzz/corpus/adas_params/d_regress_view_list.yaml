@@ -1,0 +1,1 @@
+ddashboard: {view: [front, rear]}

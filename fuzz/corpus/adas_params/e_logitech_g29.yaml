@@ -1,0 +1,13 @@
+edevice: /dev/input/by-id/usb-Logitech_G29_Driving_Force_Racing_Wheel-event-joystick
+steering_axis: ABS_X
+steering_range_deg: 900
+steering_sign: -1
+pedal_axis: ABS_Y
+pedal_released: 255
+pedal_pressed: 0
+forward_button: BTN_BASE
+reverse_button: BTN_BASE2
+ff_mode: constant
+max_torque: 2.2
+update_rate: 1000
+stop_stiffness: 20.0

@@ -1,0 +1,2 @@
+edevice: {path: /dev/input/x}
+steering_axis: [ABS_X]

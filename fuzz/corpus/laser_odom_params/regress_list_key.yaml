@@ -1,0 +1,3 @@
+icp_max_iterations: 10
+? [a, b]
+: 1

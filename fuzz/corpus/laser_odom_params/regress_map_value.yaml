@@ -1,0 +1,1 @@
+icp_algorithm: {lm: 1}

@@ -1,0 +1,3 @@
+simulation: {step: 0.001}
+? [laser]
+: {rate: 10}

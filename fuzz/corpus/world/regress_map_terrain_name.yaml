@@ -1,0 +1,5 @@
+start: {x: 0, y: 0, yaw: 0}
+terrains:
+  ? {a: 1}
+  : {}
+default_terrain: paved
