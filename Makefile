@@ -1,7 +1,9 @@
 # One entry point for the whole stack. See README.md.
 #   make demo   install what is missing, build, run the main job headless
-#   make test   install, build, run every gtest/rostest + format check; last line "N passed, N failed"
+#   make test   install, build, run every gtest/rostest + format check + short fuzz run;
+#               last line "N passed, N failed"
 #   make bench  Google Benchmark binaries of the cores
+#   make fuzz   libFuzzer targets of the loaders and kinematics, FUZZ_TIME s each (fuzz/README.md)
 SHELL := /bin/bash
 WS    := $(CURDIR)/catkin_ws
 # Debian's ROS needs Debian's python3 (the machine's pyenv python lacks catkin_pkg).
@@ -12,8 +14,11 @@ VEHICLES := config/vehicles/auriga_off_off.yaml config/vehicles/auriga_off_on.ya
 DEMO_RATE ?= 3
 SHOT_BAG ?= bags/off_on_reverse/run.bag
 SHOT_TIMES ?= 40 110 180
+FUZZ_TIME ?= 60
+# make test fuzzes every target this long (7 targets: about 1.5 min, plus 2 min to build once)
+FUZZ_TEST_TIME ?= 10
 
-.PHONY: all deps build test demo bench screenshots format format-check clean
+.PHONY: all deps build test demo bench screenshots fuzz format format-check clean
 
 all: build
 
@@ -29,6 +34,7 @@ test: build
 	  rc=$$?; tail -n 30 $(WS)/build/run_tests.log; \
 	  if [ $$rc -ne 0 ]; then echo "[test] catkin_make run_tests exited $$rc (see $(WS)/build/run_tests.log)"; fi
 	@bash scripts/format_check.sh --junit $(WS)/build/test_results/format/format_check.xml || true
+	@bash scripts/fuzz.sh --time $(FUZZ_TEST_TIME) --junit $(WS)/build/test_results/fuzz/fuzz.xml || true
 	@$(ROSENV) /usr/bin/python3 scripts/test_summary.py $(WS)/build/test_results
 
 demo: build
@@ -46,6 +52,10 @@ screenshots: build
 bench: build
 	@set -o pipefail; $(ROSENV) source $(WS)/devel/setup.bash && \
 	  for b in $(WS)/devel/lib/*/bench_*; do echo "== $$(basename $$b)"; $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true | grep -v -E "_(mean|stddev|cv) " || exit 1; done
+
+# libFuzzer (clang-14, ASan + UBSan), no ROS needed: fuzz/build, crashes into fuzz/artifacts/
+fuzz: deps
+	@bash scripts/fuzz.sh --time $(FUZZ_TIME)
 
 format:
 	@bash scripts/format_check.sh --fix
