@@ -14,7 +14,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-mapfile -t files < <(git ls-files -co --exclude-standard 'catkin_ws/src/*.cpp' 'catkin_ws/src/*.h' 'catkin_ws/src/*.hpp' | sort -u | while read -r f; do [ -f "$f" ] && echo "$f"; done)
+mapfile -t files < <(git ls-files -co --exclude-standard 'catkin_ws/src/*.cpp' 'catkin_ws/src/*.h' 'catkin_ws/src/*.hpp' 'fuzz/*.cpp' 'fuzz/*.h' | sort -u | while read -r f; do [ -f "$f" ] && echo "$f"; done)
 bad=()
 for f in "${files[@]}"; do
   if [ "$mode" = fix ]; then clang-format -i "$f"; continue; fi
