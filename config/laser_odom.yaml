@@ -35,6 +35,8 @@ degenerate_min_constraints: 12.0      # [-] weakest translational information, i
 degenerate_exit_factor: 1.3           # [-] hysteresis: DEGENERATE ends above 1.3 x that (1..10) [1.3]
 max_correction_trans: 0.10            # [m] largest correction of the odometry guess per scan (0.001..10) [0.1]
 max_correction_rot: 5.0               # [deg] same for heading              (0.01..90) [5]
+max_correction_sigmas: 3.0            # [-] plus this many std of the odometry increment (0..100) [3]
+                                      #     since the last scan: the gate widens after a scan outage
 fallback_cov_inflation: 10.0          # [-] odometry covariance factor while falling back (1..1e6) [10]
 
 # --- keyframe policy (scan-to-keyframe; keyframe_trans 0 = scan-to-scan) ------------------------------

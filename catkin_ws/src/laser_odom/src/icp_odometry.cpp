@@ -307,14 +307,21 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
         e.detail = os.str();
       }
       const Pose2D dev = between(x_pred, x_cand);
+      // the gate: max_correction_*, widened by the uncertainty of the motion since the previous
+      // scan (negligible scan to scan; after seconds without scans, what odometry may have drifted)
+      const double gate_trans =
+          params_.max_correction_trans +
+          params_.max_correction_sigmas * std::sqrt(std::max(q(0, 0), q(1, 1)));
+      const double gate_rot =
+          params_.max_correction_rot + params_.max_correction_sigmas * std::sqrt(q(2, 2));
       if (ref.correspondences < params_.min_correspondences) {
         reason = "too few correspondences: " + std::to_string(ref.correspondences) +
                  " (min_correspondences " + std::to_string(params_.min_correspondences) + ")";
-      } else if (dev.norm() > params_.max_correction_trans ||
-                 std::abs(dev.yaw) > params_.max_correction_rot) {
+      } else if (dev.norm() > gate_trans || std::abs(dev.yaw) > gate_rot) {
         std::ostringstream os;
         os << "correction of " << dev.norm() << " m / " << dev.yaw * 180.0 / M_PI
-           << " deg from the odometry guess exceeds max_correction_trans/rot";
+           << " deg from the odometry guess exceeds " << gate_trans << " m / "
+           << gate_rot * 180.0 / M_PI << " deg (max_correction_trans/rot + max_correction_sigmas)";
         reason = os.str();
       } else {
         x = x_cand;

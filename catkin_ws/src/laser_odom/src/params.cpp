@@ -63,6 +63,8 @@ const std::vector<ParamSpec>& paramSpecs() {
        "largest correction of the odometry guess per scan"},
       {"max_correction_rot", "deg", kDeg, 0.01, 90.0, &P::max_correction_rot,
        "largest correction of the odometry guess per scan"},
+      {"max_correction_sigmas", "-", 1, 0.0, 100.0, &P::max_correction_sigmas,
+       "std of the odometry increment the correction may reach too"},
       {"fallback_cov_inflation", "-", 1, 1.0, 1e6, &P::fallback_cov_inflation,
        "odometry covariance factor in fallback"},
       {"keyframe_trans", "m", 1, 0.0, 10.0, &P::keyframe_trans,

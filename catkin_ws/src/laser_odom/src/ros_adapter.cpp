@@ -267,11 +267,15 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   Pose2D odom;
   double gap = 0.0;
   const bool covered = odom_.at(s.stamp, odom, &gap);
-  // odometry silent for longer than odom_timeout around this scan (interpolating across such a
-  // gap would be a guess): matched without odometry
+  // Matched without odometry (ICP_ONLY): a scan inside a gap of odometry longer than
+  // odom_timeout (interpolating across it would be a guess), or newer than odometry silent for
+  // longer than odom_timeout once it has waited max_scan_wait for it (late odometry, e.g. a
+  // recorder's burst, is still waited for as before) or once ICP_ONLY has begun.
+  const bool waited_out = scans_.back().stamp - s.stamp > params_.max_scan_wait;
   const double silence = covered ? gap : scans_.back().stamp - odom_.newest();
-  const bool silent = core_.initialised() && !odom_.empty() &&
-                      (covered || s.stamp > odom_.newest()) && silence > params_.odom_timeout;
+  const bool silent =
+      core_.initialised() && !odom_.empty() && silence > params_.odom_timeout &&
+      (covered || (s.stamp > odom_.newest() && (waited_out || mode_ == SensorMode::kIcpOnly)));
   if (covered && !silent) {
     const double since = core_.initialised() ? s.stamp - core_.last().stamp : 0.0;
     std::optional<MotionPrior> prior;
@@ -281,7 +285,8 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
       prior = MotionPrior{constantVelocity(since), core_params_.fallback_cov_inflation};
     const Estimate e = core_.process(s.stamp, s.obs, odom, prior);
     if (mode_ == SensorMode::kOdomOnly)
-      notice_ = "scans back after " + seconds(since) + " s: scan matching again";
+      notice_ = "scans back after " + seconds(since) + " s" +
+                (e.status == MatchStatus::kFallback ? "" : ": scan matching again");
     else if (mode_ == SensorMode::kIcpOnly)
       notice_ = "odometry back after " + seconds(odom_gap_) + " s: odometry prior again";
     mode_ = SensorMode::kNormal;
@@ -310,8 +315,7 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   }
   const bool too_old = !odom_.empty() && s.stamp < odom_.oldest();
   const bool waited = !odom_.empty() && odom_.newest() - s.stamp > params_.max_scan_wait;
-  const bool newest_scan_late = scans_.back().stamp - s.stamp > params_.max_scan_wait;
-  if (too_old || waited || newest_scan_late || final_flush) {
+  if (too_old || waited || waited_out || final_flush) {
     ++dropped_;
     scans_.pop_front();
     return true;

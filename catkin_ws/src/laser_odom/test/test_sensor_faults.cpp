@@ -58,46 +58,55 @@ struct FaultRun {
   }
 };
 
-bool silent(double t, double start) { return t >= start && t < start + kOutage; }
+struct Outages {
+  double scan_start, scan_duration, odom_start, odom_duration;  ///< [s]
+  double max_correction_sigmas{3.0};                            ///< laser_odom's parameter
+  bool scanSilent(double t) const { return t >= scan_start && t < scan_start + scan_duration; }
+  bool odomSilent(double t) const { return t >= odom_start && t < odom_start + odom_duration; }
+};
 
-/// The lane run (20 s, drifting odometry) with the laser silent from kScanOutage and odometry
-/// silent from kOdomOutage, each for kOutage. Computed once.
-const FaultRun& laneRunWithOutages() {
-  static const FaultRun run = [] {
-    FaultRun r;
-    std::mt19937 rng(11);
-    synth::LaneMotion motion;
-    r.samples = synth::simulateMotion(motion, synth::DriftingOdometry(), 0.001, rng);
-    laser_odom::LaserOdomRos lo(laser_odom::IcpOdometryParams(), r.adapter);
-    const synth::World world = synth::laneWorld();
-    synth::LaserModel m;
-    const mrpt::poses::CPose3D mount(m.mount.x, m.mount.y, 0, 0, 0, 0);
-    const int odom_every = static_cast<int>(std::lround(kOdomPeriod * 1000.0));
-    const int scan_every = static_cast<int>(std::lround(kScanPeriod * 1000.0));
-    auto collect = [&](double t) {
-      for (auto& o : lo.processReady()) {
-        if (o.status_changed) {
-          r.status.emplace_back(t, o.status);
-          r.warn.emplace_back(t, o.warn);
-        }
-        r.outs.push_back(std::move(o));
+/// The lane run (20 s, drifting odometry) with the laser and the odometry silent as `f` says.
+FaultRun laneRun(const Outages& f) {
+  FaultRun r;
+  std::mt19937 rng(11);
+  synth::LaneMotion motion;
+  r.samples = synth::simulateMotion(motion, synth::DriftingOdometry(), 0.001, rng);
+  laser_odom::IcpOdometryParams core;
+  core.max_correction_sigmas = f.max_correction_sigmas;
+  laser_odom::LaserOdomRos lo(core, r.adapter);
+  const synth::World world = synth::laneWorld();
+  synth::LaserModel m;
+  const mrpt::poses::CPose3D mount(m.mount.x, m.mount.y, 0, 0, 0, 0);
+  const int odom_every = static_cast<int>(std::lround(kOdomPeriod * 1000.0));
+  const int scan_every = static_cast<int>(std::lround(kScanPeriod * 1000.0));
+  auto collect = [&](double t) {
+    for (auto& o : lo.processReady()) {
+      if (o.status_changed) {
+        r.status.emplace_back(t, o.status);
+        r.warn.emplace_back(t, o.warn);
       }
-    };
-    for (size_t k = 0; k < r.samples.size(); ++k) {
-      const auto& s = r.samples[k];
-      if (k % odom_every == 0 && !silent(s.t, kOdomOutage)) {
-        EXPECT_EQ(lo.addOdom(makeOdom(s.t, s.odom)), "");
-        collect(s.t);
-      }
-      if (k % scan_every == 0 && !silent(s.t, kScanOutage)) {
-        const auto ranges = synth::simulateRanges(world, s.truth, m, rng);
-        EXPECT_EQ(lo.addScan(makeScan(s.t, ranges, -M_PI / 2, M_PI / 360), mount), "");
-        collect(s.t);
-      }
+      r.outs.push_back(std::move(o));
     }
-    EXPECT_EQ(lo.dropped(), 0);
-    return r;
-  }();
+  };
+  for (size_t k = 0; k < r.samples.size(); ++k) {
+    const auto& s = r.samples[k];
+    if (k % odom_every == 0 && !f.odomSilent(s.t)) {
+      EXPECT_EQ(lo.addOdom(makeOdom(s.t, s.odom)), "");
+      collect(s.t);
+    }
+    if (k % scan_every == 0 && !f.scanSilent(s.t)) {
+      const auto ranges = synth::simulateRanges(world, s.truth, m, rng);
+      EXPECT_EQ(lo.addScan(makeScan(s.t, ranges, -M_PI / 2, M_PI / 360), mount), "");
+      collect(s.t);
+    }
+  }
+  EXPECT_EQ(lo.dropped(), 0);
+  return r;
+}
+
+/// The laser silent for kOutage from kScanOutage, odometry for kOutage from kOdomOutage.
+const FaultRun& laneRunWithOutages() {
+  static const FaultRun run = laneRun({kScanOutage, kOutage, kOdomOutage, kOutage});
   return run;
 }
 }  // namespace
@@ -240,4 +249,27 @@ TEST(SensorFaults, ShortOdometryGapsStillWaitAndInterpolate) {
   }
   EXPECT_EQ(lo.mode(), laser_odom::SensorMode::kNormal);
   EXPECT_GE(outs, 58u);
+}
+
+TEST(SensorFaults, LongScanOutageResumesThroughTheWidenedGate) {
+  // 6 s without scans: odometry drifts 13 cm, more than max_correction_trans (10 cm); the gate
+  // widened by max_correction_sigmas lets the first scan back correct it, a fixed gate does not
+  // (ODOM_FALLBACK, the drift stays in the map)
+  const FaultRun widened = laneRun({5.0, 6.0, 100.0, 0.0});
+  const FaultRun fixed = laneRun({5.0, 6.0, 100.0, 0.0, 0.0});
+  std::string back_widened, back_fixed;
+  for (const auto& [t, st] : widened.status)
+    if (t > 11.0 && back_widened.empty()) back_widened = st;
+  for (const auto& [t, st] : fixed.status)
+    if (t > 11.0 && back_fixed.empty()) back_fixed = st;
+  const double after_widened = widened.maxError(11.5, 20.0);
+  const double after_fixed = fixed.maxError(11.5, 20.0);
+  std::cout << "[faults] 6 s scan outage: error during " << widened.maxError(5.0, 11.0)
+            << " m; after it " << after_widened << " m ('" << back_widened
+            << "'), with a fixed gate " << after_fixed << " m ('" << back_fixed.substr(0, 60)
+            << "...')\n";
+  EXPECT_EQ(back_widened.rfind("OK: scans back after 6.0", 0), 0u) << back_widened;
+  EXPECT_EQ(back_fixed.rfind("ODOM_FALLBACK: scans back after 6.0", 0), 0u) << back_fixed;
+  EXPECT_LE(after_widened, 0.03);
+  EXPECT_GT(after_fixed, 0.05);
 }

@@ -50,6 +50,9 @@ struct IcpOdometryParams {
   double max_correction_trans{0.10};  ///< [m] largest departure from the odometry guess per scan
   double max_correction_rot{5.0 * M_PI /
                             180.0};  ///< [rad] largest departure from the odometry guess per scan
+  /// [-] the correction may also reach this many standard deviations of the odometry increment
+  /// since the previous scan (under the noise model): the gate widens after a gap of scans
+  double max_correction_sigmas{3.0};
   double fallback_cov_inflation{10.0};  ///< [-] odometry covariance factor while falling back
   // --- keyframe policy
   // ------------------------------------------------------------------------------

@@ -99,9 +99,10 @@ class LaserOdomRos {
   /// - the newest odometry more than scan_timeout newer than the newest scan: ODOM_ONLY, one
   ///   output per odometry pose from the last output on (dead reckoning on the last scan's pose;
   ///   map -> odom held), until a scan is matched again ("OK: scans back after ...");
-  /// - the newest scan more than odom_timeout newer than the newest odometry (or a scan inside a
-  ///   gap of odometry longer than that): ICP_ONLY, scans matched with a constant-velocity prior,
-  ///   until odometry covers a scan again ("OK: odometry back after ...").
+  /// - the newest scan more than odom_timeout newer than the newest odometry, once the oldest
+  ///   waiting scan has waited max_scan_wait (or a scan inside a gap of odometry longer than
+  ///   odom_timeout): ICP_ONLY, scans matched with a constant-velocity prior as they come, until
+  ///   odometry covers a scan again ("OK: odometry back after ...").
   std::vector<ScanOutputs> processReady();
   /// Processes what is left (end of a bag); scans odometry does not cover are dropped.
   std::vector<ScanOutputs> flush();
