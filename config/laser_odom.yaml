@@ -70,6 +70,7 @@ odom_buffer_duration: 5.0             # [s] odometry history for interpolation (
 max_scan_wait: 0.5                    # [s] a scan waits this long for odometry (0..10) [0.5]
 # sensor faults (judged on the messages' stamps): no scan for longer than scan_timeout -> status
 # ODOM_ONLY, a pose per odometry message (dead reckoning on the last matched pose, map->odom held);
-# no odometry for longer than odom_timeout -> ICP_ONLY, scans matched with a constant-velocity prior
+# no odometry for longer than odom_timeout (once a scan has waited max_scan_wait) -> ICP_ONLY, scans
+# matched with a constant-velocity prior. See catkin_ws/src/laser_odom/README.md, "Sensor faults".
 scan_timeout: 0.5                     # [s] no scan for longer: odometry only (0.02..10) [0.5]
 odom_timeout: 0.5                     # [s] no odometry for longer: scan matching alone (0.02..10) [0.5]
