@@ -25,6 +25,7 @@
   <depend>yaml-cpp</depend>
   <depend>image_transport</depend>
   <depend>tf2_ros</depend>
+  <exec_depend>laser_odom</exec_depend>  <!-- vehicle_computer.launch -->
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <export>

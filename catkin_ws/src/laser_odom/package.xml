@@ -27,6 +27,8 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>rostest</test_depend>
+  <!-- sensor_outages.test drives the simulator -->
+  <test_depend>auriga_trailers</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
