@@ -25,8 +25,16 @@ all: build
 deps:
 	@bash scripts/install_deps.sh
 
+# catkin caches the environment of the tests (build/catkin_generated/setup_cached.sh) when CMake
+# configures, and only with the directories that exist then: on a fresh clone the generated Python
+# messages (devel/lib/python3/dist-packages) come later, so CMake is run once more when they are
+# missing from it.
 build: deps
 	@$(CATKIN) -j$(JOBS) 2>&1 | tail -n 40; exit $${PIPESTATUS[0]}
+	@if [ -d $(WS)/devel/lib/python3/dist-packages ] && \
+	    ! grep -q "devel/lib/python3/dist-packages" $(WS)/build/catkin_generated/setup_cached.sh; then \
+	  echo "[build] re-running CMake: the test environment lacks the generated Python messages"; \
+	  $(CATKIN) --force-cmake -j$(JOBS) 2>&1 | tail -n 5; exit $${PIPESTATUS[0]}; fi
 
 test: build
 	@rm -rf $(WS)/build/test_results

@@ -82,7 +82,7 @@ endif()
 
 if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_adas_wiring test/adas_wiring.test test/test_adas_wiring.cpp)
-  target_link_libraries(test_adas_wiring ${catkin_LIBRARIES})
+  target_link_libraries(test_adas_wiring adas_haptics_core ${catkin_LIBRARIES})
   add_dependencies(test_adas_wiring ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest_gtest(test_constant_reverse test/sim_constant_reverse_off_off.test test/test_constant_reverse.cpp)
   target_link_libraries(test_constant_reverse ${catkin_LIBRARIES})

@@ -1,5 +1,7 @@
 // rostest: the ADAS nodelets wired together under simulated time.
 #include <adas_haptics/AdasState.h>
+#include <auriga_trailers/kinematics.h>
+#include <auriga_trailers/vehicle_config.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -25,7 +27,17 @@ struct Rig {
   std::set<int> reasons_seen;  // stop reasons since the last clear()
   int cmds = 0;
   double t = 1.0;  // [s] simulated
-  std::array<double, 2> beta{0.0, 0.0};
+  // The hitches move with the commanded twist (a kinematic plant: a frozen reading under a
+  // turning vehicle would be a stuck sensor); `nan_hitch_2` makes its sensor read NaN.
+  auriga_trailers::TrailerChain chain{vehicle()};
+  std::array<double, 2> beta{0.0, 0.0}, rates{0.0, 0.0};
+  bool nan_hitch_2 = false;
+
+  static auriga_trailers::VehicleConfig vehicle() {
+    std::string file;
+    ros::NodeHandle("~").getParam("vehicle_file", file);
+    return auriga_trailers::loadVehicleConfig(file);
+  }
 
   Rig() {
     cmd_sub = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 100,
@@ -49,10 +61,12 @@ struct Rig {
       c.clock = ros::Time(t);
       clock.publish(c);
       if (k % 10 == 0) {
+        chain.hitchRates({cmd.linear.x, cmd.angular.z}, beta.data(), rates.data());
+        for (std::size_t i = 0; i < beta.size(); ++i) beta[i] += rates[i] * 0.01;
         sensor_msgs::JointState j;
         j.header.stamp = ros::Time(t);
         j.name = {"hitch_1", "hitch_2"};
-        j.position = {beta[0], beta[1]};
+        j.position = {beta[0], nan_hitch_2 ? std::numeric_limits<double>::quiet_NaN() : beta[1]};
         hitch.publish(j);
       }
       std::this_thread::sleep_for(std::chrono::microseconds(500));  // about 2x real time
@@ -73,7 +87,9 @@ TEST(AdasWiring, ConstantReverseCommandReachesCmdVelAndFaultsStopIt) {
   ASSERT_GT(rig.cmd_sub.getNumPublishers(), 0u);
   rig.run(4.0);
   ASSERT_GT(rig.cmds, 100);
-  EXPECT_FALSE(rig.state.stopped) << rig.state.stop_detail;
+  EXPECT_FALSE(rig.state.stopped) << rig.state.stop_detail << " (plant: " << rig.beta[0] << ", "
+                                  << rig.beta[1] << " rad; command " << rig.cmd.linear.x << " m/s, "
+                                  << rig.cmd.angular.z << " rad/s)";
   EXPECT_EQ(rig.state.direction, -1);
   EXPECT_EQ(rig.state.leading_unit, "sprayer");
   // The driver holds the simulated wheel at 30 deg: g_s = g_m / 2.
@@ -82,7 +98,7 @@ TEST(AdasWiring, ConstantReverseCommandReachesCmdVelAndFaultsStopIt) {
   EXPECT_LT(rig.cmd.linear.x, -0.05);  // the tractor is pushed backwards
 
   // A NaN hitch angle: zero command within one cycle (10 ms) and the reason in the state.
-  rig.beta[1] = std::numeric_limits<double>::quiet_NaN();
+  rig.nan_hitch_2 = true;
   rig.run(0.03);
   EXPECT_EQ(rig.cmd.linear.x, 0.0);
   EXPECT_EQ(rig.cmd.angular.z, 0.0);
@@ -92,7 +108,7 @@ TEST(AdasWiring, ConstantReverseCommandReachesCmdVelAndFaultsStopIt) {
 
   // Sensor back: the ADAS waits for the pedal to be released, the driver sees it on the
   // dashboard and releases it, and the vehicle moves again.
-  rig.beta[1] = 0.0;
+  rig.nan_hitch_2 = false;
   rig.reasons_seen.clear();
   rig.run(1.0);
   EXPECT_TRUE(rig.reasons_seen.count(adas_haptics::AdasState::WAITING_PEDAL_RELEASE))

@@ -33,7 +33,7 @@ atexit.register(shutil.rmtree, TMP, True)
 VEHICLE = os.path.join(CONFIG, "vehicles", "auriga_off_on.yaml")
 WORLD = os.path.join(CONFIG, "worlds", "lane.yaml")
 GOOD_SECONDS = 4.0  # a good configuration is still running after this long
-TIMEOUT = 15  # [s] for a refusal (they take ~0.5 s)
+TIMEOUT = 60  # [s] for a refusal: they take ~0.5 s, but a dozen cold starts on 2 cores take long
 os.environ["ROSCONSOLE_STDOUT_LINE_BUFFERED"] = "1"  # INFO lines reach the logs as they happen
 
 
@@ -324,6 +324,10 @@ class BadConfig(unittest.TestCase):
         # The good configurations run while the bad cases are checked; each is judged after
         # GOOD_SECONDS.
         cls.good = {}
+        # The nodelet loader looks the plugins up with rospack: crawl once (the cache is cold on
+        # a fresh machine) before a dozen loaders start at the same time.
+        subprocess.run(["rospack", "plugins", "--attrib=plugin", "nodelet"], check=False,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
         cls.pty_master, pty_slave = pty.openpty()
         cls.pty_slave = pty_slave
         for label, nodelet, params, _ in GOOD:
