@@ -38,8 +38,11 @@ DEG = 57.29577951308232
 
 
 def sh(*args, check=True):
-    return subprocess.run(args, check=check, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          universal_newlines=True).stdout
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
+    if check and p.returncode != 0:
+        raise RuntimeError("%s exited %d: %s" % (" ".join(args), p.returncode, p.stdout.strip()))
+    return p.stdout
 
 
 def read_jsonl(path):
@@ -70,8 +73,12 @@ class TwoHosts(unittest.TestCase):
             cls.link = yaml.safe_load(f)
         with open(os.path.join(cls.repo, "config", "adas", "adas.yaml")) as f:
             cls.timeout = yaml.safe_load(f)["adas"]["controls_timeout"]
-        cls.build_hosts()
-        cls.start_stack()
+        try:
+            cls.build_hosts()
+            cls.start_stack()
+        except BaseException:
+            cls.tearDownClass()  # unittest does not when setUpClass fails: no namespace is left
+            raise
 
     @classmethod
     def build_hosts(cls):
