@@ -199,6 +199,7 @@ const std::string& AdasTransform::leadingUnit(int direction) const {
 
 void AdasTransform::setHitchAngles(double stamp, const std::vector<double>& beta) {
   hitch_stamp_ = stamp;
+  ++hitch_messages_;
   hitch_count_received_ = beta.size();
   if (beta.size() == beta_.size()) std::copy(beta.begin(), beta.end(), beta_.begin());
 }
@@ -315,10 +316,15 @@ void AdasTransform::updateStuckCheck(double now) {
   }
   if (dt <= 0) return;
   chain_.hitchRates(out_.cmd, stuck_model_.data(), beta_dot_.data());
+  // Only a new message that repeats the reading is evidence: between messages (a late or
+  // bursty link) the observer moves on, and the next reading decides.
+  const bool arrived = hitch_messages_ != stuck_messages_seen_;
+  stuck_messages_seen_ = hitch_messages_;
   for (std::size_t i = 0; i < beta_.size(); ++i) {
     if (!std::isfinite(beta_dot_[i]) || beta_[i] != stuck_reading_[i]) continue;
     stuck_predicted_[i] += beta_dot_[i] * dt;
-    if (stuck_found_[i] == 0.0 && std::abs(stuck_predicted_[i]) >= params_.hitch_stuck_change)
+    if (arrived && stuck_found_[i] == 0.0 &&
+        std::abs(stuck_predicted_[i]) >= params_.hitch_stuck_change)
       stuck_found_[i] = stuck_predicted_[i];
   }
 }

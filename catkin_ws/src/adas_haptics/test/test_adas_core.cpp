@@ -335,6 +335,27 @@ TEST(AdasCore, AConstantReadingIsNotStuckWhenNoChangeIsPredicted) {
   EXPECT_FALSE(a.output().stopped) << a.output().detail;
 }
 
+TEST(AdasCore, HitchMessagesInBurstsAreNotAStuckSensor) {
+  // A late link delivers the hitch angles every 0.25 s (within hitch_timeout): between messages
+  // the reading does not change, but each new one does.
+  const VehicleConfig v = vehicle("auriga_off_off");
+  AdasParams p = fastParams();
+  p.hitch_timeout = 0.3;
+  AdasTransform a(v, p);
+  const auriga_trailers::TrailerChain chain(v);
+  auriga_trailers::ChainIntegrator integ(chain);
+  auriga_trailers::TractorActuator act(v.tractor);
+  auriga_trailers::ChainState s{{0, 0, 0}, {0, 0}};
+  double t = start(a, -1);
+  for (int k = 0; k < 1000; ++k, t += 0.01) {  // 10 s
+    a.setControls({t, 30 * kDeg, 0.5, -1});
+    if (k % 25 == 0) a.setHitchAngles(t, s.beta);
+    const AdasOutput& o = a.step(t);
+    ASSERT_FALSE(o.stopped) << "t = " << t << ": " << o.detail;
+    for (int j = 0; j < 10; ++j) integ.step(s, act.step(o.cmd, 1e-3), 1e-3);
+  }
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

@@ -141,12 +141,13 @@ class AdasTransform {
   double hitch_stamp_ = -1.0;
   std::vector<double> beta_;
   std::size_t hitch_count_received_ = 0;
-  std::vector<double> stuck_reading_;    // [rad] reading last seen changing
-  std::vector<double> stuck_predicted_;  // [rad] predicted change since then
-  std::vector<double> stuck_found_;      // [rad] predicted change when found stuck; 0: not stuck
-  std::vector<double> stuck_model_;      // [rad] reading + predicted change (scratch)
-  std::vector<double> beta_dot_;         // [rad/s] scratch
-  double stuck_last_time_ = -1.0;        // [s]
+  std::uint64_t hitch_messages_ = 0, stuck_messages_seen_ = 0;  // a reading is judged on arrival
+  std::vector<double> stuck_reading_;                           // [rad] reading last seen changing
+  std::vector<double> stuck_predicted_;                         // [rad] predicted change since then
+  std::vector<double> stuck_found_;  // [rad] predicted change when found stuck; 0: not stuck
+  std::vector<double> stuck_model_;  // [rad] reading + predicted change (scratch)
+  std::vector<double> beta_dot_;     // [rad/s] scratch
+  double stuck_last_time_ = -1.0;    // [s]
   bool second_publisher_ = false;
   std::string second_publisher_name_;
 

@@ -25,7 +25,8 @@ void validate(const WheelFeel& f, const std::string& source = "wheel feel");
 struct WheelParams {
   WheelFeel feel;
   double publish_rate = 200.0;  ///< [Hz] wheel/controls, [50, 1000]
-  double input_timeout = 0.2;   ///< [s] older simulated driver input: hands off, (0, 2]
+  double input_timeout =
+      2.0;  ///< [s] the last simulated driver input holds; older: withheld, (0, 2]
 };
 
 /// Parses a `wheel:` mapping (limit_deg in degrees). Missing keys keep the defaults; unknown keys,
