@@ -115,15 +115,16 @@ class HapticWheelNodelet : public nodelet::Nodelet {
       // Without driver input (the driver's node gone, or its clock stopped with a cut link) the
       // pedal and lever are unknown: nothing is published, so the ADAS stops on stale controls,
       // and only a real pedal release can lift its latch (a made-up "pedal up" would).
-      if (!fresh) {
-        if (!input_time_.isZero())
-          NODELET_WARN_THROTTLE(1.0, "no driver input for %.2f s: wheel/controls withheld",
-                                (now - input_time_).toSec());
+      // Before the first driver input nobody is at the controls: pedal up, lever neutral, which
+      // is what the ADAS starts from (no latch can be lifted by it).
+      if (!fresh && !input_time_.isZero()) {
+        NODELET_WARN_THROTTLE(1.0, "no driver input for %.2f s: wheel/controls withheld",
+                              (now - input_time_).toSec());
         return;
       }
       // Pedal and lever pass through as the driver sets them (a bad value is the ADAS's to refuse).
-      c.pedal = input_.pedal;
-      c.lever = input_.lever;
+      c.pedal = fresh ? input_.pedal : 0.0;
+      c.lever = fresh ? input_.lever : 0;
     } else {
       if (!device_ok_) return;  // nothing to report: the ADAS sees stale controls and stops
       c.wheel_angle = reading_.angle;
