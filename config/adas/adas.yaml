@@ -14,5 +14,7 @@ adas:
   wheel_tolerance_deg: 2.0     # [deg] accepted overshoot of the wheel past theta_m
   standstill_time: 0.3         # [s] of zero command before the direction may change
   pedal_release: 0.05          # pedal below it counts as released (needed to resume after a stop)
-  hitch_stuck_deg: 1.0         # [deg] a hitch reading frozen while the kinematics predict this much
-                               # change since it last moved is a stuck sensor; 0 = no check
+  hitch_stuck_deg: 0.0         # [deg] a hitch reading frozen while the kinematics of the commanded
+                               # twist predict this much change is a stuck sensor (1.0 tested);
+                               # 0 = no check. Off here: a tractor that does not follow its command
+                               # (a loaded simulator, tracks spinning) gives false stops.

@@ -15,6 +15,7 @@
   <arg name="rate" default="3.0" doc="real-time factor of the simulation"/>
   <arg name="seed" default="1"/>
   <arg name="cmd_sync" default="0.03" doc="[s] lockstep of the simulator with /cmd_vel (0 = off)"/>
+  <arg name="adas_file" default="$(find auriga_trailers)/../../../config/adas/adas.yaml" doc="ADAS parameters"/>
   <arg name="wait_for_subscribers" default="[]" doc="topics one node must subscribe to before the simulation starts"/>
   <arg name="rviz" default="false"/>
   <arg name="trailers" default="2" doc="number of trailers: the last one leads in reverse"/>
@@ -44,6 +45,7 @@
   <include file="$(find adas_haptics)/launch/vehicle.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="assist" value="$(arg assist)"/>
+    <arg name="adas_file" value="$(arg adas_file)"/>
     <arg name="manager" value="sim_manager"/>
   </include>
 

@@ -9,6 +9,7 @@
   <arg name="fault_time" default="4.0" doc="[s] as in the fault's YAML"/>
   <arg name="fault_duration" default="-1" doc="[s] as in the fault's YAML (-1: the fault stays)"/>
   <arg name="vehicle" default="auriga_off_off"/>
+  <arg name="adas_file" default="$(find auriga_trailers)/../../../config/adas/adas.yaml"/>
   <include file="$(find adas_haptics)/launch/sim_drive.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="direction" value="reverse"/>
@@ -18,6 +19,7 @@
     <arg name="rate" value="2.0"/>
     <arg name="world" value="flat"/>
     <arg name="sim" value="$(find adas_haptics)/test/faults/$(arg fault).yaml"/>
+    <arg name="adas_file" value="$(arg adas_file)"/>
     <!-- the test node sees the run from its first step -->
     <arg name="wait_for_subscribers" value="[/ground_truth/base_link, /ground_truth/trailer_1, /ground_truth/trailer_2]"/>
   </include>

@@ -1,0 +1,21 @@
+# config/adas/adas.yaml with the stuck hitch sensor check on (fault_hitch_stuck.test).
+# ADAS transform (adas_haptics/AdasTransform). SI units; angles in degrees where the key says so.
+adas:
+  assist: true                 # false: unaided baseline, the wheel steers the actual tractor
+  control_period: 0.01         # [s] /cmd_vel every 10 ms, as the DSP's speed loop
+  max_speed: 0.5               # [m/s] leading-unit speed at full pedal
+  wheel_limit_deg: 60.0        # [deg] theta_m, the haptic wheel's bound (paper)
+  forward_limit: 0.0           # [1/m] g_m forward; 0 = computed from the vehicle file at start-up
+  backward_limit: 0.0          # [1/m] g_m backward; 0 = computed likewise
+  unaided_max_curvature: 1.0   # [1/m] tractor curvature at full lock without assistance
+  controls_timeout: 0.2        # [s] older wheel/pedal data stops the vehicle (link loss: < 0.3 s)
+  hitch_timeout: 0.2           # [s] older hitch angles stop the vehicle
+  hitch_stop_margin_deg: 0.0   # [deg] stop when |beta_i| >= limit_i - margin
+  hitch_sensor_range_deg: 90.0 # [deg] a reading beyond it is a sensor fault
+  wheel_tolerance_deg: 2.0     # [deg] accepted overshoot of the wheel past theta_m
+  standstill_time: 0.3         # [s] of zero command before the direction may change
+  pedal_release: 0.05          # pedal below it counts as released (needed to resume after a stop)
+  hitch_stuck_deg: 1.0         # [deg] a hitch reading frozen while the kinematics of the commanded
+                               # twist predict this much change is a stuck sensor (1.0 tested);
+                               # 0 = no check. Off here: a tractor that does not follow its command
+                               # (a loaded simulator, tracks spinning) gives false stops.
