@@ -111,6 +111,10 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     const bool fault = m->stopped && m->stop_reason != AdasState::WAITING_PEDAL_RELEASE &&
                        m->stop_reason != AdasState::NO_DIRECTION;
+    // Until the ADAS has had all its inputs once, the run has not started: a wheel nodelet that
+    // loads late is no safety stop (a run that never starts ends at ~max_duration).
+    if (!fault) adas_ready_ = true;
+    if (!adas_ready_) return;
     monitor_->updateAdas(m->header.stamp.toSec(), fault, m->stop_detail);
   }
   void onFinished(const std_msgs::Bool::ConstPtr& m) {
@@ -158,6 +162,7 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
   std::string outcome_file_;
   double start_ = -1.0, last_progress_ = -1e9;
   bool done_ = false;
+  bool adas_ready_ = false;
 };
 
 }  // namespace adas_haptics
