@@ -18,7 +18,7 @@ FUZZ_TIME ?= 60
 # make test fuzzes every target this long (7 targets: about 1.5 min, plus 2 min to build once)
 FUZZ_TEST_TIME ?= 10
 
-.PHONY: all deps build test demo bench screenshots fuzz format format-check clean
+.PHONY: all deps build test test-two-hosts demo bench screenshots fuzz format format-check clean
 
 all: build
 
@@ -44,6 +44,10 @@ test: build
 	@bash scripts/format_check.sh --junit $(WS)/build/test_results/format/format_check.xml || true
 	@bash scripts/fuzz.sh --time $(FUZZ_TEST_TIME) --junit $(WS)/build/test_results/fuzz/fuzz.xml || true
 	@$(ROSENV) /usr/bin/python3 scripts/test_summary.py $(WS)/build/test_results
+
+# the two-computer rostest (root: network namespaces, veth, tc, nftables); not in `make test` yet
+test-two-hosts: build
+	@$(ROSENV) source $(WS)/devel/setup.bash && rostest adas_haptics two_hosts.test --text
 
 demo: build
 	@$(ROSENV) source $(WS)/devel/setup.bash && \
