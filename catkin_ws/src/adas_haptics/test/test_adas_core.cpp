@@ -40,6 +40,20 @@ double start(AdasTransform& a, int lever) {
   }
   return t;
 }
+
+/// The plant of the core (chain kinematics, motors with their lag, track saturation) driven by
+/// the ADAS's command for one 10 ms cycle in 1 ms steps.
+struct Plant {
+  explicit Plant(const VehicleConfig& v) : chain(v), integ(chain), act(v.tractor) {}
+  Plant(const Plant&) = delete;  // integ refers to chain
+  void drive(const AdasOutput& o) {
+    for (int j = 0; j < 10; ++j) integ.step(s, act.step(o.cmd, 1e-3), 1e-3);
+  }
+  auriga_trailers::TrailerChain chain;
+  auriga_trailers::ChainIntegrator integ;
+  auriga_trailers::TractorActuator act;
+  auriga_trailers::ChainState s{{0, 0, 0}, {0, 0}};
+};
 }  // namespace
 
 TEST(AdasCore, ParamsFileLoadsAndBadValuesAreRefused) {
@@ -253,10 +267,8 @@ TEST(AdasCore, ConstantReverseCommandGivesTheLastTrailerItsCurvature) {
   for (const char* name : {"auriga_off_off", "auriga_off_on"}) {
     const VehicleConfig v = vehicle(name);
     AdasTransform a(v, fastParams());
-    const auriga_trailers::TrailerChain chain(v);
-    auriga_trailers::ChainIntegrator integ(chain);
-    auriga_trailers::TractorActuator act(v.tractor);
-    auriga_trailers::ChainState s{{0, 0, 0}, {0, 0}};
+    Plant plant(v);
+    auto& s = plant.s;
     double t = start(a, -1);
     const double wheel = 30 * kDeg;
     std::vector<auriga_trailers::Twist2D> u(3);
@@ -265,9 +277,9 @@ TEST(AdasCore, ConstantReverseCommandGivesTheLastTrailerItsCurvature) {
       feed(a, t, wheel, 0.5, -1, s.beta);
       const AdasOutput& o = a.step(t);
       ASSERT_FALSE(o.stopped) << name << " " << o.detail;
-      for (int j = 0; j < 10; ++j) integ.step(s, act.step(o.cmd, 1e-3), 1e-3);
+      plant.drive(o);
     }
-    chain.propagate(act.output(), s.beta.data(), u.data());
+    plant.chain.propagate(plant.act.output(), s.beta.data(), u.data());
     const double wanted = -0.40 * 0.5;  // vehicle frame: the driver's left while pushing
     EXPECT_NEAR(u[2].w / u[2].v, wanted, 0.02 * std::abs(wanted)) << name;
   }
@@ -278,10 +290,8 @@ TEST(AdasCore, AStuckHitchSensorStopsAndStaysStoppedUntilItsReadingMoves) {
   // hitch angles keep building up.
   const VehicleConfig v = vehicle("auriga_off_off");
   AdasTransform a(v, fastParams());
-  const auriga_trailers::TrailerChain chain(v);
-  auriga_trailers::ChainIntegrator integ(chain);
-  auriga_trailers::TractorActuator act(v.tractor);
-  auriga_trailers::ChainState s{{0, 0, 0}, {0, 0}};
+  Plant plant(v);
+  auto& s = plant.s;
   double t = start(a, -1);
   const double t_fault = t + 1.0;
   std::vector<double> reading;
@@ -294,7 +304,7 @@ TEST(AdasCore, AStuckHitchSensorStopsAndStaysStoppedUntilItsReadingMoves) {
       feed(a, t, 30 * kDeg, pedal, -1, r);
       const AdasOutput& o = a.step(t);
       if (found < 0 && o.reason == StopReason::kHitchStuck) found = t;
-      for (int j = 0; j < 10; ++j) integ.step(s, act.step(o.cmd, 1e-3), 1e-3);
+      plant.drive(o);
     }
     return a.output();
   };
@@ -342,17 +352,15 @@ TEST(AdasCore, HitchMessagesInBurstsAreNotAStuckSensor) {
   AdasParams p = fastParams();
   p.hitch_timeout = 0.3;
   AdasTransform a(v, p);
-  const auriga_trailers::TrailerChain chain(v);
-  auriga_trailers::ChainIntegrator integ(chain);
-  auriga_trailers::TractorActuator act(v.tractor);
-  auriga_trailers::ChainState s{{0, 0, 0}, {0, 0}};
+  Plant plant(v);
+  auto& s = plant.s;
   double t = start(a, -1);
   for (int k = 0; k < 1000; ++k, t += 0.01) {  // 10 s
     a.setControls({t, 30 * kDeg, 0.5, -1});
     if (k % 25 == 0) a.setHitchAngles(t, s.beta);
     const AdasOutput& o = a.step(t);
     ASSERT_FALSE(o.stopped) << "t = " << t << ": " << o.detail;
-    for (int j = 0; j < 10; ++j) integ.step(s, act.step(o.cmd, 1e-3), 1e-3);
+    plant.drive(o);
   }
 }
 
