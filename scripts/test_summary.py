@@ -9,8 +9,22 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 
+def why(case):
+    """The first line of a failed case's message (what CI's log tail must show), at most 300 chars."""
+    for c in case:
+        if c.tag in ("failure", "error"):
+            text = (c.get("message") or c.text or "").strip()
+            lines = [l.strip() for l in text.splitlines() if l.strip()]
+            if not lines:
+                return ""
+            # a Python traceback ends with the assertion; a gtest failure starts with its place
+            return (lines[-1] if lines[0].startswith("Traceback") else lines[0])[:300]
+    return ""
+
+
 def count(path):
-    """Returns (passed, failed, skipped, failed_names) for one JUnit file."""
+    """Returns (passed, failed, skipped, failed_names) for one JUnit file; a failed name says the
+    file (which test of which package) and why."""
     root = ET.parse(path).getroot()
     passed = failed = skipped = 0
     names = []
@@ -18,7 +32,9 @@ def count(path):
         outcome = [c.tag for c in case if c.tag in ("failure", "error", "skipped")]
         if "failure" in outcome or "error" in outcome:
             failed += 1
-            names.append(f"{case.get('classname', '?')}.{case.get('name', '?')}")
+            reason = why(case)
+            names.append(f"{path.parent.name}/{path.name}: {case.get('classname', '?')}.{case.get('name', '?')}"
+                         + (f": {reason}" if reason else ""))
         elif "skipped" in outcome:
             skipped += 1
         else:
