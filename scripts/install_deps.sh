@@ -8,7 +8,7 @@ PACKAGES=(
   build-essential cmake catkin clang-format
   # ROS 1 (Debian's own packages)
   ros-desktop-dev python3-rostest python3-roslaunch python3-rosbag librosbag-dev
-  libnodelet-dev libtf2-ros-dev libtf2-geometry-msgs-dev libcv-bridge-dev topic-tools
+  libnodelet-dev libtf2-ros-dev libtf2-geometry-msgs-dev libcv-bridge-dev topic-tools libtopic-tools-dev
   libimage-transport-dev ros-robot-state-publisher
   # libraries
   libmrpt-dev libmrpt-ros1bridge-dev libopencv-dev libeigen3-dev libyaml-cpp-dev

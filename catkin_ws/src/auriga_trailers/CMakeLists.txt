@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  rosgraph_msgs image_transport tf2_msgs)
+  rosgraph_msgs image_transport tf2_msgs topic_tools)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
 
@@ -136,6 +136,8 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   add_rostest(test/sim_off_off.test DEPENDENCIES test_simulator_ros)
   add_rostest(test/sim_bad_files.test)
+  # the lockstep waits for every topic of the control loop, and lets a lost one go
+  add_rostest(test/sim_lockstep.test)
   # the recorder keeps up with every sensor at full rate in real time (zero messages lost)
   add_rostest(test/record_full_rate.test)
 

@@ -25,6 +25,7 @@
   <depend>rosgraph_msgs</depend>
   <depend>image_transport</depend>
   <depend>tf2_msgs</depend>
+  <depend>topic_tools</depend>
   <build_depend>yaml-cpp</build_depend>
   <exec_depend>yaml-cpp</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>

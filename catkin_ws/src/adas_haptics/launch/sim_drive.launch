@@ -15,6 +15,11 @@
   <arg name="rate" default="3.0" doc="real-time factor of the simulation"/>
   <arg name="seed" default="1"/>
   <arg name="cmd_sync" default="0.03" doc="[s] lockstep of the simulator with /cmd_vel (0 = off)"/>
+  <!-- The whole control loop is in the lockstep (simulated driver -> wheel -> ADAS -> simulator):
+       a wheel or driver starved by a loaded machine is waited for, not a stale-wheel stop. -->
+  <arg name="sync_topics" default="[wheel/controls, wheel/driver_input]"
+       doc="topics besides /cmd_vel the lockstep waits for"/>
+  <arg name="cmd_sync_timeout" default="3.0" doc="[s of wall time] longest lockstep wait per topic"/>
   <arg name="adas_file" default="$(find auriga_trailers)/../../../config/adas/adas.yaml" doc="ADAS parameters"/>
   <arg name="wait_for_subscribers" default="[]" doc="topics one node must subscribe to before the simulation starts"/>
   <arg name="rviz" default="false"/>
@@ -35,6 +40,8 @@
     <arg name="rate" value="$(arg rate)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="cmd_sync" value="$(arg cmd_sync)"/>
+    <arg name="sync_topics" value="$(arg sync_topics)"/>
+    <arg name="cmd_sync_timeout" value="$(arg cmd_sync_timeout)"/>
     <arg name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="manager" value="sim_manager"/>

@@ -2,6 +2,7 @@
      roslaunch auriga_trailers simulation.launch vehicle:=auriga_off_on [world:=lane] [rviz:=true]
        [rate:=1.0] [seed:=1] [duration:=0] [sim:=default] [manager:=NAME] [map_odom:=true]
        [stats_file:=PATH] [wait_for_subscribers:="[/scan, /odom]"]
+       [cmd_sync:=0.03] [sync_topics:="[wheel/controls]"] [cmd_sync_timeout:=0.5]
      vehicle/world/sim: a name in config/vehicles|worlds|sim, or a path to a YAML file.
      rate: real-time factor (simulated s per wall s), 0 = as fast as possible (headless).
      Every node here runs on /clock (use_sim_time), which the simulator drives. -->
@@ -14,6 +15,10 @@
   <arg name="seed" default="1"/>
   <!-- lockstep with the controller on /cmd_vel: at most this far ahead [s]; 0 = off -->
   <arg name="cmd_sync" default="0.0"/>
+  <!-- more topics of the control loop the lockstep waits for (by arrival), e.g. the wheel's -->
+  <arg name="sync_topics" default="[]"/>
+  <!-- [s of wall time] longest lockstep wait; past it that topic counts as lost until it is back -->
+  <arg name="cmd_sync_timeout" default="0.5"/>
   <!-- start pose: world (the world file's) or lane_end (to drive the lane back forwards) -->
   <arg name="start" default="world"/>
   <!-- simulated seconds before the simulator stops (and the launch with it); 0 = forever -->
@@ -44,6 +49,8 @@
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="cmd_sync" value="$(arg cmd_sync)"/>
+    <param name="cmd_sync_timeout" value="$(arg cmd_sync_timeout)"/>
+    <rosparam param="sync_topics" subst_value="true">$(arg sync_topics)</rosparam>
     <param name="start" value="$(arg start)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="stats_file" value="$(arg stats_file)"/>
@@ -57,6 +64,8 @@
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="cmd_sync" value="$(arg cmd_sync)"/>
+    <param name="cmd_sync_timeout" value="$(arg cmd_sync_timeout)"/>
+    <rosparam param="sync_topics" subst_value="true">$(arg sync_topics)</rosparam>
     <param name="start" value="$(arg start)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="stats_file" value="$(arg stats_file)"/>

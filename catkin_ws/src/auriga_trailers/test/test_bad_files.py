@@ -26,11 +26,16 @@ class BadFiles(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def run_sim(self, vehicle, world, sim=None, params=(), timeout=30):
+    def run_sim(self, vehicle, world, sim=None, params=(), timeout=30, lists=None):
+        """Runs simulator_node; `params` as _name:=value arguments, `lists` ({name: YAML}) set on
+        the master first (roscpp's _name:=value arguments cannot be lists)."""
         here = os.path.dirname(os.path.abspath(__file__))
         config = os.path.join(rospkg.RosPack().get_path(PKG), "..", "..", "..", "config")
         BadFiles.runs += 1  # a name per run: private parameters stay on the master
-        name = "__name:=bad_sim_%d_%d" % (os.getpid(), self.runs)
+        node = "bad_sim_%d_%d" % (os.getpid(), self.runs)
+        name = "__name:=" + node
+        for key, value in (lists or {}).items():
+            subprocess.run(["rosparam", "set", "/%s/%s" % (node, key), value], check=True)
         args = ["rosrun", PKG, "simulator_node", name,
                 "_vehicle_file:=" + (vehicle if os.path.isabs(vehicle) else os.path.join(here, vehicle)),
                 "_world_file:=" + (world if os.path.isabs(world) else os.path.join(here, world)),
@@ -124,16 +129,19 @@ class BadFiles(unittest.TestCase):
             rc, out = self.run_sim(self.config("vehicles", "auriga_off_on.yaml"),
                                    self.config("worlds", "lane.yaml"),
                                    params=["_real_time_factor:=1", "_seed:=3", "_cmd_sync:=0.03",
-                                           "_start:=world", "_duration:=0", "_stats_file:="],
+                                           "_cmd_sync_timeout:=3.0", "_start:=world",
+                                           "_duration:=0", "_stats_file:="],
+                                   lists={"sync_topics": "[wheel/controls, wheel/driver_input]"},
                                    timeout=4)
             self.fail("the simulator exited (%d) with good files:\n%s" % (rc, out))
         except subprocess.TimeoutExpired:
             pass
 
     # --- private parameters (override the file) ---
-    def param_refused(self, param, *needles):
+    def param_refused(self, param, *needles, lists=None):
         rc, out = self.run_sim(self.config("vehicles", "auriga_off_on.yaml"),
-                               self.config("worlds", "lane.yaml"), params=[param], timeout=15)
+                               self.config("worlds", "lane.yaml"), params=[param] if param else [],
+                               timeout=15, lists=lists)
         self.assert_refused(rc, out, *needles)
 
     def test_param_real_time_factor_negative(self):
@@ -153,6 +161,13 @@ class BadFiles(unittest.TestCase):
 
     def test_param_cmd_sync_negative(self):
         self.param_refused("_cmd_sync:=-0.03", "'~cmd_sync'")
+
+    def test_param_sync_topics_not_a_list(self):
+        self.param_refused("_sync_topics:=wheel/controls", "sync_topics", "must be a list")
+
+    def test_param_sync_topics_cmd_vel_twice(self):
+        self.param_refused(None, "sync_topics", "'/cmd_vel' twice",
+                           lists={"sync_topics": "[wheel/controls, cmd_vel]"})
 
 
 if __name__ == "__main__":

@@ -12,8 +12,12 @@
 //   ~cmd_sync     (double, optional)  [s] lockstep with the controller: simulated time does not run
 //                 more than this ahead of the last /cmd_vel received (0 = off, the default), so a
 //                 controller slowed by a loaded machine is waited for instead of seeing stale data
-//   ~cmd_sync_timeout (double, optional) [s of wall time] longest wait per step (default 0.5); past
-//                 it the simulation goes on, so a real loss of commands is simulated as such
+//   ~sync_topics  (string list, optional) more topics of the control loop that the lockstep waits
+//                 for in the same way, by arrival (any type; e.g. wheel/controls and
+//                 wheel/driver_input, so that a starved wheel or driver is not a stale-wheel stop)
+//   ~cmd_sync_timeout (double, optional) [s of wall time] longest wait (default 0.5); past it the
+//                 simulation goes on without waiting for that topic until it arrives again, so a
+//                 real loss of commands is simulated as such
 //   ~duration     (double, optional)  overrides simulation.duration [s] (0 = forever)
 //   ~wait_for_subscribers (string list, optional) topics of the simulator (e.g. /scan,
 //                 /front_camera/image_raw): the first step waits until one node (a recorder that
@@ -40,6 +44,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <topic_tools/shape_shifter.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 
 #include <algorithm>
@@ -80,6 +85,14 @@ class SimulatorNodelet : public nodelet::Nodelet {
   }
 
  private:
+  /// One topic of the lockstep: when it last arrived [s of simulated time]; `ever` once it has
+  /// (nothing is waited for before), `lost` after a wait timed out (until it arrives again).
+  struct SyncChannel {
+    std::string topic;
+    double last = 0.0;
+    bool ever = false, lost = false;
+  };
+
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
@@ -132,6 +145,19 @@ class SimulatorNodelet : public nodelet::Nodelet {
           !pnh.getParam("wait_for_subscribers", wait_names_))
         throw ConfigError("parameter '" + pnh.resolveName("wait_for_subscribers") +
                           "' must be a list of topic names");
+      std::vector<std::string> sync_topics;
+      if (pnh.hasParam("sync_topics") && !pnh.getParam("sync_topics", sync_topics))
+        throw ConfigError("parameter '" + pnh.resolveName("sync_topics") +
+                          "' must be a list of topic names");
+      sync_.assign(1, SyncChannel{nh.resolveName("cmd_vel")});
+      for (const auto& name : sync_topics) {
+        const std::string topic = nh.resolveName(name);
+        if (std::any_of(sync_.begin(), sync_.end(),
+                        [&](const SyncChannel& c) { return c.topic == topic; }))
+          throw ConfigError("parameter '" + pnh.resolveName("sync_topics") + "' names '" + topic +
+                            "' twice (cmd_vel is always waited for)");
+        sync_.push_back(SyncChannel{topic});
+      }
       cmd_sync_ = 0.0;
       cmd_sync_timeout_ = 0.5;
       number("cmd_sync", cmd_sync_);
@@ -184,6 +210,20 @@ class SimulatorNodelet : public nodelet::Nodelet {
           nh.advertise<nav_msgs::Odometry>("ground_truth/" + sim_ros::unitFrame(u), 100));
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCmd, this,
                             ros::TransportHints().tcpNoDelay());
+    if (cmd_sync_ > 0) {
+      for (std::size_t i = 1; i < sync_.size(); ++i)
+        sync_subs_.push_back(nh.subscribe<topic_tools::ShapeShifter>(
+            sync_[i].topic, 10,
+            [this, i](const topic_tools::ShapeShifter::ConstPtr&) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              arrived(i);
+            },
+            ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+      std::string names;
+      for (const auto& c : sync_) names += (names.empty() ? "" : ", ") + c.topic;
+      NODELET_INFO("simulator: lockstep within %.3f s of %s (waits up to %.1f s of wall time)",
+                   cmd_sync_, names.c_str(), cmd_sync_timeout_);
+    }
 #ifdef AURIGA_WITH_CAMERA
     image_transport::ImageTransport it(nh);
     const char* names[2] = {"front_camera", "rear_camera"};
@@ -233,8 +273,25 @@ class SimulatorNodelet : public nodelet::Nodelet {
     pending_cmd_ = c;
     pending_stamp_ = sim_time_.load();
     has_cmd_ = true;
-    ever_cmd_ = true;
+    arrived(0);
+  }
+
+  /// A message of lockstep channel i arrived (mutex_ held).
+  void arrived(std::size_t i) {
+    SyncChannel& c = sync_[i];
+    c.last = sim_time_.load();
+    c.ever = true;
+    if (c.lost) {
+      c.lost = false;
+      NODELET_INFO("simulator: lockstep: %s is back, waited for again", c.topic.c_str());
+    }
     cmd_cv_.notify_all();
+  }
+
+  /// Whether simulated time `t` is more than cmd_sync_ ahead of a channel that is waited for: one
+  /// that has arrived once and is not lost (mutex_ held).
+  bool aheadOf(const SyncChannel& c, double t) const {
+    return c.ever && !c.lost && t - c.last > cmd_sync_;
   }
 
 #ifdef AURIGA_WITH_CAMERA
@@ -404,10 +461,20 @@ class SimulatorNodelet : public nodelet::Nodelet {
       if (cmd_sync_ > 0) {
         // Lockstep: wait (wall time, bounded) for the controller to catch up with the clock.
         std::unique_lock<std::mutex> lock(mutex_);
-        if (ever_cmd_ && t - pending_stamp_ > cmd_sync_) {
-          cmd_cv_.wait_for(lock, std::chrono::duration<double>(cmd_sync_timeout_), [&] {
-            return !running_ || sim_time_.load() - pending_stamp_ <= 0.0 || has_cmd_;
-          });
+        auto behind = [&] {
+          return std::any_of(sync_.begin(), sync_.end(),
+                             [&](const SyncChannel& c) { return aheadOf(c, t); });
+        };
+        if (behind() && !cmd_cv_.wait_for(lock, std::chrono::duration<double>(cmd_sync_timeout_),
+                                          [&] { return !running_ || !behind(); })) {
+          for (auto& c : sync_) {
+            if (!aheadOf(c, t)) continue;
+            c.lost = true;
+            NODELET_WARN(
+                "simulator: lockstep: nothing on %s for %.1f s of wall time (%.3f s of "
+                "simulated time): simulating on without waiting for it until it is back",
+                c.topic.c_str(), cmd_sync_timeout_, t - c.last);
+          }
         }
       }
       if (rtf > 0) {
@@ -536,7 +603,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   Twist2D pending_cmd_;
   double pending_stamp_ = 0.0;
-  bool has_cmd_ = false, ever_cmd_ = false;
+  bool has_cmd_ = false;
+  std::vector<SyncChannel> sync_;  // [0] is /cmd_vel; guarded by mutex_
+  std::vector<ros::Subscriber> sync_subs_;
   std::condition_variable cmd_cv_;
   double cmd_sync_ = 0.0, cmd_sync_timeout_ = 0.5;
   std::atomic<double> sim_time_{0.0};
