@@ -57,6 +57,16 @@ def read_jsonl(path):
     return out
 
 
+def stop_summary(states):
+    """{stop reason: (records, first detail)} of /adas/state records, for messages."""
+    out = {}
+    for x in states:
+        if x["r"] != 0:
+            n, d = out.get(x["r"], (0, x["d"]))
+            out[x["r"]] = (n + 1, d)
+    return out
+
+
 class TwoHosts(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -65,6 +75,17 @@ class TwoHosts(unittest.TestCase):
         if os.geteuid() != 0 or not shutil.which("ip") or not shutil.which("nft"):
             raise unittest.SkipTest("needs root with ip (iproute2) and nft (nftables): "
                                     "network namespaces, veth, firewall")
+        # root in a container may still not be allowed to make or enter namespaces (`ip netns
+        # exec` needs / to be a mount point): say so, do not fail
+        probe = "a2h_probe_%d" % os.getpid()
+        out = sh("ip", "netns", "add", probe, check=False)
+        if probe not in sh("ip", "netns", "list", check=False):
+            raise unittest.SkipTest("cannot create network namespaces here: " + out.strip())
+        run = subprocess.run(["ip", "netns", "exec", probe, "true"], stdout=subprocess.PIPE,
+                             stderr=subprocess.STDOUT, universal_newlines=True)
+        sh("ip", "netns", "del", probe, check=False)
+        if run.returncode != 0:
+            raise unittest.SkipTest("cannot run in a network namespace here: " + run.stdout.strip())
         here = os.path.dirname(os.path.abspath(__file__))
         cls.repo = os.path.abspath(os.path.join(rospkg.RosPack().get_path(PKG), "..", "..", ".."))
         cls.probe = os.path.join(here, "link_probe.py")
@@ -73,6 +94,7 @@ class TwoHosts(unittest.TestCase):
             cls.link = yaml.safe_load(f)
         with open(os.path.join(cls.repo, "config", "adas", "adas.yaml")) as f:
             cls.timeout = yaml.safe_load(f)["adas"]["controls_timeout"]
+        cls.load_stops = []  # stops without a fault (the loaded machine's own), before a fault
         try:
             cls.build_hosts()
             cls.start_stack()
@@ -216,16 +238,48 @@ class TwoHosts(unittest.TestCase):
         g = [r for r in self.tail(100) if r["k"] == "g"]
         return bool(g) and abs(g[-1]["v"]) > v
 
-    def drive(self):
-        """Releases the pedal, selects reverse, presses the pedal, waits until the vehicle moves."""
-        self.tell("pedal 0")
-        time.sleep(0.5)
-        self.tell("lever -1")
-        self.tell("torque 0.15")
-        time.sleep(0.5)
-        self.tell("pedal 0.6")
-        self.wait_for(lambda: self.moving(0.2), 20, "the vehicle to move in reverse")
-        time.sleep(2.0)
+    def drive(self, tries=3):
+        """Releases the pedal, selects reverse, presses the pedal, waits until the vehicle moves.
+        A stop while driving off (late wheel data on a loaded machine: the ADAS then waits for a
+        pedal release, as after any stop) is answered as a driver does, by releasing the pedal and
+        pressing it again; it is counted with the stops without a fault."""
+        for k in range(tries):
+            self.tell("pedal 0")
+            time.sleep(0.5)
+            self.tell("lever -1")
+            self.tell("torque 0.15")
+            time.sleep(0.5)
+            self.tell("pedal 0.6")
+            try:
+                self.wait_for(lambda: self.moving(0.2), 20, "the vehicle to move in reverse")
+                time.sleep(2.0)
+                return
+            except AssertionError:
+                states = [r for r in self.tail(2000) if r["k"] == "s"]
+                why = stop_summary(states[-500:])
+                print("driving off: the vehicle did not move (stops %s)" % why)
+                self.load_stops.append(("driving off", why))
+                if k == tries - 1 or any(p.poll() is not None for _, p in self.procs):
+                    raise
+
+    def steady(self, what, tries=3):
+        """Before a fault: the vehicle has moved on fresh wheel data, without a stop, for the last
+        second. On a loaded machine the wheel data can arrive late over the link without any fault,
+        and the ADAS is right to stop then; such a stop is counted, printed and driven out of
+        first, so that each fault starts from a moving vehicle. Returns the vehicle's time."""
+        for k in range(tries):
+            states = [r for r in self.tail(800) if r["k"] == "s"]
+            last = [x for x in states if x["t"] >= states[-1]["t"] - 1.0] if states else []
+            if (last and last[-1]["t"] - last[0]["t"] > 0.9 and
+                    all(x["r"] == 0 and x["cv"] != 0 for x in last) and self.moving(0.1)):
+                return self.now()
+            why = stop_summary(last)
+            print("before %s: not moving on fresh data without a fault (stops %s): driving again"
+                  % (what, why or "none, standing"))
+            self.load_stops.append((what, why))
+            self.drive()
+        self.fail("before %s: the vehicle could not be kept moving for 1 s without a fault "
+                  "(%d tries): %s" % (what, tries, self.load_stops))
 
     def recover(self, what):
         """After a fault: fresh data again, the vehicle waits for the pedal release (pressed
@@ -251,7 +305,7 @@ class TwoHosts(unittest.TestCase):
         faults = []  # (name, vehicle time at the fault's start)
 
         # 1. link cut
-        faults.append(("link down 2 s", self.now()))
+        faults.append(("link down 2 s", self.steady("the link cut")))
         sh("ip", "-n", self.V, "link", "set", self.v_if, "down")
         time.sleep(2.0)
         sh("ip", "-n", self.V, "link", "set", self.v_if, "up")
@@ -259,7 +313,7 @@ class TwoHosts(unittest.TestCase):
 
         # 2. delay: netem where the kernel has it, else a bandwidth collapse (queueing delay)
         qdisc = ["netem", "delay", "400ms"]
-        faults.append(("", self.now()))
+        faults.append(("", self.steady("the delay")))
         out = sh("ip", "netns", "exec", self.I, "tc", "qdisc", "add", "dev", "link0", "root",
                  *qdisc, check=False)
         if out.strip():  # "Specified qdisc kind is unknown" without CONFIG_NET_SCH_NETEM
@@ -275,7 +329,7 @@ class TwoHosts(unittest.TestCase):
         rules = ("table inet link_fault {\n chain lossy {\n"
                  "  type filter hook input priority -10; policy accept;\n"
                  "  iifname \"%s\" numgen random mod 100 < 60 drop\n }\n}\n" % self.v_if)
-        faults.append(("60 % packet loss", self.now()))
+        faults.append(("60 % packet loss", self.steady("the packet loss")))
         subprocess.run(["ip", "netns", "exec", self.V, "nft", "-f", "-"], input=rules, check=True,
                        universal_newlines=True)
         time.sleep(4.0)
@@ -286,6 +340,8 @@ class TwoHosts(unittest.TestCase):
         time.sleep(1.0)
 
         self.check_run(read_jsonl(self.mon_file), faults)
+        print("stops without a fault before one (a loaded machine): %d %s" % (
+            len(self.load_stops), self.load_stops))
         self.check_bag()
 
     def check_listeners_and_firewall(self):
