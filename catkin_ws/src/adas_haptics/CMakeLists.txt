@@ -88,13 +88,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_constant_reverse ${catkin_LIBRARIES})
   add_dependencies(test_constant_reverse ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
-  # two hosts in network namespaces (root): vehicle computer + interface PC, link faults
-  # Two hosts in network namespaces (root): flaky under the load of the full suite on 2 cores
-  # (a phase sometimes finds the vehicle already stopped), so outside `make test` until fixed;
-  # run it with `make test-two-hosts` or `rostest adas_haptics two_hosts.test`.
-  if(DEFINED ENV{ADAS_TWO_HOSTS_TEST})
-    add_rostest(test/two_hosts.test)
-  endif()
+  # two hosts in network namespaces (root): vehicle computer + interface PC, link faults; it
+  # skips, saying why, where namespaces cannot be made or entered (not root, a container)
+  add_rostest(test/two_hosts.test)
   # bad configuration files and parameters: every nodelet refuses to start, naming the field
   add_rostest(test/bad_config.test)
   # sensor faults injected by the simulator (test/faults/*.yaml): stop, cause, numbers
