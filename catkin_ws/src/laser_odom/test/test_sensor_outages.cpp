@@ -245,96 +245,97 @@ TEST(SensorOutages, Setup) {
   EXPECT_GT(std::hypot(b.x - a.x, b.y - a.y), 0.3);
 }
 
+namespace {
+/// What one outage did to laser_odom's output (receipt times for the statuses).
+struct OutageFigures {
+  std::string warn, back;  ///< the statuses that said so
+  double detect{0}, resumed{0};
+  double gap_stamps{0};    ///< largest gap of /laser_odom/odom's stamps around the outage
+  double silent{0};        ///< largest gap of its receipt times until the warning
+  double gap_received{0};  ///< ... from the warning to the end of the outage
+  double gap_tf{0};        ///< largest gap of map -> odom from the warning to the end
+  double before{0}, during{0}, after{0};  ///< largest position errors [m]
+  int n_during{0};
+};
+
+/// Measures `o`: the warning starting with `warn_prefix`, the end with `back_prefix`, errors
+/// after it up to `after_until`; fails (returns false) when a status is missing.
+bool measure(const Outage& o, const std::string& warn_prefix, const std::string& back_prefix,
+             double after_until, OutageFigures& f) {
+  const double t_warn = statusTime(warn_prefix, o.start, &f.warn);
+  const double t_back = statusTime(back_prefix, o.start, &f.back);
+  EXPECT_GT(t_warn, 0.0) << "no " << warn_prefix << " status after the outage began:\n"
+                         << statusLog();
+  EXPECT_GT(t_back, 0.0) << "no '" << back_prefix << "' status:\n" << statusLog();
+  if (t_warn < 0 || t_back < 0) return false;
+  f.detect = t_warn - o.start;
+  f.resumed = t_back - o.end();
+  f.gap_stamps = maxStep(estStamps(), o.start - 1.0, o.end() + 1.0);
+  f.silent = maxStep(data.est_received, o.start - 1.0, t_warn);
+  f.gap_received = maxStep(data.est_received, t_warn + 1e-3, o.end());
+  f.gap_tf = maxStep(data.map_odom, t_warn + 1e-3, o.end());
+  f.before = maxError(o.start - 2.0, o.start);
+  f.during = maxError(o.start, o.end(), &f.n_during);
+  f.after = maxError(o.end() + 0.5, after_until);
+  return true;
+}
+
+/// The assertions both outages share; `timeout` is the one that finds it, `min_poses` the
+/// poses expected during it (from the sensor still running), `max_during` its error bound.
+void expectCommon(const OutageFigures& f, double timeout, int min_poses, double max_during) {
+  for (const auto& [k, v] : {std::pair<const char*, double>{"detect_s", f.detect},
+                             {"back_s", f.resumed},
+                             {"gap_stamps_s", f.gap_stamps},
+                             {"gap_received_s", f.gap_received},
+                             {"error_during_m", f.during},
+                             {"error_after_m", f.after}})
+    ::testing::Test::RecordProperty(k, std::to_string(v));  // into the JUnit file
+  EXPECT_GE(f.detect, timeout - 0.05);
+  EXPECT_LE(f.detect, timeout + cfg.max_detect_margin);
+  EXPECT_LE(f.resumed, cfg.max_back);
+  EXPECT_GT(f.n_during, min_poses);
+  EXPECT_LE(f.gap_stamps, cfg.max_gap);
+  EXPECT_LE(f.gap_received, cfg.max_gap);
+  EXPECT_LE(f.gap_tf, cfg.max_gap);
+  EXPECT_LE(f.before, cfg.max_error_before);
+  EXPECT_LE(f.during, max_during);
+  EXPECT_LE(f.silent, timeout + cfg.max_detect_margin);
+  EXPECT_LE(f.after, cfg.max_error_after);
+}
+
+std::ostream& operator<<(std::ostream& os, const OutageFigures& f) {
+  return os << "'" << f.warn << "' after " << f.detect << " s; '" << f.back << "' " << f.resumed
+            << " s after its end; " << f.n_during
+            << " poses during it; largest gap of /laser_odom/odom " << f.gap_stamps
+            << " s (stamps), received: " << f.silent << " s until the warning, then "
+            << f.gap_received << " s; of map->odom " << f.gap_tf << " s; position error before "
+            << f.before << " m, during " << f.during << " m, after " << f.after << " m";
+}
+}  // namespace
+
 TEST(SensorOutages, ScanOutage) {
-  std::string warn, back;
-  const double t_warn = statusTime("ODOM_ONLY", cfg.scan.start, &warn);
-  const double t_back = statusTime("OK: scans back after", cfg.scan.start, &back);
-  ASSERT_GT(t_warn, 0.0) << "no ODOM_ONLY status after the laser went silent:\n" << statusLog();
-  ASSERT_GT(t_back, 0.0) << "no 'scans back' status:\n" << statusLog();
-  const double detect = t_warn - cfg.scan.start, resumed = t_back - cfg.scan.end();
-  const double gap_stamps = maxStep(estStamps(), cfg.scan.start - 1.0, cfg.scan.end() + 1.0);
   // receipt times: silent until the warning (scan_timeout), then published all through it
-  const double silent = maxStep(data.est_received, cfg.scan.start - 1.0, t_warn);
-  const double gap_received = maxStep(data.est_received, t_warn + 1e-3, cfg.scan.end());
-  const double gap_tf = maxStep(data.map_odom, t_warn + 1e-3, cfg.scan.end());
-  int n_during = 0;
-  const double before = maxError(cfg.scan.start - 2.0, cfg.scan.start);
-  const double during = maxError(cfg.scan.start, cfg.scan.end(), &n_during);
+  OutageFigures f;
+  ASSERT_TRUE(measure(cfg.scan, "ODOM_ONLY", "OK: scans back after", cfg.odom.start, f));
   const double at_end = maxError(cfg.scan.end() - 0.1, cfg.scan.end());
-  const double after = maxError(cfg.scan.end() + 0.5, cfg.odom.start);
   const double drift = odometryDrift(cfg.scan.start, cfg.scan.end());
   std::cout << std::fixed << std::setprecision(3) << "[outages] scan outage " << cfg.scan.duration
-            << " s at t=" << cfg.scan.start << ": '" << warn << "' after " << detect << " s; '"
-            << back << "' " << resumed << " s after its end; " << n_during
-            << " poses during it; largest gap of /laser_odom/odom " << gap_stamps
-            << " s (stamps), received: " << silent << " s until ODOM_ONLY, then " << gap_received
-            << " s; of map->odom " << gap_tf << " s; position error before " << before
-            << " m, during " << during << " m (at its end " << at_end
-            << " m; odometry alone from the true pose: " << drift << " m), after " << after << " m"
-            << std::endl;
-  for (const auto& [k, v] : {std::pair<const char*, double>{"detect_s", detect},
-                             {"back_s", resumed},
-                             {"gap_stamps_s", gap_stamps},
-                             {"gap_received_s", gap_received},
-                             {"error_during_m", during},
-                             {"odometry_drift_m", drift},
-                             {"error_after_m", after}})
-    RecordProperty(k, std::to_string(v));  // into the JUnit file
-  EXPECT_GE(detect, cfg.scan_timeout - 0.05);
-  EXPECT_LE(detect, cfg.scan_timeout + cfg.max_detect_margin);
-  EXPECT_LE(resumed, cfg.max_back);
-  EXPECT_GT(n_during, static_cast<int>(20.0 * cfg.scan.duration));  // /odom at 33 Hz
-  EXPECT_LE(gap_stamps, cfg.max_gap);
-  EXPECT_LE(gap_received, cfg.max_gap);
-  EXPECT_LE(gap_tf, cfg.max_gap);
-  EXPECT_LE(before, cfg.max_error_before);
-  EXPECT_LE(during, cfg.max_error_during_scan);
-  EXPECT_LE(during, drift + 0.02) << "dead reckoning worse than odometry alone";
-  EXPECT_LE(silent, cfg.scan_timeout + cfg.max_detect_margin);
-  EXPECT_LE(after, cfg.max_error_after);
+            << " s at t=" << cfg.scan.start << ": " << f << " (at its end " << at_end
+            << " m; odometry alone from the true pose: " << drift << " m)" << std::endl;
+  RecordProperty("odometry_drift_m", std::to_string(drift));
+  expectCommon(f, cfg.scan_timeout, static_cast<int>(20.0 * cfg.scan.duration),
+               cfg.max_error_during_scan);  // /odom at 33 Hz
+  EXPECT_LE(f.during, drift + 0.02) << "dead reckoning worse than odometry alone";
 }
 
 TEST(SensorOutages, OdomOutage) {
-  std::string warn, back;
-  const double t_warn = statusTime("ICP_ONLY", cfg.odom.start, &warn);
-  const double t_back = statusTime("OK: odometry back after", cfg.odom.start, &back);
-  ASSERT_GT(t_warn, 0.0) << "no ICP_ONLY status after odometry went silent:\n" << statusLog();
-  ASSERT_GT(t_back, 0.0) << "no 'odometry back' status:\n" << statusLog();
-  const double detect = t_warn - cfg.odom.start, resumed = t_back - cfg.odom.end();
-  const double gap_stamps = maxStep(estStamps(), cfg.odom.start - 1.0, cfg.odom.end() + 1.0);
   // receipt times: the scans wait for odometry until the warning, then are matched as they come
-  const double silent = maxStep(data.est_received, cfg.odom.start - 1.0, t_warn);
-  const double gap_received = maxStep(data.est_received, t_warn + 1e-3, cfg.odom.end());
-  const double gap_tf = maxStep(data.map_odom, t_warn + 1e-3, cfg.odom.end());
-  int n_during = 0;
-  const double before = maxError(cfg.odom.start - 2.0, cfg.odom.start);
-  const double during = maxError(cfg.odom.start, cfg.odom.end(), &n_during);
-  const double after = maxError(cfg.odom.end() + 0.5, cfg.end_time);
+  OutageFigures f;
+  ASSERT_TRUE(measure(cfg.odom, "ICP_ONLY", "OK: odometry back after", cfg.end_time, f));
   std::cout << std::fixed << std::setprecision(3) << "[outages] odom outage " << cfg.odom.duration
-            << " s at t=" << cfg.odom.start << ": '" << warn << "' after " << detect << " s; '"
-            << back << "' " << resumed << " s after its end; " << n_during
-            << " poses during it; largest gap of /laser_odom/odom " << gap_stamps
-            << " s (stamps), received: " << silent << " s until ICP_ONLY, then " << gap_received
-            << " s; of map->odom " << gap_tf << " s; position error before " << before
-            << " m, during " << during << " m, after " << after << " m" << std::endl;
-  for (const auto& [k, v] : {std::pair<const char*, double>{"detect_s", detect},
-                             {"back_s", resumed},
-                             {"gap_stamps_s", gap_stamps},
-                             {"gap_received_s", gap_received},
-                             {"error_during_m", during},
-                             {"error_after_m", after}})
-    RecordProperty(k, std::to_string(v));
-  EXPECT_GE(detect, cfg.odom_timeout - 0.05);
-  EXPECT_LE(detect, cfg.odom_timeout + cfg.max_detect_margin);
-  EXPECT_LE(resumed, cfg.max_back);
-  EXPECT_GT(n_during, static_cast<int>(25.0 * cfg.odom.duration));  // /scan at 37.5 Hz
-  EXPECT_LE(gap_stamps, cfg.max_gap);
-  EXPECT_LE(gap_received, cfg.max_gap);
-  EXPECT_LE(gap_tf, cfg.max_gap);
-  EXPECT_LE(before, cfg.max_error_before);
-  EXPECT_LE(during, cfg.max_error_during_odom);
-  EXPECT_LE(silent, cfg.odom_timeout + cfg.max_detect_margin);
-  EXPECT_LE(after, cfg.max_error_after);
+            << " s at t=" << cfg.odom.start << ": " << f << std::endl;
+  expectCommon(f, cfg.odom_timeout, static_cast<int>(25.0 * cfg.odom.duration),
+               cfg.max_error_during_odom);  // /scan at 37.5 Hz
 }
 
 TEST(SensorOutages, RecordKeepsItsGridAndNothingElseWentWrong) {
