@@ -20,6 +20,7 @@
   <arg name="sync_topics" default="[wheel/controls, wheel/driver_input]"
        doc="topics besides /cmd_vel the lockstep waits for"/>
   <arg name="cmd_sync_timeout" default="3.0" doc="[s of wall time] longest lockstep wait per topic"/>
+  <arg name="sync_outputs" default="[]" doc="consumers' outputs the lockstep waits for within 0.3 s (laser_odom/odom)"/>
   <arg name="adas_file" default="$(find auriga_trailers)/../../../config/adas/adas.yaml" doc="ADAS parameters"/>
   <arg name="wait_for_subscribers" default="[]" doc="topics one node must subscribe to before the simulation starts"/>
   <arg name="rviz" default="false"/>
@@ -42,6 +43,7 @@
     <arg name="cmd_sync" value="$(arg cmd_sync)"/>
     <arg name="sync_topics" value="$(arg sync_topics)"/>
     <arg name="cmd_sync_timeout" value="$(arg cmd_sync_timeout)"/>
+    <arg name="sync_outputs" value="$(arg sync_outputs)"/>
     <arg name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="manager" value="sim_manager"/>

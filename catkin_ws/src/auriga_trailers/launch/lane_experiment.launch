@@ -37,6 +37,8 @@
     <!-- the driver waits until laser_odom runs, so that its map starts at the true start pose -->
     <arg name="start_delay" value="5.0"/>
     <arg name="map_odom" value="$(eval not laser_odom)"/>
+    <!-- laser_odom in the lockstep too: on a loaded machine it must not fall behind the run -->
+    <arg name="sync_outputs" value="$(eval '[laser_odom/odom]' if laser_odom else '[]')"/>
   </include>
 
   <!-- JPEG copies of both cameras at 2 Hz, half size, for the bag -->

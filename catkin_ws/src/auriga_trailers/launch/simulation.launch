@@ -3,6 +3,7 @@
        [rate:=1.0] [seed:=1] [duration:=0] [sim:=default] [manager:=NAME] [map_odom:=true]
        [stats_file:=PATH] [wait_for_subscribers:="[/scan, /odom]"]
        [cmd_sync:=0.03] [sync_topics:="[wheel/controls]"] [cmd_sync_timeout:=0.5]
+       [sync_outputs:="[laser_odom/odom]"] [sync_outputs_window:=0.3]
      vehicle/world/sim: a name in config/vehicles|worlds|sim, or a path to a YAML file.
      rate: real-time factor (simulated s per wall s), 0 = as fast as possible (headless).
      Every node here runs on /clock (use_sim_time), which the simulator drives. -->
@@ -17,6 +18,9 @@
   <arg name="cmd_sync" default="0.0"/>
   <!-- more topics of the control loop the lockstep waits for (by arrival), e.g. the wheel's -->
   <arg name="sync_topics" default="[]"/>
+  <!-- outputs of consumers that lag by design (laser_odom/odom), waited for within their window -->
+  <arg name="sync_outputs" default="[]"/>
+  <arg name="sync_outputs_window" default="0.3"/>
   <!-- [s of wall time] longest lockstep wait; past it that topic counts as lost until it is back -->
   <arg name="cmd_sync_timeout" default="0.5"/>
   <!-- start pose: world (the world file's) or lane_end (to drive the lane back forwards) -->
@@ -51,6 +55,8 @@
     <param name="cmd_sync" value="$(arg cmd_sync)"/>
     <param name="cmd_sync_timeout" value="$(arg cmd_sync_timeout)"/>
     <rosparam param="sync_topics" subst_value="true">$(arg sync_topics)</rosparam>
+    <rosparam param="sync_outputs" subst_value="true">$(arg sync_outputs)</rosparam>
+    <param name="sync_outputs_window" value="$(arg sync_outputs_window)"/>
     <param name="start" value="$(arg start)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="stats_file" value="$(arg stats_file)"/>
@@ -66,6 +72,8 @@
     <param name="cmd_sync" value="$(arg cmd_sync)"/>
     <param name="cmd_sync_timeout" value="$(arg cmd_sync_timeout)"/>
     <rosparam param="sync_topics" subst_value="true">$(arg sync_topics)</rosparam>
+    <rosparam param="sync_outputs" subst_value="true">$(arg sync_outputs)</rosparam>
+    <param name="sync_outputs_window" value="$(arg sync_outputs_window)"/>
     <param name="start" value="$(arg start)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="stats_file" value="$(arg stats_file)"/>

@@ -9,7 +9,9 @@ in ~sync_topics) every 10 ms of wall time. Then:
   2. /probe back: simulated time runs again;
   3. /probe paused for longer than the timeout: the simulator waits for the timeout, then goes
      on without it (a real loss is simulated as such) and says so on /rosout;
-  4. /probe back: it says so, and a new short pause holds the clock again.
+  4. /probe back: it says so, and a new short pause holds the clock again;
+  5. /probe_out (in ~sync_outputs, a consumer's output) paused: the clock runs on to its own,
+     wider window (~sync_outputs_window) past it, and is held there.
 """
 import sys
 import threading
@@ -32,13 +34,17 @@ class Lockstep(unittest.TestCase):
         self.timeout = rospy.get_param("~cmd_sync_timeout")
         self.clock = 0.0
         self.logs = []
+        self.window = rospy.get_param("~sync_outputs_window")
         self.probe_on = True
         self.probe_clock = 0.0  # simulated time when the last probe was sent
+        self.out_on = True
+        self.out_clock = 0.0  # ... the last /probe_out
         self.lock = threading.Lock()
         rospy.Subscriber("/clock", Clock, self.on_clock)
         rospy.Subscriber("/rosout", Log, lambda m: self.logs.append(m.msg))
         self.cmd = rospy.Publisher("/cmd_vel", Twist, queue_size=10, tcp_nodelay=True)
         self.probe = rospy.Publisher("/probe", Empty, queue_size=10, tcp_nodelay=True)
+        self.out = rospy.Publisher("/probe_out", Empty, queue_size=10, tcp_nodelay=True)
         self.running = True
         self.thread = threading.Thread(target=self.loop)
         self.thread.start()
@@ -61,6 +67,9 @@ class Lockstep(unittest.TestCase):
             if self.probe_on:
                 self.probe_clock = self.now()
                 self.probe.publish(Empty())
+            if self.out_on:
+                self.out_clock = self.now()
+                self.out.publish(Empty())
             time.sleep(0.01)
 
     def advance(self, wall):
@@ -123,6 +132,20 @@ class Lockstep(unittest.TestCase):
         last = self.probe_clock
         self.advance(0.4 * self.timeout)
         self.assertLess(self.now() - last, self.sync + 0.03, "/probe not waited for again")
+
+        # 5. a consumer's output paused: held at its wider window past its last arrival
+        self.probe_on = True
+        time.sleep(0.5)
+        self.out_on = False
+        time.sleep(0.05)
+        last = self.out_clock
+        self.advance(0.4 * self.timeout)
+        ahead = self.now() - last
+        print("probe_out paused %.1f s: clock %.3f s past its last message (window %.3f)" % (
+            0.4 * self.timeout, ahead, self.window))
+        self.assertGreater(ahead, self.window - 0.05, "held before the output's window")
+        self.assertLess(ahead, self.window + 0.03, "the clock ran ahead of /probe_out")
+        self.out_on = True
 
 
 if __name__ == "__main__":

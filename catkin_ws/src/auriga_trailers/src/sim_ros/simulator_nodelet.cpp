@@ -15,6 +15,10 @@
 //   ~sync_topics  (string list, optional) more topics of the control loop that the lockstep waits
 //                 for in the same way, by arrival (any type; e.g. wheel/controls and
 //                 wheel/driver_input, so that a starved wheel or driver is not a stale-wheel stop)
+//   ~sync_outputs (string list, optional) outputs of consumers that lag the sensors by design (e.g.
+//                 laser_odom/odom, which waits for the odometry after each scan), waited for the
+//                 same way within ~sync_outputs_window [s] (default 0.3), so that they do not fall
+//                 behind a faster-than-real-time run on a loaded machine
 //   ~cmd_sync_timeout (double, optional) [s of wall time] longest wait (default 0.5); past it the
 //                 simulation goes on without waiting for that topic until it arrives again, so a
 //                 real loss of commands is simulated as such
@@ -89,6 +93,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   /// (nothing is waited for before), `lost` after a wait timed out (until it arrives again).
   struct SyncChannel {
     std::string topic;
+    double window = 0.0;  ///< [s] how far simulated time may run ahead of its last arrival
     double last = 0.0;
     bool ever = false, lost = false;
   };
@@ -145,19 +150,6 @@ class SimulatorNodelet : public nodelet::Nodelet {
           !pnh.getParam("wait_for_subscribers", wait_names_))
         throw ConfigError("parameter '" + pnh.resolveName("wait_for_subscribers") +
                           "' must be a list of topic names");
-      std::vector<std::string> sync_topics;
-      if (pnh.hasParam("sync_topics") && !pnh.getParam("sync_topics", sync_topics))
-        throw ConfigError("parameter '" + pnh.resolveName("sync_topics") +
-                          "' must be a list of topic names");
-      sync_.assign(1, SyncChannel{nh.resolveName("cmd_vel")});
-      for (const auto& name : sync_topics) {
-        const std::string topic = nh.resolveName(name);
-        if (std::any_of(sync_.begin(), sync_.end(),
-                        [&](const SyncChannel& c) { return c.topic == topic; }))
-          throw ConfigError("parameter '" + pnh.resolveName("sync_topics") + "' names '" + topic +
-                            "' twice (cmd_vel is always waited for)");
-        sync_.push_back(SyncChannel{topic});
-      }
       cmd_sync_ = 0.0;
       cmd_sync_timeout_ = 0.5;
       number("cmd_sync", cmd_sync_);
@@ -167,6 +159,27 @@ class SimulatorNodelet : public nodelet::Nodelet {
         throw ConfigError("parameters '~cmd_sync' = " + std::to_string(cmd_sync_) +
                           " (allowed [0, 1] s) / '~cmd_sync_timeout' = " +
                           std::to_string(cmd_sync_timeout_) + " (allowed (0, 10] s)");
+      double outputs_window = 0.3;
+      number("sync_outputs_window", outputs_window);
+      if (!(outputs_window > 0 && outputs_window <= 5))
+        throw ConfigError("parameter '" + pnh.resolveName("sync_outputs_window") + "' = " +
+                          std::to_string(outputs_window) + " is invalid: allowed (0, 5] s");
+      sync_.assign(1, SyncChannel{nh.resolveName("cmd_vel"), cmd_sync_});
+      for (const auto& [param, window] : {std::pair<const char*, double>{"sync_topics", cmd_sync_},
+                                          {"sync_outputs", outputs_window}}) {
+        std::vector<std::string> names;
+        if (pnh.hasParam(param) && !pnh.getParam(param, names))
+          throw ConfigError("parameter '" + pnh.resolveName(param) +
+                            "' must be a list of topic names");
+        for (const auto& name : names) {
+          const std::string topic = nh.resolveName(name);
+          if (std::any_of(sync_.begin(), sync_.end(),
+                          [&](const SyncChannel& c) { return c.topic == topic; }))
+            throw ConfigError("parameter '" + pnh.resolveName(param) + "' names '" + topic +
+                              "' twice (cmd_vel is always waited for)");
+          sync_.push_back(SyncChannel{topic, window});
+        }
+      }
       int seed;
       if (kind("seed", XmlRpc::XmlRpcValue::TypeInt, XmlRpc::XmlRpcValue::TypeInt, "an integer") &&
           pnh.getParam("seed", seed)) {
@@ -219,10 +232,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
               arrived(i);
             },
             ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
-      std::string names;
-      for (const auto& c : sync_) names += (names.empty() ? "" : ", ") + c.topic;
-      NODELET_INFO("simulator: lockstep within %.3f s of %s (waits up to %.1f s of wall time)",
-                   cmd_sync_, names.c_str(), cmd_sync_timeout_);
+      std::ostringstream names;
+      for (const auto& c : sync_)
+        names << (&c == &sync_.front() ? "" : ", ") << c.topic << " (" << c.window << " s)";
+      NODELET_INFO("simulator: lockstep within %s; waits up to %.1f s of wall time",
+                   names.str().c_str(), cmd_sync_timeout_);
     }
 #ifdef AURIGA_WITH_CAMERA
     image_transport::ImageTransport it(nh);
@@ -288,10 +302,10 @@ class SimulatorNodelet : public nodelet::Nodelet {
     cmd_cv_.notify_all();
   }
 
-  /// Whether simulated time `t` is more than cmd_sync_ ahead of a channel that is waited for: one
+  /// Whether simulated time `t` is more than its window ahead of a channel that is waited for: one
   /// that has arrived once and is not lost (mutex_ held).
   bool aheadOf(const SyncChannel& c, double t) const {
-    return c.ever && !c.lost && t - c.last > cmd_sync_;
+    return c.ever && !c.lost && t - c.last > c.window;
   }
 
 #ifdef AURIGA_WITH_CAMERA
