@@ -19,6 +19,9 @@
 //                 laser_odom/odom, which waits for the odometry after each scan), waited for the
 //                 same way within ~sync_outputs_window [s] (default 0.3), so that they do not fall
 //                 behind a faster-than-real-time run on a loaded machine
+//   ~start_timeout (double, optional) [s of wall time] with the lockstep on, the first step waits
+//                 up to this long (default 60) until /cmd_vel and every topic above has a
+//                 publisher, so that a run does not start before the nodes of its loop are loaded
 //   ~cmd_sync_timeout (double, optional) [s of wall time] longest wait (default 0.5); past it the
 //                 simulation goes on without waiting for that topic until it arrives again, so a
 //                 real loss of commands is simulated as such
@@ -159,6 +162,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
         throw ConfigError("parameters '~cmd_sync' = " + std::to_string(cmd_sync_) +
                           " (allowed [0, 1] s) / '~cmd_sync_timeout' = " +
                           std::to_string(cmd_sync_timeout_) + " (allowed (0, 10] s)");
+      start_timeout_ = 60.0;
+      number("start_timeout", start_timeout_);
+      if (!(start_timeout_ >= 0 && start_timeout_ <= 600))
+        throw ConfigError("parameter '" + pnh.resolveName("start_timeout") + "' = " +
+                          std::to_string(start_timeout_) + " is invalid: allowed [0, 600] s");
       double outputs_window = 0.3;
       number("sync_outputs_window", outputs_window);
       if (!(outputs_window > 0 && outputs_window <= 5))
@@ -397,6 +405,38 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
   }
 
+  /// Lockstep: before the first step, every topic of it has a publisher (its node is loaded), or
+  /// start_timeout_ has passed (then it says which are missing and starts all the same).
+  void waitForPublishers() {
+    if (!(cmd_sync_ > 0)) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto last_log = t0;
+    while (running_ && ros::ok()) {
+      std::string missing;
+      if (cmd_sub_.getNumPublishers() == 0) missing = sync_[0].topic;
+      for (std::size_t i = 1; i < sync_.size(); ++i)
+        if (sync_subs_[i - 1].getNumPublishers() == 0)
+          missing += (missing.empty() ? "" : ", ") + sync_[i].topic;
+      if (missing.empty()) {
+        NODELET_INFO("simulator: every topic of the lockstep has a publisher, starting");
+        return;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (now - t0 > std::chrono::duration<double>(start_timeout_)) {
+        NODELET_WARN(
+            "simulator: no publisher of %s after %.0f s of wall time: starting without "
+            "them (the lockstep waits for each once it has arrived)",
+            missing.c_str(), start_timeout_);
+        return;
+      }
+      if (now - last_log > std::chrono::seconds(5)) {
+        NODELET_INFO("simulator: waiting for a publisher of %s (lockstep)", missing.c_str());
+        last_log = now;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+
   /// Logs the published counts and writes ~stats_file.
   void reportStats() {
     NODELET_INFO_STREAM("simulator: published " << stats_.summary());
@@ -412,6 +452,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     const auto& p = sim_->params();
     const double rtf = p.simulation.real_time_factor;
     waitForSubscribers();
+    waitForPublishers();
     auto wall0 = std::chrono::steady_clock::now();
     const std::size_t n_units = sim_->vehicle().numTrailers() + 1;
     std::vector<Pose2D> map_poses(n_units);
@@ -621,7 +662,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::vector<SyncChannel> sync_;  // [0] is /cmd_vel; guarded by mutex_
   std::vector<ros::Subscriber> sync_subs_;
   std::condition_variable cmd_cv_;
-  double cmd_sync_ = 0.0, cmd_sync_timeout_ = 0.5;
+  double cmd_sync_ = 0.0, cmd_sync_timeout_ = 0.5, start_timeout_ = 60.0;
   std::atomic<double> sim_time_{0.0};
   std::atomic<bool> running_{false};
   std::vector<std::string> wait_names_;
