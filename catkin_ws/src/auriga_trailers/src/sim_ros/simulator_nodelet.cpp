@@ -218,17 +218,20 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
 
     const auto& p = sim_->params();
+    // Sensor queues hold about 2 s at the highest rates of config/sim (laser 75 Hz, cameras 12 Hz,
+    // 100 Hz streams): a subscriber stalled for less (a recorder on a loaded machine) loses nothing
+    // (with 20 scans and 2 frames, a 0.15 s stall of the recorder lost 10 scans and a frame each).
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("clock", 10);
-    odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
-    hitch_pub_ = nh.advertise<sensor_msgs::JointState>("hitch_angles", 100);
-    scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 20);
+    odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 100);
+    hitch_pub_ = nh.advertise<sensor_msgs::JointState>("hitch_angles", 200);
+    scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 150);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("ground_truth/path", 1, true);
-    tf_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 100);  // as tf2_ros::TransformBroadcaster
+    tf_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 200);  // as tf2_ros::TransformBroadcaster
     path_.header.frame_id = "map";
     for (std::size_t u = 0; u <= sim_->vehicle().numTrailers(); ++u)
       gt_pubs_.push_back(
-          nh.advertise<nav_msgs::Odometry>("ground_truth/" + sim_ros::unitFrame(u), 100));
+          nh.advertise<nav_msgs::Odometry>("ground_truth/" + sim_ros::unitFrame(u), 200));
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCmd, this,
                             ros::TransportHints().tcpNoDelay());
     if (cmd_sync_ > 0) {
@@ -250,7 +253,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     image_transport::ImageTransport it(nh);
     const char* names[2] = {"front_camera", "rear_camera"};
     for (int c = 0; c < 2; ++c) {
-      cams_[c].pub = it.advertiseCamera(std::string(names[c]) + "/image_raw", 2);
+      cams_[c].pub = it.advertiseCamera(std::string(names[c]) + "/image_raw", 24);
       ptz_subs_[c] = nh.subscribe<geometry_msgs::Vector3>(
           std::string(names[c]) + "/ptz_cmd", 5,
           [this, c](const geometry_msgs::Vector3::ConstPtr& m) { onPtz(c, *m); });
