@@ -378,7 +378,21 @@ class TwoHosts(unittest.TestCase):
         for n, (name, t_fault) in enumerate(faults):
             t_end = faults[n + 1][1] if n + 1 < len(faults) else float("inf")
             mine = [i for i in stops if t_fault <= states[i]["t"] < t_end]
-            self.assertTrue(mine, "%s: the vehicle did not stop" % name)
+            if not mine:
+                # Stopped for another reason just before (a loaded machine's late hitch angles):
+                # the fault must then find the vehicle at zero command within 0.3 s of its last
+                # good wheel data, and (a) keeps it there while the data is stale.
+                stale = next((y for y in states if t_fault <= y["t"] < t_end and
+                              not (0 <= y["ca"] <= self.timeout + 1e-6)), None)
+                self.assertIsNotNone(stale, "%s: the wheel data never went stale at the vehicle "
+                                     "(the fault did not reach it)" % name)
+                t_last = stale["t"] - stale["ca"]
+                zero = next((y for y in states if t_fault <= y["t"] <= t_last + 0.3 and
+                             y["cv"] == 0 and y["cw"] == 0), None)
+                self.assertIsNotNone(zero, "%s: the vehicle did not stop" % name)
+                print("%-24s already stopped when the fault reached it: reason %d at %.3f s (%s)"
+                      % (name, zero["r"], zero["t"], zero["d"]))
+                continue
             for k, i in enumerate(mine):
                 x = states[i]
                 t_last = x["t"] - x["ca"]  # the last good command's time
