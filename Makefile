@@ -45,7 +45,7 @@ test: build
 	@bash scripts/fuzz.sh --time $(FUZZ_TEST_TIME) --junit $(WS)/build/test_results/fuzz/fuzz.xml || true
 	@$(ROSENV) /usr/bin/python3 scripts/test_summary.py $(WS)/build/test_results
 
-# the two-computer rostest alone (root: network namespaces, veth, tc, nftables; also in `make test`)
+# the two-computer rostest (root: network namespaces, veth, tc, nftables); not in `make test` yet
 test-two-hosts: build
 	@$(ROSENV) source $(WS)/devel/setup.bash && rostest adas_haptics two_hosts.test --text
 
