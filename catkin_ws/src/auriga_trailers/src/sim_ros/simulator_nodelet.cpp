@@ -99,6 +99,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     double window = 0.0;  ///< [s] how far simulated time may run ahead of its last arrival
     double last = 0.0;
     bool ever = false, lost = false;
+    ros::Subscriber
+        sub{};  ///< set in onInit (then fixed): cmd_sub_ for [0], its own for the others
   };
 
   void onInit() override {
@@ -234,15 +236,16 @@ class SimulatorNodelet : public nodelet::Nodelet {
           nh.advertise<nav_msgs::Odometry>("ground_truth/" + sim_ros::unitFrame(u), 200));
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCmd, this,
                             ros::TransportHints().tcpNoDelay());
+    sync_[0].sub = cmd_sub_;
     if (cmd_sync_ > 0) {
       for (std::size_t i = 1; i < sync_.size(); ++i)
-        sync_subs_.push_back(nh.subscribe<topic_tools::ShapeShifter>(
+        sync_[i].sub = nh.subscribe<topic_tools::ShapeShifter>(
             sync_[i].topic, 10,
             [this, i](const topic_tools::ShapeShifter::ConstPtr&) {
               std::lock_guard<std::mutex> lock(mutex_);
               arrived(i);
             },
-            ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+            ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
       std::ostringstream names;
       for (const auto& c : sync_)
         names << (&c == &sync_.front() ? "" : ", ") << c.topic << " (" << c.window << " s)";
@@ -296,9 +299,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
       return;
     }
     pending_cmd_ = c;
-    pending_stamp_ = sim_time_.load();
     has_cmd_ = true;
-    arrived(0);
+    arrived(0);  // its arrival time is the command's stamp
   }
 
   /// A message of lockstep channel i arrived (mutex_ held).
@@ -415,11 +417,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
     const auto t0 = std::chrono::steady_clock::now();
     auto last_log = t0;
     while (running_ && ros::ok()) {
-      std::string missing;
-      if (cmd_sub_.getNumPublishers() == 0) missing = sync_[0].topic;
-      for (std::size_t i = 1; i < sync_.size(); ++i)
-        if (sync_subs_[i - 1].getNumPublishers() == 0)
-          missing += (missing.empty() ? "" : ", ") + sync_[i].topic;
+      std::string missing;  // topic and sub are not written after onInit: read without mutex_
+      for (const auto& c : sync_)
+        if (c.sub.getNumPublishers() == 0) missing += (missing.empty() ? "" : ", ") + c.topic;
       if (missing.empty()) {
         NODELET_INFO("simulator: every topic of the lockstep has a publisher, starting");
         return;
@@ -463,7 +463,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (has_cmd_) {
-          sim_->setCommand(pending_cmd_, pending_stamp_);
+          sim_->setCommand(pending_cmd_, sync_[0].last);
           has_cmd_ = false;
         }
       }
@@ -660,10 +660,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
   tf2_ros::StaticTransformBroadcaster static_tf_;
   std::mutex mutex_;
   Twist2D pending_cmd_;
-  double pending_stamp_ = 0.0;
   bool has_cmd_ = false;
-  std::vector<SyncChannel> sync_;  // [0] is /cmd_vel; guarded by mutex_
-  std::vector<ros::Subscriber> sync_subs_;
+  std::vector<SyncChannel> sync_;  // [0] is /cmd_vel; guarded by mutex_ (but topic, window, sub)
   std::condition_variable cmd_cv_;
   double cmd_sync_ = 0.0, cmd_sync_timeout_ = 0.5, start_timeout_ = 60.0;
   std::atomic<double> sim_time_{0.0};
