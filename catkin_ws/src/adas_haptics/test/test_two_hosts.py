@@ -365,9 +365,11 @@ class TwoHosts(unittest.TestCase):
         states = [r for r in recs if r["k"] == "s"]
         truth = [r for r in recs if r["k"] == "g"]
         self.assertGreater(len(states), 1000, "too few /adas/state messages")
+        def stale(x):  # wheel data older than the ADAS's timeout (or none yet)
+            return not (0 <= x["ca"] <= self.timeout + 1e-6)
+
         # (a) never a motion command on stale wheel data
-        bad = [x for x in states if (x["cv"] != 0 or x["cw"] != 0) and
-               not (0 <= x["ca"] <= self.timeout + 1e-6)]
+        bad = [x for x in states if (x["cv"] != 0 or x["cw"] != 0) and stale(x)]
         self.assertEqual(bad, [], "motion commanded with stale wheel data")
         # (b) stops: a WHEEL_STALE right after a motion command
         stops = [i for i in range(1, len(states))
@@ -382,11 +384,10 @@ class TwoHosts(unittest.TestCase):
                 # Stopped for another reason just before (a loaded machine's late hitch angles):
                 # the fault must then find the vehicle at zero command within 0.3 s of its last
                 # good wheel data, and (a) keeps it there while the data is stale.
-                stale = next((y for y in states if t_fault <= y["t"] < t_end and
-                              not (0 <= y["ca"] <= self.timeout + 1e-6)), None)
-                self.assertIsNotNone(stale, "%s: the wheel data never went stale at the vehicle "
+                first = next((y for y in states if t_fault <= y["t"] < t_end and stale(y)), None)
+                self.assertIsNotNone(first, "%s: the wheel data never went stale at the vehicle "
                                      "(the fault did not reach it)" % name)
-                t_last = stale["t"] - stale["ca"]
+                t_last = first["t"] - first["ca"]
                 zero = next((y for y in states if t_fault <= y["t"] <= t_last + 0.3 and
                              y["cv"] == 0 and y["cw"] == 0), None)
                 self.assertIsNotNone(zero, "%s: the vehicle did not stop" % name)
