@@ -12,7 +12,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(benchmark QUIET)
 
-add_message_files(FILES DriverControls.msg DriverInput.msg AdasState.msg)
+add_message_files(FILES DriverControls.msg DriverInput.msg AdasState.msg WheelBounds.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -31,6 +31,7 @@ add_library(adas_haptics_core
   src/evdev_wheel.cpp
   src/driver_model.cpp
   src/experiment_monitor.cpp
+  src/closed_loop.cpp
 )
 target_link_libraries(adas_haptics_core ${catkin_LIBRARIES} yaml-cpp)
 

@@ -29,6 +29,7 @@ add_library(auriga_trailers_core
   src/vehicle_config.cpp
   src/kinematics.cpp
   src/curvature_limits.cpp
+  src/safety_envelope.cpp
 )
 target_include_directories(auriga_trailers_core PUBLIC include)
 target_link_libraries(auriga_trailers_core PUBLIC yaml-cpp)

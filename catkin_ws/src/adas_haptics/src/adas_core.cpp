@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -55,6 +56,8 @@ const char* toString(StopReason r) {
       return "no direction selected";
     case StopReason::kHitchStuck:
       return "hitch sensor stuck";
+    case StopReason::kEnvelopeStop:
+      return "no admissible set-point (safety envelope)";
   }
   return "unknown";
 }
@@ -87,6 +90,13 @@ void validate(const AdasParams& p, const std::string& src) {
           "[0, 1)");
   require(p.hitch_stuck_change >= 0 && p.hitch_stuck_change <= 0.5, src, "hitch_stuck_deg",
           p.hitch_stuck_change / kDeg, "[0, 28.6] deg (0 = no check)");
+  require(p.slip_adaptation >= 0 && p.slip_adaptation <= 100, src, "slip_adaptation",
+          p.slip_adaptation, "[0, 100] 1/m (0 = no compensation)");
+  require(p.slip_observer_gain > 0 && p.slip_observer_gain <= 100, src, "slip_observer_gain",
+          p.slip_observer_gain, "(0, 100] 1/m");
+  require(p.slip_limit > 0 && p.slip_limit <= 0.9, src, "slip_limit", p.slip_limit, "(0, 0.9]");
+  require(p.odom_timeout > 0 && p.odom_timeout <= 2, src, "odom_timeout", p.odom_timeout,
+          "(0, 2] s");
 }
 
 AdasParams parseAdasParams(const std::string& text, const std::string& src) {
@@ -125,16 +135,20 @@ AdasParams parseAdasParams(const std::string& text, const std::string& src) {
       {"standstill_time", &p.standstill_time, 1},
       {"pedal_release", &p.pedal_release, 1},
       {"hitch_stuck_deg", &p.hitch_stuck_change, kDeg},
+      {"slip_adaptation", &p.slip_adaptation, 1},
+      {"slip_observer_gain", &p.slip_observer_gain, 1},
+      {"slip_limit", &p.slip_limit, 1},
+      {"odom_timeout", &p.odom_timeout, 1},
   };
   for (const auto& kv : n) {
     if (kv.first.IsSequence() || kv.first.IsMap())
       throw ConfigError(src + ": 'adas' has a list or a mapping as a key, not a name");
     const std::string k = kv.first.as<std::string>();
-    if (k == "assist") {
+    if (k == "assist" || k == "envelope") {
       try {
-        p.assist = kv.second.as<bool>();
+        (k == "assist" ? p.assist : p.envelope) = kv.second.as<bool>();
       } catch (const YAML::Exception&) {
-        throw ConfigError(src + ": 'adas.assist' must be true or false");
+        throw ConfigError(src + ": 'adas." + k + "' must be true or false");
       }
       continue;
     }
@@ -142,7 +156,7 @@ AdasParams parseAdasParams(const std::string& text, const std::string& src) {
     for (const auto& c : keys)
       if (k == c.name) key = &c;
     if (!key) {
-      std::string known = "assist";
+      std::string known = "assist, envelope";
       for (const auto& c : keys) known += std::string(", ") + c.name;
       throw ConfigError(src + ": 'adas." + k + "' is not a known key (known: " + known + ")");
     }
@@ -165,12 +179,22 @@ AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
     : vehicle_(vehicle),
       params_(params),
       propagator_(auriga_trailers::TrailerChain(vehicle), vehicle.reverse.on_axle_gain),
-      chain_(vehicle) {
+      chain_(vehicle),
+      motors_(vehicle.tractor) {
   validate(params_);
+  using auriga_trailers::Direction;
+  const bool with_envelope = params_.assist && params_.envelope;
   g_forward_ = params_.forward_limit;
   g_backward_ = params_.backward_limit;
-  if (g_forward_ == 0.0 || g_backward_ == 0.0) {
-    const auto l = auriga_trailers::computeLimits(vehicle_);
+  if (with_envelope) {
+    // The envelope keeps the hitches inside whatever the wheel does: the wheel's bound is the
+    // steady state that keeps the envelope's margin.
+    if (g_forward_ == 0.0) g_forward_ = auriga_trailers::envelopeSteadyLimit(vehicle_, Direction::kForward);
+    if (g_backward_ == 0.0)
+      g_backward_ = auriga_trailers::envelopeSteadyLimit(vehicle_, Direction::kBackward);
+    envelope_ = std::make_unique<auriga_trailers::SafetyEnvelope>(vehicle_);
+  } else if (g_forward_ == 0.0 || g_backward_ == 0.0) {
+    const auto l = auriga_trailers::computeLimits(vehicle_, false);
     if (g_forward_ == 0.0) g_forward_ = l.forward.limit;
     if (g_backward_ == 0.0) g_backward_ = l.backward.limit;
   }
@@ -190,6 +214,11 @@ AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
   beta_dot_.assign(limits_.size(), 0.0);
   out_.margins.assign(limits_.size(), 0.0);
   out_.detail.reserve(128);
+}
+
+auriga_trailers::Twist2D AdasTransform::deliveredEstimate() const {
+  const Twist2D u = motors_.output();
+  return {u.v, u.w * kappa_};
 }
 
 const std::string& AdasTransform::leadingUnit(int direction) const {
@@ -329,12 +358,86 @@ void AdasTransform::updateStuckCheck(double now) {
   }
 }
 
+void AdasTransform::runEnvelope(double g_request, bool inputs_ok) {
+  out_.g_s = g_request;
+  out_.envelope_active = false;
+  out_.envelope_safe = true;
+  out_.g_lower = -out_.g_m;
+  out_.g_upper = out_.g_m;
+  out_.predicted_margin = std::numeric_limits<double>::quiet_NaN();
+  out_.speed_limit = std::numeric_limits<double>::infinity();
+  out_.predictions = 0;
+  envelope_stop_ = false;
+  if (!envelope_ || direction_ == 0 || !inputs_ok) {
+    if (envelope_) envelope_->reset();
+  } else {
+    const auto d = direction_ > 0 ? auriga_trailers::Direction::kForward
+                                  : auriga_trailers::Direction::kBackward;
+    const auto& e = envelope_->step(d, g_request, out_.g_m, beta_.data(), deliveredEstimate(),
+                                    params_.max_speed);
+    out_.g_s = e.applied;
+    out_.envelope_active = e.active;
+    out_.envelope_safe = e.safe;
+    out_.g_lower = e.lower;
+    out_.g_upper = e.upper;
+    out_.predicted_margin = e.min_margin;
+    out_.speed_limit = e.speed_limit;
+    out_.predictions = e.predictions;
+    envelope_stop_ = e.stop;
+  }
+  const double to_wheel = out_.g_m > 0 ? params_.wheel_limit / out_.g_m : 0.0;
+  out_.wheel_lower = std::max(-params_.wheel_limit, out_.g_lower * to_wheel);
+  out_.wheel_upper = std::min(params_.wheel_limit, out_.g_upper * to_wheel);
+}
+
+void AdasTransform::updateSlipEstimate(double now, bool moving) {
+  const double dt = slip_last_time_ < 0 ? 0.0 : std::clamp(now - slip_last_time_, 0.0, 0.1);
+  slip_last_time_ = now;
+  if (!params_.assist || params_.slip_adaptation <= 0.0) return;
+  if (hitch_count_received_ != beta_.size() || !std::isfinite(beta_[0])) {
+    beta1_model_valid_ = false;
+    return;
+  }
+  // What the tracks turn with: the encoders while fresh, else the commands through the motor lag.
+  const bool odom_fresh = odom_.stamp >= 0 && now - odom_.stamp <= params_.odom_timeout &&
+                          std::isfinite(odom_.v) && std::isfinite(odom_.w);
+  const Twist2D u = odom_fresh ? Twist2D{odom_.v, odom_.w} : motors_.output();
+  const double b = beta_[0];
+  if (!beta1_model_valid_) {
+    beta1_model_ = b;
+    beta1_model_valid_ = true;
+    return;
+  }
+  if (dt <= 0.0) return;
+  // Hitch 1 driven by the tractor's twist (kinematics.md): db1/dt = w0 (1 + Lh0 cos b1 / L1)
+  // - v0 sin b1 / L1, with the tractor's true yaw rate kappa * w_tracks; the curvature gain
+  // kappa is what slip changes (a skid-steer turns less than its tracks say).
+  const double l1 = chain_.length(1), lh0 = chain_.hitchOffset(0);
+  const double c1 = 1.0 + lh0 * std::cos(b) / l1;
+  const double rate = kappa_ * u.w * c1 - u.v * std::sin(b) / l1;
+  const double ds = std::abs(u.v) * dt;
+  const double err = b - beta1_model_;
+  beta1_model_ += rate * dt + std::min(1.0, params_.slip_observer_gain * ds) * err;
+  if (!moving || ds <= 0.0) return;
+  // Gradient of the model's error with respect to kappa, per metre; normalised so that the
+  // adaptation's speed in distance does not depend on how sharply the tractor turns.
+  const double phi = u.w * c1 / std::abs(u.v);
+  constexpr double kPhi0 = 0.1;  // [1/m] below it (driving straight) kappa is barely observable
+  kappa_ += params_.slip_adaptation * ds * err * phi / (phi * phi + kPhi0 * kPhi0);
+  const double lo = 1.0 - params_.slip_limit, hi = 1.0 + params_.slip_limit;
+  out_.curvature_gain_at_limit = kappa_ <= lo || kappa_ >= hi;
+  kappa_ = std::clamp(kappa_, lo, hi);
+}
+
 const AdasOutput& AdasTransform::step(double now) {
   updateStuckCheck(now);
   for (std::size_t i = 0; i < beta_.size(); ++i) out_.margins[i] = limits_[i] - std::abs(beta_[i]);
 
   std::string detail;
   StopReason reason = checkInputs(now, &detail);
+  // The wheel and the hitch angles are usable (the envelope can run) when nothing is wrong with
+  // them; a latch waiting for the pedal does not make them wrong.
+  const bool inputs_ok = reason == StopReason::kOk;
   if (reason != StopReason::kOk) {
     latched_ = true;
   } else if (latched_) {
@@ -345,6 +448,10 @@ const AdasOutput& AdasTransform::step(double now) {
       latched_ = false;
     }
   }
+  // The slip estimator runs on what the tracks did since the last cycle.
+  const bool was_moving = out_.cmd.v != 0.0 || out_.cmd.w != 0.0;
+  updateSlipEstimate(now, was_moving && inputs_ok);
+  out_.curvature_gain = kappa_;
 
   // Direction: changes only after the command has been zero for standstill_time.
   const int requested = controls_.lever;
@@ -357,7 +464,8 @@ const AdasOutput& AdasTransform::step(double now) {
   out_.g_m = direction_ < 0 ? (params_.assist ? g_backward_ : params_.unaided_max_curvature)
                             : (params_.assist ? g_forward_ : params_.unaided_max_curvature);
   const double theta = std::clamp(controls_.wheel_angle, -params_.wheel_limit, params_.wheel_limit);
-  out_.g_s = std::isfinite(theta) ? out_.g_m * theta / params_.wheel_limit : 0.0;
+  out_.g_request = std::isfinite(theta) ? out_.g_m * theta / params_.wheel_limit : 0.0;
+  runEnvelope(out_.g_request, inputs_ok);
   out_.v_s = 0.0;
   out_.cmd = {0.0, 0.0};
   out_.saturation = 1.0;
@@ -365,18 +473,30 @@ const AdasOutput& AdasTransform::step(double now) {
   const bool moving_allowed =
       reason == StopReason::kOk && direction_ != 0 && requested == direction_;
   if (moving_allowed) {
-    out_.v_s = controls_.pedal * params_.max_speed;
+    out_.v_s = std::min(controls_.pedal * params_.max_speed, out_.speed_limit);
+    if (envelope_stop_) {
+      out_.v_s = 0.0;
+      reason = StopReason::kEnvelopeStop;
+      char buf[160];
+      std::snprintf(buf, sizeof(buf),
+                    "no set-point keeps the hitches %.1f deg inside their limits (predicted %.2f "
+                    "deg short)",
+                    vehicle_.envelope.margin / kDeg, -out_.predicted_margin / kDeg);
+      detail = buf;
+    }
     Twist2D cmd;
     if (direction_ > 0) {
       cmd = {out_.v_s, out_.g_s * out_.v_s};
     } else if (params_.assist) {
       // Virtual tractor: the driver faces backwards, so + g_s (left) is + yaw while v < 0.
       const Twist2D last{-out_.v_s, out_.g_s * out_.v_s};
-      cmd = propagator_.propagate(last, beta_.data());
+      cmd = propagator_.propagate(last, beta_.data(), deliveredEstimate());
     } else {
       // Unaided: the wheel steers the tractor as in a car reversing (+ g_s = + w / v).
       cmd = {-out_.v_s, -out_.g_s * out_.v_s};
     }
+    // Slip compensation: the tractor turns kappa times what it is told.
+    if (params_.assist) cmd.w /= kappa_;
     if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) {
       reason = StopReason::kNonFiniteInput;
       detail = "propagated command is not finite";
@@ -390,6 +510,7 @@ const AdasOutput& AdasTransform::step(double now) {
     reason = StopReason::kNoDirection;
     detail = "select forward or reverse";
   }
+  motors_.step(out_.cmd, params_.control_period);
 
   const bool zero = out_.cmd.v == 0.0 && out_.cmd.w == 0.0;
   if (!zero) {

@@ -59,19 +59,37 @@ SimulatedWheel::SimulatedWheel(const WheelFeel& feel, double step) : feel_(feel)
   validate(feel_);
   if (!(step_ > 0 && step_ <= 0.01))
     throw auriga_trailers::ConfigError("simulated wheel: 'step' must be in (0, 0.01] s");
+  clearBounds();
 }
 
 void SimulatedWheel::setFeel(const WheelFeel& feel) {
   validate(feel);
   feel_ = feel;
-  if (std::abs(angle_) > feel_.limit) {
-    angle_ = std::copysign(feel_.limit, angle_);
-    rate_ = 0.0;
+  clearBounds();  // the new +-theta_m (narrower bounds come again with the next setBounds)
+}
+
+void SimulatedWheel::clearBounds() { setBounds(-feel_.limit, feel_.limit); }
+
+void SimulatedWheel::setBounds(double lower, double upper) {
+  if (!std::isfinite(lower)) lower = -feel_.limit;
+  if (!std::isfinite(upper)) upper = feel_.limit;
+  lower = std::clamp(lower, -feel_.limit, feel_.limit);
+  upper = std::clamp(upper, -feel_.limit, feel_.limit);
+  if (lower > upper) lower = upper = 0.5 * (lower + upper);
+  lower_ = lower;
+  upper_ = upper;
+  // A stop that moved onto the wheel pushes it along (and stops its motion into the stop).
+  if (angle_ > upper_) {
+    angle_ = upper_;
+    rate_ = std::min(rate_, 0.0);
+  } else if (angle_ < lower_) {
+    angle_ = lower_;
+    rate_ = std::max(rate_, 0.0);
   }
 }
 
 void SimulatedWheel::reset(double angle, double rate) {
-  angle_ = std::clamp(angle, -feel_.limit, feel_.limit);
+  angle_ = std::clamp(angle, lower_, upper_);
   rate_ = rate;
   carry_ = 0.0;
   at_limit_ = false;
@@ -84,9 +102,10 @@ void SimulatedWheel::integrateStep(double torque) {
   angle_ += step_ * rate_;
   at_limit_ = false;
   stop_torque_ = 0.0;
-  if (std::abs(angle_) >= feel_.limit) {
-    const double side = angle_ > 0 ? 1.0 : -1.0;
-    angle_ = side * feel_.limit;
+  if (angle_ >= upper_ || angle_ <= lower_) {
+    const bool upper = angle_ >= upper_;
+    const double side = upper ? 1.0 : -1.0;
+    angle_ = upper ? upper_ : lower_;
     if (rate_ * side > 0) rate_ = 0.0;  // inelastic: the outward motion stops dead
     // The stop holds whatever net torque pushes outward.
     const double push = torque - feel_.stiffness * angle_;

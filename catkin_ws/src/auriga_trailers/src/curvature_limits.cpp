@@ -44,8 +44,6 @@ std::string num(double x, int precision = 4) {
 
 }  // namespace
 
-const char* toString(Direction d) { return d == Direction::kForward ? "forward" : "backward"; }
-
 double steadyStateLimit(const VehicleConfig& c, Direction direction, int* binding) {
   const TrailerChain chain(c);
   const std::size_t n = chain.numTrailers();
@@ -131,7 +129,7 @@ ManoeuvreResult simulateManoeuvre(const VehicleConfig& c, Direction direction, d
     const Twist2D lead{sign * t.speed, sign * t.speed * g_s};
     const Twist2D cmd = direction == Direction::kForward
                             ? lead
-                            : propagator.propagate(lead, state.beta.data(), nullptr);
+                            : propagator.propagate(lead, state.beta.data(), actuator.output());
     if (cmd.v != 0.0)
       r.peak_commanded_curvature = std::max(r.peak_commanded_curvature, std::abs(cmd.w / cmd.v));
     for (int k = 0; k < substeps; ++k) {
@@ -167,7 +165,125 @@ ManoeuvreResult simulateManoeuvre(const VehicleConfig& c, Direction direction, d
   return r;
 }
 
-DirectionLimit computeLimit(const VehicleConfig& c, Direction direction) {
+double envelopeSteadyLimit(const VehicleConfig& c, Direction direction) {
+  const ClosedLoopPredictor predictor(c);
+  const EnvelopeConfig& e = c.envelope;
+  const double need = e.accept_margin + 4.0 * e.settle_tolerance;
+  double hi = steadyStateLimit(c, direction);
+  if (!std::isfinite(hi)) hi = 1e3;
+  if (predictor.steadyMargin(direction, hi) >= need) return hi;
+  double lo = 0.0;
+  if (predictor.steadyMargin(direction, lo) < need) return 0.0;
+  while (hi - lo > 1e-9 * std::max(1.0, hi)) {
+    const double mid = 0.5 * (lo + hi);
+    (predictor.steadyMargin(direction, mid) >= need ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+EnvelopeResult simulateEnvelopeLockToLock(const VehicleConfig& c, Direction direction,
+                                          double g_m) {
+  const TrailerChain chain(c);
+  const std::size_t n = chain.numTrailers();
+  const TransientConfig& t = c.transient;
+  const EnvelopeConfig& e = c.envelope;
+  ChainIntegrator integrator(chain);
+  TractorActuator actuator(c.tractor);
+  const SetpointPropagator propagator(chain, c.reverse.on_axle_gain);
+  const double dt = c.tractor.control_period;
+  SafetyEnvelope envelope(c);
+  const ClosedLoopPredictor& model = envelope.predictor();
+
+  ChainState state;
+  state.beta.assign(n, 0.0);
+  std::vector<Twist2D> units(n + 1);
+  std::vector<double> steady(n, 0.0);
+  EnvelopeResult r;
+  r.limit = g_m;
+  r.peak_beta.assign(n, 0.0);
+  r.min_margin = kInf;
+  if (!(g_m > 0)) return r;
+
+  const int substeps = std::max(1, static_cast<int>(std::lround(dt / t.integration_step)));
+  const double h = dt / substeps;
+  const bool forward = direction == Direction::kForward;
+  const double theta_m = t.wheel_limit, speed = t.speed;
+  const double max_phase_distance = 10.0 * e.horizon;
+  const double max_time = 4.0 * max_phase_distance / speed;
+  const double tol = 0.02 * g_m;
+
+  // Phases: 0 swing to +theta_m, 1 hold until there, 2 swing to -theta_m, 3 hold until there.
+  int phase = 0;
+  double wheel = 0.0, time = 0.0, phase_start = 0.0, phase_distance = 0.0;
+  bool diverged = false, reached90 = false;
+  while (phase < 4 && !diverged) {
+    const double target = phase < 2 ? theta_m : -theta_m;
+    const double step = e.wheel_rate * dt;
+    wheel += std::clamp(target - wheel, -step, step);
+    const double request = g_m * wheel / theta_m;
+    const Twist2D now = actuator.output();
+    const EnvelopeDecision& dec = envelope.step(direction, request, g_m, state.beta.data(), now, speed);
+    r.max_predictions = std::max(r.max_predictions, dec.predictions);
+    if (dec.safe) r.longest_prediction = std::max(r.longest_prediction, dec.predicted_distance);
+    double v_lead = std::min(speed, dec.speed_limit);
+    if (dec.stop) {
+      v_lead = 0.0;
+      ++r.stops;
+    }
+    const Twist2D lead =
+        forward ? Twist2D{v_lead, dec.applied * v_lead} : Twist2D{-v_lead, dec.applied * v_lead};
+    const Twist2D cmd = forward ? lead : propagator.propagate(lead, state.beta.data(), now);
+    for (int k = 0; k < substeps; ++k) {
+      const Twist2D out = actuator.step(cmd, h);
+      integrator.step(state, out, h);
+      if (std::abs(out.v) > 1e-3)
+        r.peak_tractor_curvature = std::max(r.peak_tractor_curvature, std::abs(out.w / out.v));
+      for (std::size_t i = 0; i < n; ++i) {
+        const double b = std::abs(state.beta[i]);
+        if (!(b < M_PI / 2)) diverged = true;
+        r.peak_beta[i] = std::max(r.peak_beta[i], std::isnan(b) ? kInf : b);
+        r.min_margin = std::min(r.min_margin, c.trailers[i].hitch_limit - r.peak_beta[i]);
+      }
+      chain.propagate(out, state.beta.data(), units.data());
+      phase_distance += std::abs(forward ? out.v : units[n].v) * h;
+    }
+    time += dt;
+    // Settled at the applied set-point: the hitches within half a degree of its steady state.
+    bool settled = model.steadyState(direction, dec.applied, steady.data());
+    for (std::size_t i = 0; settled && i < n; ++i)
+      settled = std::abs(state.beta[i] - steady[i]) < 0.5 * M_PI / 180.0;
+    const bool there = std::abs(dec.applied - (phase < 2 ? g_m : -g_m)) <= tol;
+    if ((phase == 0 || phase == 2) && wheel == target) {
+      ++phase;
+      if (phase == 1) phase_distance = 0.0;
+    }
+    if (phase >= 2 && !reached90 && dec.applied <= -0.8 * g_m) {
+      reached90 = true;
+      r.time_to_90 = time - phase_start;
+    }
+    if (phase == 3 && there && !r.completed) {
+      r.completed = true;
+      r.lock_to_lock_time = time - phase_start;
+      r.lock_to_lock_distance = phase_distance;
+    }
+    if ((phase == 1 || phase == 3) && there && settled) {
+      ++phase;
+      if (phase == 2) {
+        phase_start = time;
+        phase_distance = 0.0;
+      }
+    }
+    if ((phase == 1 || phase == 3) && phase_distance > max_phase_distance) break;
+    if (time > max_time) break;
+  }
+  if (diverged) r.completed = false;
+  r.duration = time;
+  if (r.completed && r.lock_to_lock_distance > 0)
+    r.mean_rate = 2.0 * g_m / r.lock_to_lock_distance;
+  return r;
+}
+
+DirectionLimit computeLimit(const VehicleConfig& c, Direction direction, bool envelope_test) {
   DirectionLimit d;
   d.steady_state = steadyStateLimit(c, direction, &d.steady_binding);
   if (std::isfinite(d.steady_state)) {
@@ -182,6 +298,11 @@ DirectionLimit computeLimit(const VehicleConfig& c, Direction direction) {
     return d;
   }
   d.limit = d.steady_state;
+  if (envelope_test) {
+    const double g_env = envelopeSteadyLimit(c, direction);
+    d.envelope = simulateEnvelopeLockToLock(c, direction, g_env);
+    d.envelope.steady_state = g_env;
+  }
   d.transient = simulateManoeuvre(c, direction, d.limit);
   if (d.transient.passes) return d;
   double lo = 0.0, hi = d.steady_state;
@@ -195,8 +316,9 @@ DirectionLimit computeLimit(const VehicleConfig& c, Direction direction) {
   return d;
 }
 
-CurvatureLimits computeLimits(const VehicleConfig& c) {
-  return {computeLimit(c, Direction::kForward), computeLimit(c, Direction::kBackward)};
+CurvatureLimits computeLimits(const VehicleConfig& c, bool envelope_test) {
+  return {computeLimit(c, Direction::kForward, envelope_test),
+          computeLimit(c, Direction::kBackward, envelope_test)};
 }
 
 std::string toJson(const VehicleConfig& c, const CurvatureLimits& l) {

@@ -123,7 +123,7 @@ SteadyState TrailerChain::steadyStateFromLast(double gN) const {
 // ------------------------------------------------------------------------------------------------
 
 SetpointPropagator::SetpointPropagator(const TrailerChain& chain, double on_axle_gain)
-    : chain_(chain), gain_(on_axle_gain) {
+    : chain_(chain), gain_(on_axle_gain), rates_(chain.numTrailers(), 0.0) {
   if (!(on_axle_gain > 1.0))
     throw std::invalid_argument("SetpointPropagator: on_axle_gain must exceed 1");
 }
@@ -154,6 +154,48 @@ Twist2D SetpointPropagator::propagate(const Twist2D& last, const double* beta,
     if (units) units[i - 1] = t;
   }
   return t;
+}
+
+namespace {
+/// A value and its time derivative (forward-mode differentiation along the chain's motion).
+struct Dual {
+  double x = 0.0, dx = 0.0;
+};
+Dual operator+(Dual a, Dual b) { return {a.x + b.x, a.dx + b.dx}; }
+Dual operator-(Dual a, Dual b) { return {a.x - b.x, a.dx - b.dx}; }
+Dual operator*(Dual a, Dual b) { return {a.x * b.x, a.x * b.dx + a.dx * b.x}; }
+Dual operator*(double a, Dual b) { return {a * b.x, a * b.dx}; }
+}  // namespace
+
+Twist2D SetpointPropagator::propagate(const Twist2D& last, const double* beta,
+                                      const Twist2D& tractor, Twist2D* units) const {
+  const std::size_t n = chain_.numTrailers();
+  chain_.hitchRates(tractor, beta, rates_.data());
+  Dual v{last.v, 0.0}, w{last.w, 0.0};
+  if (units) units[n] = last;
+  for (std::size_t i = n; i >= 1; --i) {
+    const double l = chain_.length(i), lh = chain_.hitchOffset(i - 1);
+    const double b = beta[i - 1], b_dot = rates_[i - 1];
+    const Dual c{std::cos(b), -std::sin(b) * b_dot}, s{std::sin(b), std::cos(b) * b_dot};
+    const Dual pv = v * c + l * (w * s);
+    Dual pw;
+    if (lh != 0.0) {
+      pw = (1.0 / lh) * (v * s - l * (w * c));
+    } else {
+      // beta_ref = atan(L g) with g = w / v, and its rate along the motion.
+      Dual g{0.0, 0.0};
+      if (v.x != 0.0) g = {w.x / v.x, (w.dx * v.x - w.x * v.dx) / (v.x * v.x)};
+      const double lg = l * g.x;
+      const Dual ref{std::atan(lg), l * g.dx / (1.0 + lg * lg)};
+      const Dual speed = pv.x < 0 ? Dual{-pv.x, -pv.dx} : pv;
+      pw = w + (gain_ / l) * (speed * (ref - Dual{b, b_dot}));
+      pw.x += ref.dx;  // the feed-forward; its own rate is second order and left out
+    }
+    v = pv;
+    w = pw;
+    if (units) units[i - 1] = {v.x, w.x};
+  }
+  return {v.x, w.x};
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -142,6 +142,10 @@ void validateVehicleConfig(const VehicleConfig& c, const std::string& source) {
   if (!(c.reverse.on_axle_gain > 1.0))
     fail("reverse.on_axle_gain", "= " + fmt(c.reverse.on_axle_gain) +
                                      " must exceed 1 (pushed on-axle hitches diverge otherwise)");
+  if (!(c.envelope.horizon > 10 * c.envelope.prediction_step))
+    fail("envelope.horizon", "= " + fmt(c.envelope.horizon) +
+                                 " m must exceed 10 prediction steps (envelope.prediction_step = " +
+                                 fmt(c.envelope.prediction_step) + " m)");
   const auto& tc = c.transient;
   if (!(tc.speed > 0 && tc.speed <= t.max_track_speed))
     fail("transient.speed", "= " + fmt(tc.speed) + " must be in (0, tractor.max_track_speed = " +
@@ -228,6 +232,24 @@ VehicleConfig parseVehicleConfig(const std::string& yaml_text, const std::string
     Section s(root["reverse"], "reverse", source);
     c.reverse.on_axle_gain =
         s.number("on_axle_gain", c.reverse.on_axle_gain, 1, 100, "(k*L, > 1)", false, true);
+    s.rejectUnknown();
+  }
+  top.markSeen("envelope");
+  {
+    Section s(root["envelope"], "envelope", source);
+    auto& e = c.envelope;
+    e.margin = s.number("margin", e.margin / kDeg, 0, 20, "deg", false, false, kDeg);
+    e.prediction_step = s.number("prediction_step", e.prediction_step, 0.001, 0.5, "m");
+    e.horizon = s.number("horizon", e.horizon, 1, 1000, "m");
+    e.settle_tolerance =
+        s.number("settle_tolerance", e.settle_tolerance / kDeg, 0.001, 2, "deg", false, false, kDeg);
+    e.accept_margin =
+        s.number("accept_margin", e.accept_margin / kDeg, 0, 5, "deg", false, false, kDeg);
+    const double it = s.number("iterations", e.iterations, 1, 20, "(integer)");
+    if (it != std::floor(it)) s.fail("envelope.iterations", "= " + fmt(it) + " must be an integer");
+    e.iterations = static_cast<int>(it);
+    e.wheel_rate = s.number("wheel_rate", e.wheel_rate / kDeg, 1, 1e5, "deg/s", false, false, kDeg);
+    e.stop_time = s.number("stop_time", e.stop_time, 0, 10, "s (0 = computed)");
     s.rejectUnknown();
   }
   top.markSeen("reference_limits");

@@ -14,16 +14,31 @@
 //     of every unit is kept (the propagation is homogeneous in speed);
 //   - the direction changes only at standstill: a lever change while moving commands zero speed
 //     until the tractor has been commanded to stand for `standstill_time`.
+// Safety envelope (assisted, on by default; docs/safety_envelope.md): between the wheel and the
+// propagation a reference governor (auriga_trailers::SafetyEnvelope) predicts the closed loop from
+// the measured hitch angles every cycle and applies the set-point closest to the driver's that
+// keeps every hitch `envelope.margin` inside its limit; the admissible interval it finds is the
+// wheel's end stop (wheel_lower/upper). With nothing admissible (the plant is not the model) it
+// slows the vehicle to stop before the predicted violation (ENVELOPE_STOP, not latched). g_m is
+// then the envelope's steady-state limit (auriga_trailers::envelopeSteadyLimit) instead of the
+// paper's lock-to-lock refinement.
+// Slip compensation (assisted): the tractor's curvature gain (delivered / commanded, 0.94 for a
+// skid-steer with 8 % yaw slip) is estimated from hitch 1's measured angle against a model of
+// it driven by the tracks' twist (odometry when fresh, else the commanded twist through the motor
+// model), and the tractor's yaw-rate command is divided by it.
 // Safety: a stale, non-finite or out-of-range input, a hitch at its limit, or a second publisher
 // on the command topic stop the vehicle (zero twist) in the same cycle, with the reason. After a
 // stop the vehicle moves again only once the fault is gone and the pedal has been released.
 #pragma once
 
 #include <auriga_trailers/kinematics.h>
+#include <auriga_trailers/safety_envelope.h>
 #include <auriga_trailers/vehicle_config.h>
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,6 +57,7 @@ enum class StopReason : std::uint8_t {  // values match AdasState.msg
   kWaitingPedalRelease = 7,
   kNoDirection = 8,
   kHitchStuck = 9,
+  kEnvelopeStop = 10,  ///< no admissible set-point: stopped before the predicted violation
 };
 const char* toString(StopReason r);
 
@@ -66,6 +82,18 @@ struct AdasParams {
   /// twist from the reading's last change, predict this much change is a stuck sensor (0: no
   /// check). Real readings jitter with noise and quantisation.
   double hitch_stuck_change = 0.0349066;  // 2 deg
+  /// Safety envelope (assisted only): a reference governor keeps every hitch the vehicle file's
+  /// envelope.margin inside its limit whatever the wheel does.
+  bool envelope = true;
+  /// [1/m] adaptation gain of the tractor's curvature gain (slip compensation), per metre of the
+  /// tractor's travel and per rad of hitch-1 model error (0: no compensation).
+  double slip_adaptation = 2.0;
+  /// [1/m] gain of hitch 1's model towards its measurement (the estimator's observer).
+  double slip_observer_gain = 2.0;
+  /// largest |1 - estimated curvature gain| (the estimate stops there, and says so).
+  double slip_limit = 0.3;
+  /// [s] odometry older than this is not used (the commanded twist through the motor model is).
+  double odom_timeout = 0.1;
 };
 
 /// Checks every field; throws auriga_trailers::ConfigError naming the field, value and range.
@@ -74,6 +102,13 @@ void validate(const AdasParams& p, const std::string& source = "adas params");
 /// Reads an `adas:` YAML mapping (see config/adas/adas.yaml); angles in degrees there.
 AdasParams parseAdasParams(const std::string& yaml_text, const std::string& source = "<yaml>");
 AdasParams loadAdasParams(const std::string& path);
+
+/// The tractor's odometry (track encoders): what its tracks turn with, slip not seen.
+struct OdometrySample {
+  double stamp = -1.0;  ///< [s] (-1: none yet)
+  double v = 0.0;       ///< [m/s]
+  double w = 0.0;       ///< [rad/s]
+};
 
 struct ControlsSample {
   double stamp = -1.0;       ///< [s] time of the reading (-1: none yet)
@@ -87,9 +122,21 @@ struct AdasOutput {
   Twist2D cmd;              ///< tractor command for /cmd_vel
   int direction = 0;        ///< +1 forward, -1 reverse, 0 none yet
   double g_m = 0.0;         ///< [1/m]
-  double v_s = 0.0;         ///< [m/s]
-  double g_s = 0.0;         ///< [1/m] driver's frame
+  double v_s = 0.0;         ///< [m/s] speed set-point applied (pedal, envelope's speed limit)
+  double g_s = 0.0;         ///< [1/m] curvature set-point applied, driver's frame
+  double g_request = 0.0;   ///< [1/m] what the wheel asks: g_m theta / theta_m
   double saturation = 1.0;  ///< factor applied to keep the tracks within their speed
+  bool envelope_active = false;  ///< the envelope, not the driver, sets g_s (or limits v_s)
+  bool envelope_safe = true;     ///< false: nothing admissible, recovering (speed limited)
+  double g_lower = 0.0;          ///< [1/m] admissible set-points now: [g_lower, g_upper]
+  double g_upper = 0.0;
+  double wheel_lower = 0.0;  ///< [rad] the wheel angles of g_lower, g_upper (the end stops)
+  double wheel_upper = 0.0;
+  double predicted_margin = 0.0;  ///< [rad] smallest predicted margin above limit - margin
+  double speed_limit = std::numeric_limits<double>::infinity();  ///< [m/s] envelope's, lead
+  int predictions = 0;            ///< envelope predictions this cycle
+  double curvature_gain = 1.0;    ///< estimated delivered / commanded tractor curvature
+  bool curvature_gain_at_limit = false;  ///< the estimate sits at 1 +- slip_limit
   bool stopped = true;
   StopReason reason = StopReason::kNoDirection;
   std::string detail;           ///< e.g. "hitch_2 = nan"
@@ -105,6 +152,8 @@ class AdasTransform {
   void setControls(const ControlsSample& c) { controls_ = c; }
   /// `beta` has one entry per hitch; a different count is an out-of-range input.
   void setHitchAngles(double stamp, const std::vector<double>& beta);
+  /// The tractor's odometry (optional: the slip estimator uses it while fresh).
+  void setOdometry(const OdometrySample& o) { odom_ = o; }
   /// The adapter counts the publishers on the command topic; more than one stops the vehicle.
   void setSecondPublisher(bool present, const std::string& who = "");
 
@@ -119,6 +168,11 @@ class AdasTransform {
   const std::string& leadingUnit(int direction) const;
   const std::vector<double>& hitchAngles() const { return beta_; }
   const std::vector<double>& hitchLimits() const { return limits_; }
+  /// The envelope's governor (null when the envelope is off).
+  const auriga_trailers::SafetyEnvelope* envelope() const { return envelope_.get(); }
+  /// The ADAS's model of the tractor's twist now: the commands sent through the motor lag, with
+  /// the estimated curvature gain (what the tractor delivers if the estimate is right).
+  auriga_trailers::Twist2D deliveredEstimate() const;
   /// [s] time of the hitch angles in use (-1: none yet); controls().stamp likewise.
   double hitchStamp() const { return hitch_stamp_; }
 
@@ -127,6 +181,10 @@ class AdasTransform {
   /// Accumulates the predicted change of every hitch whose reading has not changed.
   void updateStuckCheck(double now);
   double saturationFactor(const Twist2D& t) const;
+  /// Runs the envelope for this cycle; false when it cannot (no direction, invalid inputs).
+  void runEnvelope(double g_request, bool inputs_ok);
+  /// Advances the slip estimator by one cycle from the twist the tracks turn with.
+  void updateSlipEstimate(double now, bool moving);
 
   auriga_trailers::VehicleConfig vehicle_;
   AdasParams params_;
@@ -150,6 +208,15 @@ class AdasTransform {
   double stuck_last_time_ = -1.0;    // [s]
   bool second_publisher_ = false;
   std::string second_publisher_name_;
+
+  std::unique_ptr<auriga_trailers::SafetyEnvelope> envelope_;
+  auriga_trailers::TractorActuator motors_;  // model of the tracks, fed with the commands sent
+  OdometrySample odom_;
+  double kappa_ = 1.0;             // estimated curvature gain of the tractor
+  double beta1_model_ = 0.0;       // [rad] hitch 1 in the estimator's model
+  bool beta1_model_valid_ = false;
+  double slip_last_time_ = -1.0;   // [s]
+  bool envelope_stop_ = false;     // this cycle: nothing admissible within stopping reach
 
   int direction_ = 0;
   double zero_since_ = -1.0;  // [s] since when the command has been zero (-1: moving)

@@ -4,6 +4,8 @@
 //     J theta'' + b theta' + k theta = tau_driver
 // At +-theta_m it meets a mechanical stop: a perfectly inelastic constraint (the angle stays at
 // the bound and the outward rate is cancelled); the stop's reaction is what the driver feels.
+// The ADAS may narrow the stops to [lower, upper] inside +-theta_m (its safety envelope's
+// admissible interval, adas/wheel_bounds); a stop that moves onto the wheel pushes it along.
 #pragma once
 
 #include <cmath>
@@ -49,9 +51,18 @@ class SimulatedWheel {
  public:
   explicit SimulatedWheel(const WheelFeel& feel, double step = 1e-3);
 
-  /// Changes the feel; a new bound below the current angle pushes the wheel back to it.
+  /// Changes the feel; the stops go to the new +-theta_m, which pushes the wheel back to it if
+  /// it is beyond.
   void setFeel(const WheelFeel& feel);
   const WheelFeel& feel() const { return feel_; }
+
+  /// End stops at [lower, upper] [rad], within +-theta_m (clamped to it; lower > upper is taken
+  /// as both at their mean). A stop that has moved past the wheel pushes it to the stop.
+  void setBounds(double lower, double upper);
+  /// Back to +-theta_m.
+  void clearBounds();
+  double lowerBound() const { return lower_; }
+  double upperBound() const { return upper_; }
 
   /// Advances by `dt` (a multiple of the step is exact; the rest is carried over) under a
   /// driver torque held constant. Semi-implicit Euler, then the stop constraint.
@@ -69,6 +80,7 @@ class SimulatedWheel {
   double step_;
   double carry_ = 0.0;
   double angle_ = 0.0, rate_ = 0.0;
+  double lower_ = 0.0, upper_ = 0.0;  // [rad] end stops now
   bool at_limit_ = false;
   double stop_torque_ = 0.0;
 };

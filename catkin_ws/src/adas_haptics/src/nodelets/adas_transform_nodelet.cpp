@@ -1,13 +1,18 @@
 // Nodelet adas_haptics/AdasTransform: ROS adapter of AdasTransform (adas_core.h).
 //
 // Subscribes  wheel/controls (adas_haptics/DriverControls), hitch_angles (sensor_msgs/JointState),
-//             cmd_vel (to detect a second publisher)
+//             cmd_vel (to detect a second publisher), odom (nav_msgs/Odometry: the track
+//             encoders' twist, for the slip compensation; optional)
 // Publishes   cmd_vel (geometry_msgs/Twist) every control period, adas/state (AdasState),
-//             adas/wheel_limit (std_msgs/Float64, latched: the bound the wheel must render)
+//             adas/wheel_bounds (WheelBounds, every control period: the end stops the wheel must
+//             render, the safety envelope's admissible interval), adas/wheel_limit
+//             (std_msgs/Float64, latched: theta_m, the outer bound)
 // Parameters  ~vehicle_file, ~adas_file (YAML), ~assist (overrides the file when set)
 #include <adas_haptics/AdasState.h>
 #include <adas_haptics/DriverControls.h>
+#include <adas_haptics/WheelBounds.h>
 #include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -37,11 +42,14 @@ class AdasTransformNodelet : public nodelet::Nodelet {
       if (pp::get(pnh, "assist", assist)) params.assist = assist;
       adas_ = std::make_unique<AdasTransform>(vehicle, params);
       NODELET_INFO(
-          "ADAS for '%s' (%zu trailers), assist %s: g_m forward %.3f 1/m, backward %.3f 1/m, "
-          "theta_m %.1f deg, max speed %.2f m/s, cycle %.0f ms",
+          "ADAS for '%s' (%zu trailers), assist %s, safety envelope %s (margin %.1f deg): g_m "
+          "forward %.3f 1/m, backward %.3f 1/m, theta_m %.1f deg, max speed %.2f m/s, cycle %.0f "
+          "ms, slip compensation %s",
           vehicle.name.c_str(), vehicle.trailers.size(), params.assist ? "on" : "OFF (unaided)",
+          adas_->envelope() ? "on" : "off", vehicle.envelope.margin * 180 / M_PI,
           adas_->forwardLimit(), adas_->backwardLimit(), params.wheel_limit * 180 / M_PI,
-          params.max_speed, params.control_period * 1e3);
+          params.max_speed, params.control_period * 1e3,
+          params.assist && params.slip_adaptation > 0 ? "on" : "off");
       for (std::size_t i = 0; i < vehicle.trailers.size(); ++i)
         hitch_names_.push_back("hitch_" + std::to_string(i + 1));
     } catch (const std::exception& e) {
@@ -52,6 +60,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     state_pub_ = nh.advertise<AdasState>("adas/state", 10);
     limit_pub_ = nh.advertise<std_msgs::Float64>("adas/wheel_limit", 1, true);
+    bounds_pub_ = nh.advertise<WheelBounds>("adas/wheel_bounds", 10);
     std_msgs::Float64 lim;
     lim.data = p.wheel_limit;
     limit_pub_.publish(lim);
@@ -60,6 +69,8 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     hitch_sub_ = nh.subscribe("hitch_angles", 10, &AdasTransformNodelet::onHitch, this,
                               ros::TransportHints().tcpNoDelay());
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &AdasTransformNodelet::onCommandSeen, this);
+    odom_sub_ = nh.subscribe("odom", 10, &AdasTransformNodelet::onOdom, this,
+                             ros::TransportHints().tcpNoDelay());
     state_.hitch_limits = adas_->hitchLimits();
     state_.wheel_limit = p.wheel_limit;
     state_.assist = p.assist;
@@ -100,6 +111,12 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     adas_->setHitchAngles(sampleTime(m->header.stamp), beta_);
   }
 
+  void onOdom(const nav_msgs::Odometry::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    adas_->setOdometry({sampleTime(m->header.stamp), m->twist.twist.linear.x,
+                        m->twist.twist.angular.z});
+  }
+
   void onCommandSeen(const ros::MessageEvent<geometry_msgs::Twist const>& ev) {
     const std::string& who = ev.getPublisherName();
     if (who == ros::this_node::getName()) return;
@@ -134,6 +151,23 @@ class AdasTransformNodelet : public nodelet::Nodelet {
       last_detail_ = o.detail;
     }
 
+    bounds_.header.stamp = now;
+    bounds_.lower = o.wheel_lower;
+    bounds_.upper = o.wheel_upper;
+    bounds_.wheel_limit = adas_->params().wheel_limit;
+    bounds_.envelope_active = o.envelope_active;
+    bounds_pub_.publish(bounds_);
+    if (o.envelope_active && !last_active_)
+      NODELET_INFO_THROTTLE(2.0,
+                            "safety envelope steering: wheel asks %.3f 1/m, applied %.3f 1/m "
+                            "(admissible [%.3f, %.3f] 1/m)",
+                            o.g_request, o.g_s, o.g_lower, o.g_upper);
+    last_active_ = o.envelope_active;
+    if (o.curvature_gain_at_limit && !last_gain_limit_)
+      NODELET_WARN("slip compensation at its bound: estimated curvature gain %.3f",
+                   o.curvature_gain);
+    last_gain_limit_ = o.curvature_gain_at_limit;
+
     if (state_pub_.getNumSubscribers() == 0) return;
     state_.header.stamp = now;
     state_.direction = static_cast<std::int8_t>(o.direction);
@@ -154,14 +188,28 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     const double t = now.toSec(), tc = adas_->controls().stamp, th = adas_->hitchStamp();
     state_.controls_age = tc < 0 ? -1.0 : t - tc;
     state_.hitch_age = th < 0 ? -1.0 : t - th;
+    state_.g_request = o.g_request;
+    state_.envelope_active = o.envelope_active;
+    state_.envelope_safe = o.envelope_safe;
+    state_.g_lower = o.g_lower;
+    state_.g_upper = o.g_upper;
+    state_.wheel_lower = o.wheel_lower;
+    state_.wheel_upper = o.wheel_upper;
+    state_.predicted_margin = o.predicted_margin;
+    state_.envelope_speed_limit = o.speed_limit;
+    state_.envelope_predictions = o.predictions;
+    state_.curvature_gain = o.curvature_gain;
+    state_.curvature_gain_at_limit = o.curvature_gain_at_limit;
     state_pub_.publish(state_);
   }
 
   std::unique_ptr<AdasTransform> adas_;
   std::vector<std::string> hitch_names_;
   std::vector<double> beta_;
-  ros::Publisher cmd_pub_, state_pub_, limit_pub_;
-  ros::Subscriber controls_sub_, hitch_sub_, cmd_sub_;
+  ros::Publisher cmd_pub_, state_pub_, limit_pub_, bounds_pub_;
+  ros::Subscriber controls_sub_, hitch_sub_, cmd_sub_, odom_sub_;
+  WheelBounds bounds_;
+  bool last_active_ = false, last_gain_limit_ = false;
   ros::Timer timer_;
   std::mutex mutex_;
   std::string other_publisher_;

@@ -6,10 +6,14 @@
 //                 at the mapping's update_rate (wall clock), with ~device_file as the mapping.
 // Publishes wheel/controls (adas_haptics/DriverControls) at ~publish_rate.
 // Subscribes adas/wheel_limit (std_msgs/Float64 [rad]): the bound to render; the feel changes.
+//            adas/wheel_bounds (adas_haptics/WheelBounds [rad]): the end stops inside it that the
+//            ADAS's safety envelope admits now, rendered by the sim backend; older than
+//            ~bounds_timeout (0.3 s), the stops go back to +-theta_m.
 // Parameters ~wheel_file (YAML: inertia, damping, stiffness, limit_deg, publish_rate,
-//            input_timeout), ~backend, ~device_file.
+//            input_timeout), ~backend, ~device_file, ~bounds_timeout [s].
 #include <adas_haptics/DriverControls.h>
 #include <adas_haptics/DriverInput.h>
+#include <adas_haptics/WheelBounds.h>
 #include <auriga_trailers/vehicle_config.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -42,6 +46,10 @@ class HapticWheelNodelet : public nodelet::Nodelet {
     try {
       namespace pp = private_params;
       pp::get(pnh, "backend", backend);
+      pp::get(pnh, "bounds_timeout", bounds_timeout_);
+      if (!(bounds_timeout_ > 0 && bounds_timeout_ <= 5))
+        throw auriga_trailers::ConfigError("~bounds_timeout = " + std::to_string(bounds_timeout_) +
+                                           " s outside (0, 5] s");
       if (!pp::get(pnh, "wheel_file", wheel_file))
         throw auriga_trailers::ConfigError("parameter ~wheel_file is required");
       params_ = loadWheelParams(wheel_file);
@@ -65,6 +73,8 @@ class HapticWheelNodelet : public nodelet::Nodelet {
                  params_.feel.stiffness, params_.feel.limit * 180 / M_PI, params_.publish_rate);
     pub_ = nh.advertise<DriverControls>("wheel/controls", 10);
     limit_sub_ = nh.subscribe("adas/wheel_limit", 1, &HapticWheelNodelet::onLimit, this);
+    bounds_sub_ = nh.subscribe("adas/wheel_bounds", 1, &HapticWheelNodelet::onBounds, this,
+                               ros::TransportHints().tcpNoDelay());
     if (sim_) {
       input_sub_ = nh.subscribe("wheel/driver_input", 10, &HapticWheelNodelet::onInput, this,
                                 ros::TransportHints().tcpNoDelay());
@@ -96,6 +106,16 @@ class HapticWheelNodelet : public nodelet::Nodelet {
     }
   }
 
+  void onBounds(const WheelBounds::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!std::isfinite(m->lower) || !std::isfinite(m->upper) || m->lower > m->upper) {
+      NODELET_ERROR_THROTTLE(1.0, "refused wheel bounds [%g, %g] rad", m->lower, m->upper);
+      return;
+    }
+    bounds_ = *m;
+    bounds_time_ = ros::Time::now();
+  }
+
   void onTimer(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
     const ros::Time now = ros::Time::now();
@@ -106,6 +126,11 @@ class HapticWheelNodelet : public nodelet::Nodelet {
       const bool fresh =
           !input_time_.isZero() && (now - input_time_).toSec() <= params_.input_timeout;
       const double torque = fresh && std::isfinite(input_.torque) ? input_.torque : 0.0;
+      // The ADAS's end stops while they are fresh, else the wheel's own +-theta_m.
+      if (!bounds_time_.isZero() && (now - bounds_time_).toSec() <= bounds_timeout_)
+        sim_->setBounds(bounds_.lower, bounds_.upper);
+      else
+        sim_->clearBounds();
       if (!last_.isZero() && now > last_)
         sim_->advance(torque, std::min(0.1, (now - last_).toSec()));
       last_ = now;
@@ -180,7 +205,10 @@ class HapticWheelNodelet : public nodelet::Nodelet {
   DriverInput input_;
   ros::Time input_time_, last_;
   ros::Publisher pub_;
-  ros::Subscriber input_sub_, limit_sub_;
+  ros::Subscriber input_sub_, limit_sub_, bounds_sub_;
+  WheelBounds bounds_;
+  ros::Time bounds_time_;
+  double bounds_timeout_ = 0.3;  // [s]
   ros::Timer timer_;
 };
 

@@ -30,12 +30,10 @@
 #include <vector>
 
 #include "auriga_trailers/kinematics.h"
+#include "auriga_trailers/safety_envelope.h"
 #include "auriga_trailers/vehicle_config.h"
 
 namespace auriga_trailers {
-
-enum class Direction { kForward, kBackward };
-const char* toString(Direction d);
 
 /// Result of one test manoeuvre at a given limit.
 struct ManoeuvreResult {
@@ -47,6 +45,32 @@ struct ManoeuvreResult {
   double duration = 0.0;                ///< [s] simulated
 };
 
+/// The lock-to-lock test with the runtime safety envelope in the loop (safety_envelope.h).
+///   manoeuvre: from rest, straight, the leading unit at `transient.speed`; the wheel swings at
+///             `envelope.wheel_rate` to +theta_m and is held until the applied set-point is within
+///             2 % of +g_m and the hitches have settled, then swings to -theta_m and is held likewise.
+///   vehicle:  as in stage 2 (10 ms control cycle, hitch angles sampled every cycle, RK4 chain at
+///             transient.integration_step, TractorActuator), with SafetyEnvelope between the wheel
+///             and the set-point propagation; the nominal model is the plant.
+///   measured: the time and distance from the start of the second swing until the applied set-point
+///             is within 2 % of -g_m (lock to lock), and until 90 % of the way; the hitch peaks.
+struct EnvelopeResult {
+  double limit = 0.0;                  ///< [1/m] g_m of the wheel with the envelope
+  double steady_state = 0.0;           ///< [1/m] steady-state limit with the envelope's margin
+  bool completed = false;              ///< reached the other lock within 2 % of g_m
+  double lock_to_lock_time = 0.0;      ///< [s]
+  double lock_to_lock_distance = 0.0;  ///< [m] travelled by the leading unit meanwhile
+  double time_to_90 = 0.0;             ///< [s] to 90 % of the way (-0.8 g_m)
+  double mean_rate = 0.0;          ///< [1/m per m] 2 g_m / lock_to_lock_distance, per metre
+  std::vector<double> peak_beta;   ///< [rad] largest |beta_i| during the test
+  double min_margin = 0.0;         ///< [rad] smallest limit_i - |beta_i| during the test
+  double peak_tractor_curvature = 0.0;  ///< [1/m] largest |w_0 / v_0| delivered
+  double longest_prediction = 0.0;      ///< [m] longest settled prediction of the applied set-point
+  int max_predictions = 0;              ///< most predictions in one cycle
+  int stops = 0;                        ///< cycles in which the envelope stopped the vehicle
+  double duration = 0.0;                ///< [s] simulated
+};
+
 struct DirectionLimit {
   double steady_state = 0.0;  ///< [1/m] stage 1
   double limit = 0.0;         ///< [1/m] stage 2 (<= steady_state)
@@ -55,6 +79,7 @@ struct DirectionLimit {
   std::vector<double> steady_beta;  ///< [rad] steady-state hitch angles at `steady_state`
   ManoeuvreResult transient;        ///< the manoeuvre at `limit`
   bool refined = false;             ///< true when stage 2 lowered the limit
+  EnvelopeResult envelope;          ///< the wheel's bound and lock to lock with the envelope
 };
 
 struct CurvatureLimits {
@@ -68,9 +93,20 @@ double steadyStateLimit(const VehicleConfig& config, Direction direction, int* b
 /// Runs the test manoeuvre of stage 2 with curvature limit g_m [1/m].
 ManoeuvreResult simulateManoeuvre(const VehicleConfig& config, Direction direction, double g_m);
 
+/// Steady-state limit of the envelope: the largest g_m whose steady state keeps every hitch
+/// envelope.margin (+ the clearance a new set-point needs) inside its limit.
+double envelopeSteadyLimit(const VehicleConfig& config, Direction direction);
+
+/// Runs the lock-to-lock test with the envelope at wheel bound g_m [1/m].
+EnvelopeResult simulateEnvelopeLockToLock(const VehicleConfig& config, Direction direction,
+                                          double g_m);
+
 /// Both stages, both directions.
-CurvatureLimits computeLimits(const VehicleConfig& config);
-DirectionLimit computeLimit(const VehicleConfig& config, Direction direction);
+/// Both stages, both directions. `envelope_test`: also the envelope's limit and its lock-to-lock
+/// test (DirectionLimit::envelope; a few seconds of CPU).
+CurvatureLimits computeLimits(const VehicleConfig& config, bool envelope_test = true);
+DirectionLimit computeLimit(const VehicleConfig& config, Direction direction,
+                            bool envelope_test = true);
 
 /// One JSON object: {"vehicle":..., "forward": {...}, "backward": {...}} with curvatures in 1/m and
 /// angles in degrees (keys say so).

@@ -75,31 +75,53 @@ class TrailerChain {
 /// Off-axle hitches (Lh_{i-1} != 0) are inverted exactly. Through an on-axle hitch the trailer's
 /// yaw rate does not depend on w_{i-1}, so its curvature g_i is reached by steering the hitch angle
 /// towards beta_ref = atan(L_i g_i) with the proportional law
-///     w_{i-1} = w_i + (k / L_i) |v_{i-1}| (beta_ref - beta_i),  v_{i-1} = v_i cos b + L_i w_i sin
-///     b.
+///     w_{i-1} = w_i + (k / L_i) |v_{i-1}| (beta_ref - beta_i) + d(beta_ref)/dt,
+///     v_{i-1} = v_i cos b + L_i w_i sin b.
 /// Linearised, the hitch error decays as exp(-(k -+ cos(beta)) s / L_i) over the distance s
 /// travelled (minus sign when pushing), so k > 1 makes the pushed hitch converge and k = 2 gives
-/// a decay length of at most L_i whatever the speed. Validated in reverse by the gtests.
+/// a decay length of at most L_i whatever the speed.
 ///
-/// Runs on the vehicle every control cycle: no allocation, no exceptions, O(N).
+/// The feed-forward d(beta_ref)/dt: beta_ref of an on-axle hitch depends on the hitch angles behind
+/// it (through the set-points propagated from the last trailer), which move. Without this term each
+/// on-axle loop chases a moving reference with a lag, and loops in cascade (an on-axle hitch at the
+/// tractor with hitches behind it, two on-axle hitches) interact: linearised, two on-axle hitches
+/// pushed need k_1 > 1 + L_1 / L_2 instead of k > 1, and trains with an on-axle hitch at the tractor
+/// and an off-axle one behind jackknife at any k (test_kinematics). With the term, each hitch error
+/// decays by its own law whatever the others do (the error dynamics are triangular). The rate is the
+/// chain rule over the hitch angles behind, with the hitch rates that the tractor's *current* twist
+/// gives them (TrailerChain::hitchRates of the measured angles), not those the set-point would give:
+/// those differ exactly by the errors being corrected. The set-point's own rate is not fed forward
+/// (it is held over a control cycle), nor the rates of the feed-forward terms (second order).
+///
+/// Runs on the vehicle every control cycle: no allocation, no exceptions, O(N). Not safe to call
+/// concurrently on one object (a scratch buffer of hitch rates).
 class SetpointPropagator {
  public:
   SetpointPropagator(const TrailerChain& chain, double on_axle_gain);
 
   /// `last`: set-point of unit N (its own frame, v < 0 when reversing). `beta`: measured hitch
-  /// angles beta_1..beta_N. `units`, when non-null, receives the set-points of units 0..N.
-  /// Returns the tractor's twist.
+  /// angles beta_1..beta_N. `tractor`: the tractor's twist now (what its motors deliver, e.g. the
+  /// last command through TractorActuator), for the feed-forward. `units`, when non-null, receives
+  /// the set-points of units 0..N. Returns the tractor's twist.
+  Twist2D propagate(const Twist2D& last, const double* beta, const Twist2D& tractor,
+                    Twist2D* units = nullptr) const;
+
+  /// The proportional law alone, without the feed-forward (the former law, kept for comparison:
+  /// it fails on the trains named above).
   Twist2D propagate(const Twist2D& last, const double* beta, Twist2D* units = nullptr) const;
 
-  /// One hitch: set-point of unit i-1 from unit i's, with gain k (ignored off-axle).
+  /// One hitch, proportional law without feed-forward: set-point of unit i-1 from unit i's, with
+  /// gain k (ignored off-axle).
   static Twist2D previousUnit(const Twist2D& unit, double beta, double length, double prev_offset,
                               double on_axle_gain);
 
   double onAxleGain() const { return gain_; }
+  const TrailerChain& chain() const { return chain_; }
 
  private:
   TrailerChain chain_;
   double gain_;
+  mutable std::vector<double> rates_;  // [rad/s] scratch: hitch rates of the tractor's twist
 };
 
 /// State of the whole combination for integration: tractor pose and hitch angles.

@@ -65,6 +65,22 @@ struct ReverseConfig {
   double on_axle_gain = 2.0;
 };
 
+/// Runtime safety envelope (safety_envelope.h): a reference governor on the leading unit's
+/// curvature set-point that predicts the closed loop from the measured hitch angles. Run by the
+/// ADAS every control cycle and by compute_limits for the lock-to-lock test.
+struct EnvelopeConfig {
+  double margin = 2.0 * M_PI / 180.0;  ///< [rad] clearance kept below every hitch limit
+  double prediction_step = 0.025;      ///< [m] leading-unit travel per prediction step
+  double horizon = 40.0;               ///< [m] longest prediction; not settled by then: refused
+  double settle_tolerance = 0.05 * M_PI / 180.0;  ///< [rad] settled: |beta_i - steady_i| below
+  double accept_margin = 0.1 * M_PI / 180.0;  ///< [rad] extra clearance of a new set-point
+  int iterations = 6;                          ///< bisection steps per cycle towards the request
+  /// [s] from a stop order to standstill: a hitch moving outwards at rate r needs r * stop_time
+  /// of margin more (0: twice tractor.motor_time_constant + two control periods).
+  double stop_time = 0.0;
+  double wheel_rate = 600.0 * M_PI / 180.0;    ///< [rad/s] driver's swing in the lock-to-lock test
+};
+
 /// Optional values reported elsewhere for this configuration (e.g. the paper's Table 1), printed
 /// beside the computed ones for comparison. NaN when absent.
 struct ReferenceLimits {
@@ -79,6 +95,7 @@ struct VehicleConfig {
   std::vector<TrailerConfig> trailers;  ///< from the tractor backwards, at least one
   TransientConfig transient;
   ReverseConfig reverse;
+  EnvelopeConfig envelope;
   ReferenceLimits reference;
 
   std::size_t numTrailers() const { return trailers.size(); }
