@@ -43,6 +43,12 @@ transient:                  # off-line transient refinement (curvature_limits.h)
   margin: 0.0               # [deg] clearance required below each hitch limit
   tolerance: 2.0e-4         # [1/m] bisection tolerance
 
+envelope:                   # runtime safety envelope (safety_envelope.h; docs/safety_envelope.md)
+  margin: 2.0               # [deg] no hitch comes closer to its limit
+  lock_slack: 3.0           # [deg] full lock's steady state keeps margin + this (model error)
+  recovery_depth: 0.5       # [deg] how far a recovery from a plant that left the model may go
+  wheel_rate: 600.0         # [deg/s] the driver's swing in compute_limits' lock-to-lock test
+
 reverse:
   on_axle_gain: 2.5         # k*L_i of the on-axle law (> 1); chosen with the identification
 

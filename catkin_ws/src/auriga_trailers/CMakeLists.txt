@@ -142,6 +142,10 @@ if(CATKIN_ENABLE_TESTING)
   # the recorder keeps up with every sensor at full rate in real time (zero messages lost)
   add_rostest(test/record_full_rate.test)
 
+  catkin_add_gtest(test_safety_envelope test/test_safety_envelope.cpp)
+  target_link_libraries(test_safety_envelope auriga_trailers_core)
+  target_compile_definitions(test_safety_envelope PRIVATE CONFIG_DIR="${AURIGA_CONFIG_DIR}")
+
   catkin_add_gtest(test_curvature_limits test/test_curvature_limits.cpp)
   target_link_libraries(test_curvature_limits auriga_trailers_core)
   target_compile_definitions(test_curvature_limits PRIVATE

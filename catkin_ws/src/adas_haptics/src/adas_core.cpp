@@ -376,7 +376,11 @@ void AdasTransform::runEnvelope(double g_request, bool inputs_ok) {
     const auto& e = envelope_->step(d, g_request, out_.g_m, beta_.data(), deliveredEstimate(),
                                     params_.max_speed);
     out_.g_s = e.applied;
-    out_.envelope_active = e.active;
+    // Active: the envelope cut the request, or the wheel rests on an end stop it narrowed.
+    const double eps = 0.01 * out_.g_m;
+    const bool at_upper = g_request >= e.upper - eps && e.upper < out_.g_m - eps;
+    const bool at_lower = g_request <= e.lower + eps && e.lower > -out_.g_m + eps;
+    out_.envelope_active = e.active || at_upper || at_lower;
     out_.envelope_safe = e.safe;
     out_.g_lower = e.lower;
     out_.g_upper = e.upper;
@@ -406,6 +410,7 @@ void AdasTransform::updateSlipEstimate(double now, bool moving) {
   if (!beta1_model_valid_) {
     beta1_model_ = b;
     beta1_model_valid_ = true;
+    slip_prev_rate_ = 0.0;
     return;
   }
   if (dt <= 0.0) return;
@@ -416,9 +421,14 @@ void AdasTransform::updateSlipEstimate(double now, bool moving) {
   const double c1 = 1.0 + lh0 * std::cos(b) / l1;
   const double rate = kappa_ * u.w * c1 - u.v * std::sin(b) / l1;
   const double ds = std::abs(u.v) * dt;
+  // Trapezoid over the cycle, then the observer's pull towards the measurement.
+  beta1_model_ += 0.5 * (rate + slip_prev_rate_) * dt;
+  slip_prev_rate_ = rate;
   const double err = b - beta1_model_;
-  beta1_model_ += rate * dt + std::min(1.0, params_.slip_observer_gain * ds) * err;
-  if (!moving || ds <= 0.0) return;
+  beta1_model_ += std::min(1.0, params_.slip_observer_gain * ds) * err;
+  // Adapt only while turning steadily: in a transient the model's error is the motors' and the
+  // sampling's, not slip (a hitch turning more than 0.1 rad per metre is a transient).
+  if (!moving || ds <= 0.0 || std::abs(rate) * dt > 0.1 * ds) return;
   // Gradient of the model's error with respect to kappa, per metre; normalised so that the
   // adaptation's speed in distance does not depend on how sharply the tractor turns.
   const double phi = u.w * c1 / std::abs(u.v);

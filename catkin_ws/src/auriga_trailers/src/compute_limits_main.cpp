@@ -15,7 +15,9 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "-h") || !std::strcmp(argv[i], "--help")) {
       std::cout << "usage: compute_limits VEHICLE.yaml [--json]\n"
                    "Prints the leading unit's curvature limits, forward (tractor) and backward\n"
-                   "(last trailer), steady state and after the transient refinement.\n";
+                   "(last trailer), steady state and after the transient refinement (the paper's\n"
+                   "fixed bound), and the bound with the runtime safety envelope with the time it\n"
+                   "takes from lock to lock (docs/safety_envelope.md).\n";
       return 0;
     } else if (argv[i][0] == '-') {
       std::cerr << "compute_limits: unknown option '" << argv[i] << "' (try --help)\n";

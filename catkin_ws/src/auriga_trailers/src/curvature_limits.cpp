@@ -168,7 +168,7 @@ ManoeuvreResult simulateManoeuvre(const VehicleConfig& c, Direction direction, d
 double envelopeSteadyLimit(const VehicleConfig& c, Direction direction) {
   const ClosedLoopPredictor predictor(c);
   const EnvelopeConfig& e = c.envelope;
-  const double need = e.accept_margin + 4.0 * e.settle_tolerance;
+  const double need = e.accept_margin + 4.0 * e.settle_tolerance + e.lock_slack;
   double hi = steadyStateLimit(c, direction);
   if (!std::isfinite(hi)) hi = 1e3;
   if (predictor.steadyMargin(direction, hi) >= need) return hi;
@@ -301,7 +301,6 @@ DirectionLimit computeLimit(const VehicleConfig& c, Direction direction, bool en
   if (envelope_test) {
     const double g_env = envelopeSteadyLimit(c, direction);
     d.envelope = simulateEnvelopeLockToLock(c, direction, g_env);
-    d.envelope.steady_state = g_env;
   }
   d.transient = simulateManoeuvre(c, direction, d.limit);
   if (d.transient.passes) return d;
@@ -340,8 +339,31 @@ std::string toJson(const VehicleConfig& c, const CurvatureLimits& l) {
       << ", \"transient_binding\": "
       << (d.transient.worst_hitch ? "\"hitch_" + std::to_string(d.transient.worst_hitch) + "\""
                                   : std::string("null"))
-      << ", \"transient_peak_tractor_curvature\": " << num(d.transient.peak_tractor_curvature)
-      << "}";
+      << ", \"transient_peak_tractor_curvature\": " << num(d.transient.peak_tractor_curvature);
+    const EnvelopeResult& e = d.envelope;
+    if (e.limit > 0) {
+      const double frac = d.steady_state > 0 && std::isfinite(d.steady_state)
+                              ? e.limit / d.steady_state
+                              : std::numeric_limits<double>::quiet_NaN();
+      s << ", \"envelope\": {\"limit\": " << num(e.limit)
+        << ", \"fraction_of_steady_state\": " << (std::isnan(frac) ? "null" : num(frac, 3))
+        << ", \"margin_deg\": " << num(c.envelope.margin * kRad2Deg, 2)
+        << ", \"lock_slack_deg\": " << num(c.envelope.lock_slack * kRad2Deg, 2)
+        << ", \"wheel_rate_deg_s\": " << num(c.envelope.wheel_rate * kRad2Deg, 0)
+        << ", \"speed\": " << num(c.transient.speed, 3)
+        << ", \"completed\": " << (e.completed ? "true" : "false")
+        << ", \"lock_to_lock_time\": " << num(e.lock_to_lock_time, 2)
+        << ", \"lock_to_lock_distance\": " << num(e.lock_to_lock_distance, 2)
+        << ", \"time_to_90\": " << num(e.time_to_90, 2)
+        << ", \"mean_rate_per_m\": " << num(e.mean_rate) << ", \"peak_hitch_deg\": "
+        << angles(e.peak_beta) << ", \"min_margin_deg\": " << num(e.min_margin * kRad2Deg, 3)
+        << ", \"peak_tractor_curvature\": " << num(e.peak_tractor_curvature)
+        << ", \"horizon\": " << num(c.envelope.horizon, 1)
+        << ", \"longest_prediction\": " << num(e.longest_prediction, 2)
+        << ", \"max_predictions_per_cycle\": " << e.max_predictions
+        << ", \"stops\": " << e.stops << "}";
+    }
+    s << "}";
     return s.str();
   };
   std::string limits = "[";
@@ -384,11 +406,38 @@ std::string toTable(const VehicleConfig& c, const CurvatureLimits& l) {
   if (l.backward.limit == 0.0)
     o << "  NOTE: no backward limit > 0 passes the transient test: the virtual-tractor loop does "
          "not\n"
-         "  stay within the hitch limits for any curvature (see README, known limitations).\n";
+         "  stay within the hitch limits for any fixed bound (the safety envelope below does).\n";
   o << "  (steady state: stage 1, exact; limit: after the transient refinement; peaks during the\n"
        "   lock-to-lock manoeuvre at the limit, "
     << num(c.transient.speed, 2) << " m/s, wheel " << num(c.transient.wheel_rate * kRad2Deg, 0)
     << " deg/s)\n";
+  if (l.forward.envelope.limit > 0 || l.backward.envelope.limit > 0) {
+    o << "With the safety envelope (margin " << num(c.envelope.margin * kRad2Deg, 1)
+      << " deg, lock slack " << num(c.envelope.lock_slack * kRad2Deg, 1)
+      << " deg; the wheel swung at " << num(c.envelope.wheel_rate * kRad2Deg, 0) << " deg/s, "
+      << num(c.transient.speed, 2) << " m/s):\n"
+      << "  direction  g_m [1/m]  of steady  lock to lock [s]  [m]     to 90 % [s]  "
+         "min margin [deg]  longest prediction [m]  peak hitch angles [deg]\n";
+    auto erow = [&](const char* name, const DirectionLimit& d) {
+      const EnvelopeResult& e = d.envelope;
+      if (!(e.limit > 0)) return;
+      const double frac = d.steady_state > 0 && std::isfinite(d.steady_state)
+                              ? 100.0 * e.limit / d.steady_state
+                              : std::numeric_limits<double>::quiet_NaN();
+      o << "  " << std::left << std::setw(9) << name << "  " << std::right << std::setw(9)
+        << num(e.limit) << "  " << std::setw(7) << (std::isnan(frac) ? "-" : num(frac, 0))
+        << " %  " << std::setw(16)
+        << (e.completed ? num(e.lock_to_lock_time, 1) : std::string("not reached")) << "  "
+        << std::setw(6) << num(e.lock_to_lock_distance, 1) << "  " << std::setw(11)
+        << num(e.time_to_90, 1) << "  " << std::setw(16) << num(e.min_margin * kRad2Deg, 2)
+        << "  " << std::setw(22) << num(e.longest_prediction, 1) << "  ";
+      for (std::size_t i = 0; i < e.peak_beta.size(); ++i)
+        o << (i ? ", " : "") << num(e.peak_beta[i] * kRad2Deg, 1);
+      o << "\n";
+    };
+    erow("forward", l.forward);
+    erow("backward", l.backward);
+  }
   return o.str();
 }
 

@@ -169,13 +169,18 @@ Dual operator*(double a, Dual b) { return {a * b.x, a * b.dx}; }
 
 Twist2D SetpointPropagator::propagate(const Twist2D& last, const double* beta,
                                       const Twist2D& tractor, Twist2D* units) const {
-  const std::size_t n = chain_.numTrailers();
   chain_.hitchRates(tractor, beta, rates_.data());
+  return propagateWithRates(last, beta, rates_.data(), units);
+}
+
+Twist2D SetpointPropagator::propagateWithRates(const Twist2D& last, const double* beta,
+                                               const double* rates, Twist2D* units) const {
+  const std::size_t n = chain_.numTrailers();
   Dual v{last.v, 0.0}, w{last.w, 0.0};
   if (units) units[n] = last;
   for (std::size_t i = n; i >= 1; --i) {
     const double l = chain_.length(i), lh = chain_.hitchOffset(i - 1);
-    const double b = beta[i - 1], b_dot = rates_[i - 1];
+    const double b = beta[i - 1], b_dot = rates[i - 1];
     const Dual c{std::cos(b), -std::sin(b) * b_dot}, s{std::sin(b), std::cos(b) * b_dot};
     const Dual pv = v * c + l * (w * s);
     Dual pw;

@@ -11,6 +11,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSettleFactor = 4.0;
 /// Below it the recovery's speed limit is a stop [m/s].
 constexpr double kCreepSpeed = 0.01;
+/// [rad] how much deeper than now a recovery may go (the prediction's own error).
+constexpr double kRecoverSlack = 0.05 * M_PI / 180.0;
 /// [rad] largest change of a hitch angle in one prediction step.
 constexpr double kMaxTurn = 0.25 * M_PI / 180.0;
 }  // namespace
@@ -28,7 +30,7 @@ ClosedLoopPredictor::ClosedLoopPredictor(const VehicleConfig& vehicle)
       n_(vehicle.numTrailers()),
       actuator_(vehicle.tractor),
       stop_time_(vehicle.envelope.stop_time > 0 ? vehicle.envelope.stop_time
-                                                : 2.0 * vehicle.tractor.motor_time_constant +
+                                                : vehicle.tractor.motor_time_constant +
                                                       2.0 * vehicle.tractor.control_period) {
   for (const auto& t : vehicle.trailers) limits_.push_back(t.hitch_limit - vehicle.envelope.margin);
   for (auto* v : {&beta_, &mid_, &k1_, &k2_, &steady_}) v->assign(n_, 0.0);
@@ -79,6 +81,16 @@ void ClosedLoopPredictor::rates(const Twist2D& tractor, const double* beta, doub
   chain_.hitchRates(tractor, beta, dbeta);
 }
 
+double ClosedLoopPredictor::currentMargin(const double* beta, const Twist2D& tractor) const {
+  rates(tractor, beta, k1_.data());
+  double m = kInf;
+  for (std::size_t i = 0; i < n_; ++i) {
+    const double out = beta[i] >= 0 ? k1_[i] : -k1_[i];
+    m = std::min(m, limits_[i] - std::abs(beta[i]) - stop_time_ * std::max(0.0, out));
+  }
+  return std::isnan(m) ? -kInf : m;
+}
+
 Prediction ClosedLoopPredictor::predict(Direction d, double g, const double* beta,
                                         const Twist2D& tractor, double speed, double clearance,
                                         bool stop_at_violation) const {
@@ -118,6 +130,12 @@ Prediction ClosedLoopPredictor::predict(Direction d, double g, const double* bet
       steady_margin = std::min(steady_margin, limits_[i] - std::abs(steady_[i]));
   }
 
+  // A trajectory below `clearance` is refused; one below the bound itself (or below a negative
+  // clearance: a recovery that must not go deeper) is a violation; the steady state always needs
+  // to be clear of the bound.
+  const double violation_level = std::min(clearance, 0.0);
+  const double steady_need = std::max(clearance, 0.0) + kSettleFactor * e.settle_tolerance;
+  p.steady_margin = steady_margin;
   const bool forward = d == Direction::kForward;
   const Twist2D lead = forward ? Twist2D{speed, g * speed} : Twist2D{-speed, g * speed};
   std::copy(beta, beta + n_, beta_.begin());
@@ -143,11 +161,11 @@ Prediction ClosedLoopPredictor::predict(Direction d, double g, const double* bet
       p.min_margin = m;
       p.worst_hitch = worst;
     }
-    if (m < 0 && !(p.violation_distance < kInf)) {
+    if (m < violation_level && !(p.violation_distance < kInf)) {
       p.violation_distance = p.distance;
       if (stop_at_violation) return p;
     }
-    if (k == 0 && steady_margin < clearance + kSettleFactor * e.settle_tolerance) {
+    if (k == 0 && steady_margin < steady_need) {
       p.min_margin = std::min(p.min_margin, steady_margin);
       return p;
     }
@@ -163,7 +181,7 @@ Prediction ClosedLoopPredictor::predict(Direction d, double g, const double* bet
     // against a 10 ms loop).
     const double lead_time = 0.5 * (h - dt);
     for (std::size_t i = 0; i < n_; ++i) mid_[i] = beta_[i] + lead_time * k1_[i];
-    cmd = forward ? lead : propagator_.propagate(lead, mid_.data(), u0, nullptr);
+    cmd = forward ? lead : propagator_.propagateWithRates(lead, mid_.data(), k1_.data(), nullptr);
     if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) {
       p.min_margin = -kInf;
       p.violation_distance = std::min(p.violation_distance, p.distance);
@@ -196,7 +214,7 @@ Prediction ClosedLoopPredictor::predict(Direction d, double g, const double* bet
     if (p.distance >= e.horizon) break;
   }
   p.min_margin = std::min(p.min_margin, steady_margin);
-  p.safe = p.settled && p.min_margin >= clearance;
+  p.safe = p.settled && p.min_margin >= clearance && steady_margin >= steady_need;
   return p;
 }
 
@@ -326,39 +344,80 @@ const EnvelopeDecision& SafetyEnvelope::step(Direction d, double request, double
         lower_step_ = 0.0;
       }
     }
-    if (!(out_.active && request > applied)) refineBound(&upper_, g_m, &upper_step_, 2);
-    if (!(out_.active && request < applied)) refineBound(&lower_, -g_m, &lower_step_, 2);
+    // One side per cycle (each end stop is refreshed every other cycle, at 50 Hz).
+    refine_upper_ = !refine_upper_;
+    if (refine_upper_ && !(out_.active && request > applied))
+      refineBound(&upper_, g_m, &upper_step_, 2);
+    else if (!refine_upper_ && !(out_.active && request < applied))
+      refineBound(&lower_, -g_m, &lower_step_, 2);
   } else {
-    // 3. Nothing admissible: the candidate that keeps the violation farthest away, and a speed
-    // that stops the vehicle before it. Standing still, nothing moves.
-    const double cands[] = {request, accepted_, 0.0, g_m, -g_m, 0.5 * g_m, -0.5 * g_m};
-    double best_g = request;
-    Prediction best;
+    // 3. Nothing admissible: the plant has left the model's trajectory (slip, a mis-measured
+    // trailer, a bump) and the state is at or past the bound. First a set-point whose prediction
+    // does not go deeper than the state is now and settles clear of the bound: the vehicle may go
+    // on with it (recovering). Else the one that keeps the violation farthest away, and a speed
+    // that stops the vehicle before it; standing still, nothing moves.
+    const double now_margin = predictor_.currentMargin(beta_, tractor_);
+    // Not deeper than now, and never deeper than envelope.recovery_depth into the margin (a plant
+    // that keeps drifting from the model must not walk the floor down with it).
+    const double floor =
+        std::max(-cfg_.recovery_depth, std::min(0.0, now_margin) - kRecoverSlack);
+    const double a = have_ ? accepted_ : request;
+    // Small steps back from the accepted set-point first: near the bound, unwinding makes the
+    // hitches go deeper before they come back (non-minimum phase), by about the step's size.
+    const double cands[] = {request,  a,        0.99 * a, 0.97 * a, 0.94 * a,
+                            0.88 * a, 0.75 * a, 0.5 * a,  0.0};
+    double best_g = request, ok_g = 0.0, ok_lo = kInf, ok_hi = -kInf;
+    bool ok_found = false;
+    Prediction best, ok_p;
     best.violation_distance = -1.0;
     best.min_margin = -kInf;
     for (double g : cands) {
-      const Prediction p = run(g, 0.0, false);
-      const bool better =
-          p.violation_distance > best.violation_distance ||
-          (p.violation_distance == best.violation_distance && p.min_margin > best.min_margin);
+      const Prediction p = run(g, floor, true);
+      if (p.safe) {
+        ok_lo = std::min(ok_lo, g);
+        ok_hi = std::max(ok_hi, g);
+        if (!ok_found || std::abs(g - request) < std::abs(ok_g - request)) {
+          ok_g = g;
+          ok_p = p;
+          ok_found = true;
+        }
+      }
+      // Farther from the violation is better (a prediction that neither violates nor settles
+      // counts as far as it went).
+      const double reach_p = p.violation_distance < kInf ? p.violation_distance
+                                                         : (p.settled ? kInf : p.distance);
+      const double reach_b = best.violation_distance < kInf
+                                 ? best.violation_distance
+                                 : (best.settled ? kInf : best.distance);
+      const bool better = reach_p > reach_b || (reach_p == reach_b && p.min_margin > best.min_margin);
       if (better) {
         best = p;
         best_g = g;
       }
     }
     have_ = false;
-    accepted_ = best_g;
-    lower_ = upper_ = best_g;
-    out_.applied = best_g;
     out_.active = true;
     out_.safe = false;
-    out_.min_margin = best.min_margin;
-    out_.predicted_distance = best.distance;
-    const double reach = best.violation_distance < kInf ? best.violation_distance
-                                                        : (best.settled ? kInf : best.distance);
-    out_.speed_limit =
-        reach < kInf ? std::max(0.0, reach - cfg_.prediction_step) / predictor_.stopTime() : kInf;
-    out_.stop = out_.speed_limit < kCreepSpeed;
+    if (ok_found) {
+      accepted_ = ok_g;
+      lower_ = ok_lo;
+      upper_ = ok_hi;
+      out_.applied = ok_g;
+      out_.min_margin = ok_p.min_margin;
+      out_.predicted_distance = ok_p.distance;
+    } else {
+      accepted_ = best_g;
+      lower_ = upper_ = best_g;
+      out_.applied = best_g;
+      out_.min_margin = best.min_margin;
+      out_.predicted_distance = best.distance;
+      const double reach = best.violation_distance < kInf ? best.violation_distance
+                                                          : (best.settled ? kInf : best.distance);
+      out_.speed_limit =
+          reach < kInf ? std::max(0.0, reach - cfg_.prediction_step) / predictor_.stopTime()
+                       : kInf;
+      out_.stop = out_.speed_limit < kCreepSpeed;
+    }
   }
   out_.lower = std::min(lower_, out_.applied);
   out_.upper = std::max(upper_, out_.applied);

@@ -142,6 +142,10 @@ void validateVehicleConfig(const VehicleConfig& c, const std::string& source) {
   if (!(c.reverse.on_axle_gain > 1.0))
     fail("reverse.on_axle_gain", "= " + fmt(c.reverse.on_axle_gain) +
                                      " must exceed 1 (pushed on-axle hitches diverge otherwise)");
+  if (!(c.envelope.recovery_depth <= c.envelope.margin))
+    fail("envelope.recovery_depth", "= " + fmt(c.envelope.recovery_depth * 180 / M_PI) +
+                                        " deg must not exceed envelope.margin = " +
+                                        fmt(c.envelope.margin * 180 / M_PI) + " deg");
   if (!(c.envelope.horizon > 10 * c.envelope.prediction_step))
     fail("envelope.horizon", "= " + fmt(c.envelope.horizon) +
                                  " m must exceed 10 prediction steps (envelope.prediction_step = " +
@@ -245,6 +249,9 @@ VehicleConfig parseVehicleConfig(const std::string& yaml_text, const std::string
         s.number("settle_tolerance", e.settle_tolerance / kDeg, 0.001, 2, "deg", false, false, kDeg);
     e.accept_margin =
         s.number("accept_margin", e.accept_margin / kDeg, 0, 5, "deg", false, false, kDeg);
+    e.lock_slack = s.number("lock_slack", e.lock_slack / kDeg, 0, 20, "deg", false, false, kDeg);
+    e.recovery_depth =
+        s.number("recovery_depth", e.recovery_depth / kDeg, 0, 20, "deg", false, false, kDeg);
     const double it = s.number("iterations", e.iterations, 1, 20, "(integer)");
     if (it != std::floor(it)) s.fail("envelope.iterations", "= " + fmt(it) + " must be an integer");
     e.iterations = static_cast<int>(it);

@@ -228,6 +228,125 @@ TEST(Kinematics, OpenLoopReverseJackknifesWhileVirtualTractorStaysBounded) {
   }
 }
 
+namespace {
+/// Reverse at 0.5 m/s with the virtual tractor's curvature `g` held, from straight: the loop of
+/// the vehicle (10 ms control, TractorActuator lag 0.1 s, RK4 at 1 ms). `feed_forward`: the law
+/// with the reference rate fed forward (the tractor's delivered twist gives the hitch rates), or
+/// the proportional law alone. Returns the distance [m] after which every hitch stays within
+/// 0.2 deg of the steady state (-1: never), and the peak |beta| [rad].
+std::pair<double, double> reverseToSteadyState(const TrailerChain& chain, double gain, double g,
+                                               bool feed_forward, double metres = 40.0) {
+  TractorConfig tc;
+  tc.track_width = 0.6;
+  tc.max_track_speed = 10.0;  // no saturation: the law alone
+  tc.motor_time_constant = 0.1;
+  TractorActuator act(tc);
+  SetpointPropagator prop(chain, gain);
+  ChainIntegrator integ(chain);
+  ChainState s;
+  s.beta.assign(chain.numTrailers(), 0.0);
+  const SteadyState ss = chain.steadyStateFromLast(g);
+  const Twist2D last{-0.5, -0.5 * g};  // REP-103 curvature g of the last trailer
+  double peak = 0.0, settled_at = -1.0;
+  const int cycles = static_cast<int>(metres / 0.5 / 0.01);
+  for (int k = 0; k < cycles; ++k) {
+    const Twist2D cmd = feed_forward ? prop.propagate(last, s.beta.data(), act.output())
+                                     : prop.propagate(last, s.beta.data());
+    for (int j = 0; j < 10; ++j) integ.step(s, act.step(cmd, 1e-3), 1e-3);
+    double err = 0.0;
+    for (std::size_t i = 0; i < s.beta.size(); ++i) {
+      if (!(std::abs(s.beta[i]) < M_PI / 2)) return {-1.0, M_PI / 2};  // jackknife
+      peak = std::max(peak, std::abs(s.beta[i]));
+      err = std::max(err, std::abs(s.beta[i] - ss.beta[i]));
+    }
+    if (err > 0.2 * kDeg)
+      settled_at = -1.0;
+    else if (settled_at < 0)
+      settled_at = (k + 1) * 0.005;
+  }
+  return {settled_at, peak};
+}
+}  // namespace
+
+TEST(Kinematics, OnAxleFeedForwardConvergesOnCascadedOnAxleTrains) {
+  // Three carts 1.2, 1.5, 1.3 m; every pattern of on-axle (0) and off-axle (0.4 m) hitch offsets
+  // Lh_0..Lh_2. The proportional law alone fails on those where an on-axle hitch has hitches
+  // behind it whose angles move its reference (an on-axle hitch at the tractor, two in a row):
+  // it jackknifes or settles elsewhere. With the reference's rate fed forward every pattern
+  // settles at its steady state within 15 m, the hitches staying below 40 deg.
+  const std::vector<std::vector<double>> patterns = {{0.4, 0.0, 0.0}, {0.0, 0.4, 0.0},
+                                                     {0.0, 0.0, 0.4}, {0.4, 0.0, 0.4},
+                                                     {0.0, 0.0, 0.0}, {0.0, 0.4, 0.4}};
+  int old_law_failures = 0;
+  for (const auto& lh : patterns) {
+    const TrailerChain chain({1.2, 1.5, 1.3}, lh);
+    for (double g : {0.2, -0.35}) {
+      const auto ff = reverseToSteadyState(chain, 2.5, g, true);
+      EXPECT_GT(ff.first, 0.0) << "Lh " << lh[0] << "," << lh[1] << "," << lh[2] << " g " << g;
+      EXPECT_LT(ff.first, 15.0) << "Lh " << lh[0] << "," << lh[1] << "," << lh[2] << " g " << g;
+      EXPECT_LT(ff.second, 40 * kDeg) << "Lh " << lh[0] << "," << lh[1] << "," << lh[2];
+      const auto p = reverseToSteadyState(chain, 2.5, g, false);
+      if (p.first < 0 || p.first > 15.0) ++old_law_failures;
+    }
+  }
+  EXPECT_GE(old_law_failures, 6) << "the patterns should include those the P-law alone fails";
+}
+
+TEST(Kinematics, TwoOnAxleHitchesNeedTheFeedForwardBelowTheCascadeBound) {
+  // Linearised, two on-axle hitches pushed with the proportional law alone (gains k_1 = k_2 = k)
+  // are stable only for k > 1 + L_1 / L_2 (trace of the 2x2 error dynamics): with L_1 = 1.5,
+  // L_2 = 0.6 that is 3.5. At k = 2.5 the P-law alone diverges or wanders; with the feed-forward
+  // k > 1 is enough.
+  const TrailerChain chain({1.5, 0.6}, {0.0, 0.0});
+  const auto p = reverseToSteadyState(chain, 2.5, 0.3, false);
+  EXPECT_TRUE(p.first < 0 || p.first > 20.0) << "settled at " << p.first << " m";
+  const auto ff = reverseToSteadyState(chain, 2.5, 0.3, true);
+  EXPECT_GT(ff.first, 0.0);
+  EXPECT_LT(ff.first, 12.0);
+  // Above the bound the P-law alone converges too (the analysis is right).
+  EXPECT_GT(reverseToSteadyState(chain, 4.5, 0.3, false).first, 0.0);
+}
+
+TEST(Kinematics, FeedForwardChangesNothingWithoutOnAxleHitchesBehindOthers) {
+  // Off-axle hitches are inverted exactly, and an on-axle last hitch has a constant reference:
+  // the Auriga off/off and off/on propagations are the former law's, whatever the tractor does.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const TrailerChain& chain : {offOff(), offOn()}) {
+    const SetpointPropagator prop(chain, 2.5);
+    for (int k = 0; k < 100; ++k) {
+      const double beta[2] = {0.8 * u(rng), 0.6 * u(rng)};
+      const Twist2D last{-0.5, 0.4 * u(rng)}, tractor{0.7 * u(rng), 2.0 * u(rng)};
+      const Twist2D a = prop.propagate(last, beta), b = prop.propagate(last, beta, tractor);
+      EXPECT_NEAR(a.v, b.v, 1e-12);
+      EXPECT_NEAR(a.w, b.w, 1e-12);
+    }
+  }
+}
+
+TEST(Kinematics, FeedForwardIsTheRateOfTheReference) {
+  // On-axle hitch 1 at the tractor, off-axle hitch 2 behind: the feed-forward term equals the
+  // time derivative of beta_ref_1 along the motion, by finite differences of the propagation
+  // over the hitch angles moved by their rates.
+  const TrailerChain chain({1.2, 0.8}, {0.0, 0.5});
+  const SetpointPropagator prop(chain, 2.5);
+  const double beta[2] = {0.3, -0.4};
+  const Twist2D last{-0.5, 0.1}, tractor{-0.6, 0.9};
+  double rates[2];
+  chain.hitchRates(tractor, beta, rates);
+  auto ref1 = [&](const double* b) {
+    std::vector<Twist2D> units(3);
+    prop.propagate(last, b, units.data());  // the P-law's set-points: the same unit-1 set-point
+    return std::atan(chain.length(1) * units[1].w / units[1].v);
+  };
+  const double h = 1e-6;
+  const double moved[2] = {beta[0] + h * rates[0], beta[1] + h * rates[1]};
+  const double ref_rate = (ref1(moved) - ref1(beta)) / h;
+  const Twist2D with = prop.propagate(last, beta, tractor), without = prop.propagate(last, beta);
+  EXPECT_NEAR(with.w - without.w, ref_rate, 1e-5);
+  EXPECT_GT(std::abs(ref_rate), 1e-3) << "the case should exercise the term";
+}
+
 TEST(Kinematics, ActuatorSaturationKeepsCurvature) {
   TractorConfig t;
   t.track_width = 0.6;

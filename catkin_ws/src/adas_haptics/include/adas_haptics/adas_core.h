@@ -216,6 +216,7 @@ class AdasTransform {
   double beta1_model_ = 0.0;       // [rad] hitch 1 in the estimator's model
   bool beta1_model_valid_ = false;
   double slip_last_time_ = -1.0;   // [s]
+  double slip_prev_rate_ = 0.0;    // [rad/s] hitch 1's model rate at the last cycle
   bool envelope_stop_ = false;     // this cycle: nothing admissible within stopping reach
 
   int direction_ = 0;

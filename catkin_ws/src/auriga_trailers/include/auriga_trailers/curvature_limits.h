@@ -56,7 +56,6 @@ struct ManoeuvreResult {
 ///             is within 2 % of -g_m (lock to lock), and until 90 % of the way; the hitch peaks.
 struct EnvelopeResult {
   double limit = 0.0;                  ///< [1/m] g_m of the wheel with the envelope
-  double steady_state = 0.0;           ///< [1/m] steady-state limit with the envelope's margin
   bool completed = false;              ///< reached the other lock within 2 % of g_m
   double lock_to_lock_time = 0.0;      ///< [s]
   double lock_to_lock_distance = 0.0;  ///< [m] travelled by the leading unit meanwhile

@@ -106,6 +106,11 @@ class SetpointPropagator {
   Twist2D propagate(const Twist2D& last, const double* beta, const Twist2D& tractor,
                     Twist2D* units = nullptr) const;
 
+  /// The same with the hitch rates given (`rates`: dbeta_i/dt of the measured angles under the
+  /// tractor's current twist, as TrailerChain::hitchRates computes them).
+  Twist2D propagateWithRates(const Twist2D& last, const double* beta, const double* rates,
+                             Twist2D* units = nullptr) const;
+
   /// The proportional law alone, without the feed-forward (the former law, kept for comparison:
   /// it fails on the trains named above).
   Twist2D propagate(const Twist2D& last, const double* beta, Twist2D* units = nullptr) const;

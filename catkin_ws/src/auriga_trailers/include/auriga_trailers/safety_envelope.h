@@ -31,13 +31,14 @@ const char* toString(Direction d);
 
 /// One prediction of the closed loop with a set-point held.
 struct Prediction {
-  bool safe = false;     ///< settled, and min_margin >= the required clearance
+  bool safe = false;  ///< settled, min_margin >= the clearance, steady state clear of the bound
   bool settled = false;  ///< reached the candidate's steady state within the horizon
   /// [rad] smallest (limit_i - margin) - |beta_i| over the prediction (negative: a violation).
   double min_margin = 0.0;
   /// [m] leading-unit travel to the first violation (+inf: none in the prediction).
   double violation_distance = std::numeric_limits<double>::infinity();
   double distance = 0.0;  ///< [m] leading-unit travel predicted
+  double steady_margin = 0.0;  ///< [rad] (limit_i - margin) - |beta_i| at the steady state
   int worst_hitch = 0;    ///< 1..N: the hitch of min_margin
   int steps = 0;          ///< prediction steps taken
 };
@@ -51,7 +52,9 @@ class ClosedLoopPredictor {
   /// Predicts with the set-point `g` [1/m, driver's] held, from hitch angles `beta` and the
   /// tractor's current twist `tractor` (the actuator's state: what its motors deliver now), the
   /// leading unit's speed set-point being `speed` [m/s] (> 0). `clearance` [rad]: what min_margin
-  /// must reach for `safe`. With `stop_at_violation` the prediction ends at the first violation.
+  /// must reach for `safe` (negative: a recovery from beyond the bound that must not go deeper);
+  /// the steady state must be clear of the bound in any case. A violation is a margin below
+  /// min(clearance, 0); with `stop_at_violation` the prediction ends at the first.
   Prediction predict(Direction d, double g, const double* beta, const Twist2D& tractor,
                      double speed, double clearance, bool stop_at_violation) const;
 
@@ -59,11 +62,14 @@ class ClosedLoopPredictor {
   bool steadyState(Direction d, double g, double* beta) const;
   /// [rad] smallest (limit_i - margin) - |beta_i| at the steady state of g (-inf: none).
   double steadyMargin(Direction d, double g) const;
+  /// [rad] margin of the state now, with the stop reserve of the hitch rates the tractor's twist
+  /// gives them (Prediction::min_margin at its start).
+  double currentMargin(const double* beta, const Twist2D& tractor) const;
 
   const VehicleConfig& vehicle() const { return vehicle_; }
   std::size_t numTrailers() const { return n_; }
   /// [s] from a stop order to standstill assumed by the stop reserve (envelope.stop_time, or
-  /// twice the motor time constant plus two control periods).
+  /// the motor time constant plus two control periods).
   double stopTime() const { return stop_time_; }
 
  private:
@@ -128,6 +134,7 @@ class SafetyEnvelope {
   Direction have_dir_ = Direction::kForward;
   double accepted_ = 0.0;
   double lower_ = 0.0, upper_ = 0.0, lower_step_ = 0.0, upper_step_ = 0.0;
+  bool refine_upper_ = false;
   EnvelopeDecision out_;
 };
 

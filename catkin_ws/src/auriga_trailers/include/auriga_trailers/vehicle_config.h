@@ -73,10 +73,19 @@ struct EnvelopeConfig {
   double prediction_step = 0.025;      ///< [m] leading-unit travel per prediction step
   double horizon = 40.0;               ///< [m] longest prediction; not settled by then: refused
   double settle_tolerance = 0.05 * M_PI / 180.0;  ///< [rad] settled: |beta_i - steady_i| below
-  double accept_margin = 0.1 * M_PI / 180.0;  ///< [rad] extra clearance of a new set-point
+  /// [rad] extra clearance a new set-point needs; holding one needs none (room for the drift of
+  /// consecutive predictions along a fast transient).
+  double accept_margin = 0.3 * M_PI / 180.0;
+  /// [rad] the wheel's bound g_m is the steady state that keeps margin + lock_slack: room for a
+  /// plant that differs from the model (its steady state at full lock lies deeper than the
+  /// model's), so that holding full lock stays admissible.
+  double lock_slack = 3.0 * M_PI / 180.0;
+  /// [rad] how far into the margin a recovery may let the measured state go when the plant has
+  /// left the model's trajectory (0: never; stopped more often). Nominally nothing enters it.
+  double recovery_depth = 0.5 * M_PI / 180.0;
   int iterations = 6;                          ///< bisection steps per cycle towards the request
   /// [s] from a stop order to standstill: a hitch moving outwards at rate r needs r * stop_time
-  /// of margin more (0: twice tractor.motor_time_constant + two control periods).
+  /// of margin more (0: tractor.motor_time_constant + two control periods).
   double stop_time = 0.0;
   double wheel_rate = 600.0 * M_PI / 180.0;    ///< [rad/s] driver's swing in the lock-to-lock test
 };
