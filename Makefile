@@ -7,7 +7,7 @@
 SHELL := /bin/bash
 WS    := $(CURDIR)/catkin_ws
 # Debian's ROS needs Debian's python3 (the machine's pyenv python lacks catkin_pkg).
-ROSENV := export PATH=/usr/bin:$$PATH; export ROS_HOME=$(WS)/.ros_home; export ROS_LOG_DIR=$(WS)/.ros_home/log;
+ROSENV := export PATH=/usr/bin:$$PATH; export ROS_HOME=$(WS)/.ros_home; export ROS_LOG_DIR=$(WS)/.ros_home/log; export AURIGA_BAGS=$(CURDIR)/bags;
 CATKIN := $(ROSENV) cd $(WS) && catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON
 JOBS  ?= 2
 VEHICLES := config/vehicles/auriga_off_off.yaml config/vehicles/auriga_off_on.yaml
@@ -18,7 +18,7 @@ FUZZ_TIME ?= 60
 # make test fuzzes every target this long (7 targets: about 1.5 min, plus 2 min to build once)
 FUZZ_TEST_TIME ?= 10
 
-.PHONY: all deps build test test-two-hosts demo bench screenshots fuzz format format-check clean
+.PHONY: all deps build test test-install test-two-hosts demo bench screenshots fuzz format format-check clean
 
 all: build
 
@@ -42,17 +42,23 @@ test: build
 	  rc=$$?; tail -n 30 $(WS)/build/run_tests.log; \
 	  if [ $$rc -ne 0 ]; then echo "[test] catkin_make run_tests exited $$rc (see $(WS)/build/run_tests.log)"; fi
 	@bash scripts/format_check.sh --junit $(WS)/build/test_results/format/format_check.xml || true
+	@bash scripts/install_test.sh --junit $(WS)/build/test_results/install/install_space.xml || true
 	@bash scripts/fuzz.sh --time $(FUZZ_TEST_TIME) --junit $(WS)/build/test_results/fuzz/fuzz.xml || true
 	@$(ROSENV) /usr/bin/python3 scripts/test_summary.py $(WS)/build/test_results
 
+# the stack from a `catkin_make install` prefix alone: compute_limits, a short lane experiment,
+# analyze_bag (also part of `make test`)
+test-install: deps
+	@bash scripts/install_test.sh
+
 # the two-computer rostest (root: network namespaces, veth, tc, nftables); not in `make test` yet
 test-two-hosts: build
-	@$(ROSENV) source $(WS)/devel/setup.bash && rostest adas_haptics two_hosts.test --text
+	@$(ROSENV) source $(WS)/devel/setup.bash && rostest auriga_bringup two_hosts.test --text
 
 demo: build
 	@$(ROSENV) source $(WS)/devel/setup.bash && \
 	  for f in $(VEHICLES); do rosrun auriga_trailers compute_limits $$f || exit 1; echo; done && \
-	  rosrun auriga_trailers run_experiments --rate $(DEMO_RATE)
+	  rosrun auriga_bringup run_experiments --rate $(DEMO_RATE)
 
 # RViz views rendered offscreen (Xvfb): the simulator live, and an experiment bag at chosen times
 screenshots: build

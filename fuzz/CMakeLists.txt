@@ -32,6 +32,7 @@ add_compile_options(${FUZZ_FLAGS})
 add_link_options(-fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 
 include_directories(
+  ${SRC}/auriga_common/include
   ${SRC}/auriga_trailers/include
   ${SRC}/adas_haptics/include
   ${SRC}/laser_odom/include)

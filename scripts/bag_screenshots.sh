@@ -16,7 +16,7 @@ for t in "$@"; do
   export ROS_MASTER_URI=http://127.0.0.1:$port
   start=$(/usr/bin/python3 -c "print(max(0.0, $t - 8.0))")
   dur=$(/usr/bin/python3 -c "print($t - $start if $t - $start > 0 else 0.1)")
-  roslaunch -p "$port" auriga_trailers inspect.launch bag:="$bag" vehicle:="$vehicle" \
+  roslaunch -p "$port" auriga_bringup inspect.launch bag:="$bag" vehicle:="$vehicle" \
     start:="$start" duration:="$dur" rviz:=false > "$out/inspect_${t}s.log" 2>&1 &
   launch_pid=$!
   sleep 4

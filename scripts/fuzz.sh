@@ -94,22 +94,22 @@ seed_configs() {  # target workdir: copies the files, prefixed with the selector
   shopt -s nullglob
   case "$t" in
     vehicle_config)
-      for f in config/vehicles/*.yaml $TESTS/auriga_trailers/test/bad_vehicle.yaml; do
+      for f in config/vehicles/*.yaml $TESTS/auriga_bringup/test/bad_vehicle.yaml; do
         cp "$f" "$w/cfg_$(basename "$f")"
       done ;;
     world)
-      for f in config/worlds/*.yaml $TESTS/auriga_trailers/test/bad_world.yaml; do
+      for f in config/worlds/*.yaml $TESTS/auriga_bringup/test/bad_world.yaml; do
         cp "$f" "$w/cfg_$(basename "$f")"
       done ;;
     sim_params)
-      for f in config/sim/*.yaml $TESTS/auriga_trailers/test/{sim_ideal_hitch,record_full_rate}.yaml \
-               $TESTS/adas_haptics/test/faults/*.yaml; do
+      for f in config/sim/*.yaml $TESTS/auriga_bringup/test/{sim_ideal_hitch,record_full_rate}.yaml \
+               $TESTS/auriga_bringup/test/faults/*.yaml; do
         cp "$f" "$w/cfg_$(basename "$f")"
       done ;;
     laser_odom_params) cp config/laser_odom.yaml "$w/cfg_laser_odom.yaml" ;;
     adas_params)
       { printf a; cat config/adas/adas.yaml; } > "$w/cfg_adas.yaml"
-      for f in $TESTS/adas_haptics/test/bad_adas.yaml; do { printf a; cat "$f"; } > "$w/cfg_bad_adas.yaml"; done
+      for f in $TESTS/auriga_bringup/test/bad_adas.yaml; do { printf a; cat "$f"; } > "$w/cfg_bad_adas.yaml"; done
       { printf d; cat config/adas/dashboard.yaml; } > "$w/cfg_dashboard.yaml"
       { printf k; cat config/adas/keyboard.yaml; } > "$w/cfg_keyboard.yaml"
       { printf W; cat config/adas/wheel.yaml; } > "$w/cfg_wheel.yaml"

@@ -4,7 +4,7 @@
 # VEHICLE: a name in config/vehicles or a YAML path (default auriga_off_on); OUT.png default
 # out/rviz_VEHICLE.png; SECONDS of RViz time before the grab (default 10).
 # Needs the workspace's setup.bash sourced (the Makefile does it). Starts
-# `roslaunch auriga_trailers simulation.launch` with its own ROS master on a free port (so that it
+# `roslaunch auriga_bringup simulation.launch` with its own ROS master on a free port (so that it
 # never disturbs another master), waits for the simulator's topics, runs
 # scripts/rviz_screenshot.sh with config/rviz/simulation.rviz, and stops what it started.
 set -euo pipefail
@@ -19,8 +19,8 @@ die() {
 }
 export PATH=/usr/bin:$PATH
 command -v roslaunch >/dev/null 2>&1 || die "roslaunch not found (run scripts/install_deps.sh)"
-rospack find auriga_trailers >/dev/null 2>&1 ||
-  die "package auriga_trailers not found: source catkin_ws/devel/setup.bash first"
+rospack find auriga_bringup >/dev/null 2>&1 ||
+  die "package auriga_bringup not found: source catkin_ws/devel/setup.bash first"
 mkdir -p "$(dirname "$out")"
 
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
@@ -43,7 +43,7 @@ trap 'exit 130' INT
 trap 'exit 143' TERM
 
 # setsid: its own process group, so that a terminal's Ctrl-C reaches it only through cleanup().
-setsid roslaunch -p "$port" auriga_trailers simulation.launch vehicle:="$vehicle" rviz:=false \
+setsid roslaunch -p "$port" auriga_bringup simulation.launch vehicle:="$vehicle" rviz:=false \
   >"$log" 2>&1 &
 sim_pid=$!
 has_camera() {  # (not a pipe into grep -q: with pipefail, rostopic's SIGPIPE would fail it)

@@ -38,15 +38,4 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_dashboard_inputs adas_haptics_dashboard_core util)
   target_compile_definitions(test_dashboard_inputs PRIVATE CONFIG_DIR="${ADAS_CONFIG_DIR}")
 
-  add_rostest_gtest(test_dashboard_cameras test/dashboard_cameras.test
-    test/test_dashboard_cameras.cpp)
-  target_link_libraries(test_dashboard_cameras ${catkin_LIBRARIES})
-  add_dependencies(test_dashboard_cameras ${PROJECT_NAME}_generate_messages_cpp)
-
-  add_rostest_gtest(test_dashboard_path test/dashboard_path.test test/test_dashboard_path.cpp)
-  target_link_libraries(test_dashboard_path adas_haptics_dashboard_core ${catkin_LIBRARIES})
-  target_compile_definitions(test_dashboard_path PRIVATE CONFIG_DIR="${ADAS_CONFIG_DIR}")
-  add_dependencies(test_dashboard_path ${PROJECT_NAME}_generate_messages_cpp)
-
-  roslaunch_add_file_check(launch/dashboard.launch)
 endif()

@@ -8,9 +8,6 @@
   <class name="adas_haptics/SimDriver" type="adas_haptics::SimDriverNodelet" base_class_type="nodelet::Nodelet">
     <description>Simulated driver: lane following, unaided baseline, or constant commands.</description>
   </class>
-  <class name="adas_haptics/ExperimentMonitor" type="adas_haptics::ExperimentMonitorNodelet" base_class_type="nodelet::Nodelet">
-    <description>Referee of a lane experiment: completed, jackknife, collision, left lane, safety stop.</description>
-  </class>
   <class name="adas_haptics/ImageCompressor" type="adas_haptics::ImageCompressorNodelet" base_class_type="nodelet::Nodelet">
     <description>JPEG copies of a camera image at a reduced rate, for recording.</description>
   </class>

@@ -22,11 +22,12 @@
   <depend>rosgraph_msgs</depend>
   <depend>cv_bridge</depend>
   <depend>auriga_trailers</depend>
+  <depend>auriga_common</depend>
   <depend>yaml-cpp</depend>
+  <depend>libopencv-dev</depend>
   <depend>image_transport</depend>
   <depend>tf2_ros</depend>
-  <exec_depend>laser_odom</exec_depend>  <!-- vehicle_computer.launch -->
-  <test_depend>rostest</test_depend>
+  <build_depend>benchmark</build_depend>
   <test_depend>gtest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

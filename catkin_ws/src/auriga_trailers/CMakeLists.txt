@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  rosgraph_msgs image_transport tf2_msgs topic_tools)
+  rosgraph_msgs image_transport tf2_msgs topic_tools auriga_common)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
 
@@ -20,7 +20,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES auriga_trailers_core auriga_trailers_sim auriga_trailers_sim_ros
   CATKIN_DEPENDS roscpp nodelet pluginlib tf2 tf2_ros geometry_msgs nav_msgs sensor_msgs
-    visualization_msgs rosgraph_msgs image_transport tf2_msgs
+    visualization_msgs rosgraph_msgs image_transport tf2_msgs topic_tools auriga_common
   DEPENDS YAML_CPP
 )
 
@@ -30,7 +30,7 @@ add_library(auriga_trailers_core
   src/kinematics.cpp
   src/curvature_limits.cpp
 )
-target_include_directories(auriga_trailers_core PUBLIC include)
+target_include_directories(auriga_trailers_core PUBLIC include ${auriga_common_INCLUDE_DIRS})
 target_link_libraries(auriga_trailers_core PUBLIC yaml-cpp)
 
 add_executable(compute_limits src/compute_limits_main.cpp)
@@ -75,7 +75,6 @@ install(TARGETS auriga_trailers_core auriga_trailers_sim auriga_trailers_sim_ros
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # --- benchmarks (make bench) -----------------------------------------------------------------------
 if(benchmark_FOUND)
@@ -115,31 +114,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_ros_conversions auriga_trailers_sim_ros)
   catkin_add_gtest(test_publish_stats test/test_publish_stats.cpp)
   target_link_libraries(test_publish_stats auriga_trailers_sim_ros)
-
-  # rostests under simulated time (simulation.launch), and the launch files themselves
-  find_package(rostest REQUIRED)
-  find_package(roslaunch REQUIRED)
-  roslaunch_add_file_check(launch/simulation.launch)
-  # Lane experiments end to end (issue 6): each run to its outcome, under simulated time.
-  foreach(run off_on_reverse off_off_reverse off_off_forward off_on_reverse_unaided)
-    add_rostest(test/experiments/${run}.test)
-  endforeach()
-  add_rostest(test/analyze_bag.test)
-  # lane_experiment.launch and inspect.launch use adas_haptics and laser_odom, which depend on this
-  # package (no package.xml dependency back): they are checked by running them in rostests.
-  add_rostest(test/inspect.test)
-  add_rostest_gtest(test_simulator_ros test/sim_off_on.test test/test_simulator_ros.cpp)
-  target_link_libraries(test_simulator_ros ${catkin_LIBRARIES})
-  target_include_directories(test_simulator_ros PRIVATE ${catkin_INCLUDE_DIRS})
-  if(AURIGA_WITH_CAMERA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/camera.cmake)
-    target_compile_definitions(test_simulator_ros PRIVATE EXPECT_CAMERAS=1)
-  endif()
-  add_rostest(test/sim_off_off.test DEPENDENCIES test_simulator_ros)
-  add_rostest(test/sim_bad_files.test)
-  # the lockstep waits for every topic of the control loop, and lets a lost one go
-  add_rostest(test/sim_lockstep.test)
-  # the recorder keeps up with every sensor at full rate in real time (zero messages lost)
-  add_rostest(test/record_full_rate.test)
 
   catkin_add_gtest(test_curvature_limits test/test_curvature_limits.cpp)
   target_link_libraries(test_curvature_limits auriga_trailers_core)

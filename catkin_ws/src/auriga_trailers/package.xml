@@ -7,7 +7,8 @@
     loader, ROS-free kinematics core (propagation, virtual-tractor set-point inversion, steady
     states), the off-line curvature-limit tool, and the simulator (plant, terrain, odometry,
     draw-wire hitch sensors, SICK LMS 200, PTZ cameras, lane world, URDF generator) as the
-    nodelet auriga_trailers/Simulator.
+    nodelet auriga_trailers/Simulator. Launch files that run it live in
+    auriga_bringup.
   </description>
   <maintainer email="adas-trailers@example.org">ADAS trailers team</maintainer>
   <license>BSD-3-Clause</license>
@@ -26,13 +27,11 @@
   <depend>image_transport</depend>
   <depend>tf2_msgs</depend>
   <depend>topic_tools</depend>
-  <build_depend>yaml-cpp</build_depend>
-  <exec_depend>yaml-cpp</exec_depend>
-  <exec_depend>robot_state_publisher</exec_depend>
-  <exec_depend>rviz</exec_depend>
-  <test_depend>rosunit</test_depend>
-  <test_depend>rostest</test_depend>
-  <test_depend>roslaunch</test_depend>
+  <depend>auriga_common</depend>
+  <depend>yaml-cpp</depend>
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+  <build_depend>benchmark</build_depend>
   <test_depend>gtest</test_depend>
 
   <export>

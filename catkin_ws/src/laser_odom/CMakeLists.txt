@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib sensor_msgs nav_msgs geometry_msgs std_msgs tf2 tf2_ros tf2_msgs rosbag)
+  roscpp nodelet pluginlib sensor_msgs nav_msgs geometry_msgs std_msgs tf2 tf2_ros tf2_msgs rosbag auriga_common)
 find_package(mrpt-slam REQUIRED)
 find_package(mrpt-maps REQUIRED)
 find_package(mrpt-ros1bridge REQUIRED)
@@ -18,6 +18,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES laser_odom_core laser_odom_ros
   CATKIN_DEPENDS roscpp nodelet sensor_msgs nav_msgs geometry_msgs std_msgs tf2 tf2_ros tf2_msgs rosbag
+    auriga_common
+  DEPENDS EIGEN3
 )
 
 # --- ROS-free core: ICP odometry, parameters, pose record, CARMEN reader ------------------------
@@ -27,7 +29,7 @@ add_library(laser_odom_core
   src/pose_recorder.cpp
   src/carmen_reader.cpp
 )
-target_include_directories(laser_odom_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_include_directories(laser_odom_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${auriga_common_INCLUDE_DIRS})
 target_link_libraries(laser_odom_core PUBLIC mrpt::slam mrpt::maps yaml-cpp)
 
 # --- thin ROS adapter (parameters, conversions via mrpt::ros1bridge, messages) ------------------
@@ -52,7 +54,6 @@ install(TARGETS laser_odom_core laser_odom_ros laser_odom_nodelet laser_odom_nod
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/evaluate.py scripts/plot_map.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -77,8 +78,6 @@ endif()
 
 # --- tests -----------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
-  find_package(roslaunch REQUIRED)
 
   catkin_add_gtest(test_laser_odom_core test/test_core.cpp test/test_params.cpp
     test/test_recorder.cpp test/test_carmen.cpp test/test_ros_adapter.cpp
@@ -88,15 +87,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_laser_odom_core PRIVATE
     CONFIG_DIR="${LO_CONFIG_DIR}" SHARED_DATA_DIR="${LO_SHARED_DATA_DIR}")
 
-  # every key of config/laser_odom.yaml mutated: refused and named (the mutation engine is
-  # auriga_trailers' test header, header-only; the test is skipped when it is not there)
-  get_filename_component(_lo_mutations_dir "${PROJECT_SOURCE_DIR}/../auriga_trailers/test" ABSOLUTE)
-  if(EXISTS ${_lo_mutations_dir}/config_mutations.h)
-    catkin_add_gtest(test_lo_config_mutations test/test_lo_config_mutations.cpp)
-    target_include_directories(test_lo_config_mutations PRIVATE ${_lo_mutations_dir})
-    target_link_libraries(test_lo_config_mutations laser_odom_ros)
-    target_compile_definitions(test_lo_config_mutations PRIVATE CONFIG_DIR="${LO_CONFIG_DIR}")
-  endif()
+  # every key of config/laser_odom.yaml mutated: refused and named
+  catkin_add_gtest(test_lo_config_mutations test/test_lo_config_mutations.cpp)
+  target_link_libraries(test_lo_config_mutations laser_odom_ros)
+  target_compile_definitions(test_lo_config_mutations PRIVATE CONFIG_DIR="${LO_CONFIG_DIR}")
 
   catkin_add_gtest(test_offline test/test_offline.cpp)
   add_dependencies(test_offline offline)
@@ -105,16 +99,4 @@ if(CATKIN_ENABLE_TESTING)
     SHARED_DATA_DIR="${LO_SHARED_DATA_DIR}" FIXTURE_DIR="${LO_FIXTURE_DIR}"
     SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
-  add_rostest_gtest(test_nodelet_bag test/nodelet_bag.test test/test_nodelet_bag.cpp)
-  target_link_libraries(test_nodelet_bag laser_odom_ros ${catkin_LIBRARIES})
-  add_dependencies(test_nodelet_bag laser_odom_nodelet laser_odom_node)
-  add_rostest(test/node_bag.test DEPENDENCIES test_nodelet_bag)
-  add_rostest(test/sim_bag.test DEPENDENCIES test_nodelet_bag)
-  add_rostest(test/bad_params.test DEPENDENCIES laser_odom_node laser_odom_nodelet)
-  # laser and odometry outages in auriga_trailers' simulator (not a declared test_depend: catkin
-  # would then build the simulator with laser_odom alone; it is in the same workspace)
-  add_rostest_gtest(test_sensor_outages test/sensor_outages.test test/test_sensor_outages.cpp)
-  target_link_libraries(test_sensor_outages laser_odom_core ${catkin_LIBRARIES})
-  add_dependencies(test_sensor_outages laser_odom_nodelet)
-  roslaunch_add_file_check(launch)
 endif()

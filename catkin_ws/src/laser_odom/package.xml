@@ -22,15 +22,15 @@
   <depend>tf2_ros</depend>
   <depend>tf2_msgs</depend>
   <depend>rosbag</depend>
-  <build_depend>yaml-cpp</build_depend>
-  <exec_depend>yaml-cpp</exec_depend>
+  <depend>auriga_common</depend>
+  <depend>yaml-cpp</depend>
+  <depend>eigen</depend>
+  <depend>mrpt2</depend>
+  <build_depend>benchmark</build_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <test_depend>rostest</test_depend>
-  <!-- sensor_outages.test drives the simulator -->
-  <test_depend>auriga_trailers</test_depend>
-  <test_depend>roslaunch</test_depend>
-  <test_depend>rosunit</test_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-rosbag</exec_depend>
   <test_depend>gtest</test_depend>
 
   <export>

@@ -4,6 +4,7 @@
 // the file and the field's path ('adas.max_speed', 'steering_axis'), unless a rule below says why
 // the mutation is valid; then a table of out-of-range values per file. See config_mutations.h
 // (auriga_trailers/test).
+#include <auriga_common/testing/config_mutations.h>
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -14,7 +15,6 @@
 #include "adas_haptics/evdev_wheel.h"
 #include "adas_haptics/keyboard_driver.h"
 #include "adas_haptics/wheel_model.h"
-#include "config_mutations.h"
 
 using auriga_trailers::ConfigError;
 using namespace config_mutations;

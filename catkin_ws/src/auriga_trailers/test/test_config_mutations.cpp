@@ -2,6 +2,7 @@
 // of every shipped file, mutated (wrong type, NaN, inf, typo sibling, deletion...), must be
 // refused with a ConfigError naming the file and the field's path, unless a rule below says why
 // the mutation is valid. Then a table of out-of-range values per file. See config_mutations.h.
+#include <auriga_common/testing/config_mutations.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +11,6 @@
 #include "auriga_trailers/sim/sim_params.h"
 #include "auriga_trailers/sim/world.h"
 #include "auriga_trailers/vehicle_config.h"
-#include "config_mutations.h"
 
 using auriga_trailers::ConfigError;
 using namespace config_mutations;

@@ -4,6 +4,7 @@
 // below says why the mutation is valid. The range cases come from the file's own documentation:
 // each "(lo..hi)" in a key's comment, with a value just outside on both sides, and the documented
 // range must be the one the code checks. See auriga_trailers/test/config_mutations.h.
+#include <auriga_common/testing/config_mutations.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,7 +12,6 @@
 #include <iostream>
 #include <regex>
 
-#include "config_mutations.h"
 #include "laser_odom/params.h"
 #include "laser_odom/ros_adapter.h"
 

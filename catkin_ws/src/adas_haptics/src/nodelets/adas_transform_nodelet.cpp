@@ -7,6 +7,7 @@
 // Parameters  ~vehicle_file, ~adas_file (YAML), ~assist (overrides the file when set)
 #include <adas_haptics/AdasState.h>
 #include <adas_haptics/DriverControls.h>
+#include <auriga_common/ros_params.h>
 #include <geometry_msgs/Twist.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -17,7 +18,6 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adas_haptics/adas_core.h"
-#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -28,7 +28,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string vehicle_file, adas_file;
     try {
-      namespace pp = private_params;
+      namespace pp = auriga_common::ros_params;
       if (!pp::get(pnh, "vehicle_file", vehicle_file) || !pp::get(pnh, "adas_file", adas_file))
         throw auriga_trailers::ConfigError("parameters ~vehicle_file and ~adas_file are required");
       const auto vehicle = auriga_trailers::loadVehicleConfig(vehicle_file);

@@ -15,6 +15,7 @@
 // A camera whose frames stop is shown as NO SIGNAL with the age of its last frame, and comes back
 // as soon as frames arrive again.
 #include <adas_haptics/AdasState.h>
+#include <auriga_common/ros_params.h>
 #include <auriga_trailers/vehicle_config.h>
 #include <cv_bridge/cv_bridge.h>
 #include <image_transport/image_transport.h>
@@ -30,7 +31,6 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adas_haptics/dashboard.h"
-#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -55,7 +55,7 @@ class DashboardNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string file, view;
     try {
-      namespace pp = private_params;
+      namespace pp = auriga_common::ros_params;
       if (!pp::get(pnh, "dashboard_file", file))
         throw auriga_trailers::ConfigError("parameter ~dashboard_file is required");
       params_ = db::loadDashboardParams(file);

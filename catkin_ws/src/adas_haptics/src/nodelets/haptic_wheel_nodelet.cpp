@@ -10,6 +10,7 @@
 //            input_timeout), ~backend, ~device_file.
 #include <adas_haptics/DriverControls.h>
 #include <adas_haptics/DriverInput.h>
+#include <auriga_common/ros_params.h>
 #include <auriga_trailers/vehicle_config.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -23,7 +24,6 @@
 
 #include "adas_haptics/evdev_wheel.h"
 #include "adas_haptics/wheel_model.h"
-#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -40,7 +40,7 @@ class HapticWheelNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string wheel_file, backend = "sim";
     try {
-      namespace pp = private_params;
+      namespace pp = auriga_common::ros_params;
       pp::get(pnh, "backend", backend);
       if (!pp::get(pnh, "wheel_file", wheel_file))
         throw auriga_trailers::ConfigError("parameter ~wheel_file is required");

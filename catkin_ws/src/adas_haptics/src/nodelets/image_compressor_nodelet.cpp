@@ -6,6 +6,7 @@
 //            as compressed_image_transport writes it), at most ~rate Hz.
 // Parameters ~rate [Hz] (default 2), ~quality (JPEG 1..100, default 80), ~scale (0.1..1, default
 // 1).
+#include <auriga_common/ros_params.h>
 #include <cv_bridge/cv_bridge.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -18,8 +19,6 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <stdexcept>
 
-#include "private_params.h"
-
 namespace adas_haptics {
 
 class ImageCompressorNodelet : public nodelet::Nodelet {
@@ -28,9 +27,9 @@ class ImageCompressorNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     try {
-      private_params::get(pnh, "rate", rate_);
-      private_params::get(pnh, "quality", quality_);
-      private_params::get(pnh, "scale", scale_);
+      auriga_common::ros_params::get(pnh, "rate", rate_);
+      auriga_common::ros_params::get(pnh, "quality", quality_);
+      auriga_common::ros_params::get(pnh, "scale", scale_);
     } catch (const std::exception& e) {
       NODELET_FATAL("invalid parameters: %s", e.what());
       throw;  // exit non-zero

@@ -12,6 +12,7 @@
 // A terminal that cannot be opened stops the nodelet with the reason; a terminal that closes
 // releases everything (pedal 0, wheel centred, lever neutral) and the ADAS then stands still.
 #include <adas_haptics/DriverControls.h>
+#include <auriga_common/ros_params.h>
 #include <auriga_trailers/vehicle_config.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -25,7 +26,6 @@
 #include <thread>
 
 #include "adas_haptics/keyboard_driver.h"
-#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -45,7 +45,7 @@ class KeyboardDriverNodelet : public nodelet::Nodelet {
     std::string file, tty;
     double limit_deg = 60.0;
     try {
-      namespace pp = private_params;
+      namespace pp = auriga_common::ros_params;
       if (!pp::get(pnh, "keyboard_file", file))
         throw auriga_trailers::ConfigError("parameter ~keyboard_file is required");
       params_ = kb::loadKeyboardParams(file);

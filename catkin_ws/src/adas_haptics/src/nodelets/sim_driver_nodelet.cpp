@@ -10,6 +10,7 @@
 #include <adas_haptics/AdasState.h>
 #include <adas_haptics/DriverControls.h>
 #include <adas_haptics/DriverInput.h>
+#include <auriga_common/ros_params.h>
 #include <auriga_trailers/sim/world.h>
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
@@ -21,7 +22,6 @@
 
 #include "adas_haptics/driver_model.h"
 #include "adas_haptics/wheel_model.h"
-#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -31,7 +31,7 @@ class SimDriverNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     try {
-      namespace pp = private_params;
+      namespace pp = auriga_common::ros_params;
       std::string driver_file, mode = "sim", direction = "reverse", world_file;
       if (!pp::get(pnh, "driver_file", driver_file))
         throw auriga_trailers::ConfigError("~driver_file is required");

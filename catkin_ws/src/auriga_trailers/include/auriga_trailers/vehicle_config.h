@@ -2,6 +2,8 @@
 // ROS-free. SI units inside (m, s, rad); the YAML gives angles in degrees, converted on load.
 #pragma once
 
+#include <auriga_common/error.h>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -11,10 +13,7 @@
 namespace auriga_trailers {
 
 /// Thrown by the loader. The message names the key, the offending value and the allowed range.
-class ConfigError : public std::runtime_error {
- public:
-  explicit ConfigError(const std::string& what) : std::runtime_error(what) {}
-};
+using ConfigError = auriga_common::ConfigError;
 
 enum class SteeringType { kDifferential, kAckermann };
 

@@ -2,6 +2,8 @@
 // with its YAML key, unit, default and allowed range, and a pure validation function.
 #pragma once
 
+#include <auriga_common/error.h>
+
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -12,10 +14,7 @@
 namespace laser_odom {
 /// Thrown when a parameter is missing its type, unknown, or out of range. The message names the
 /// parameter, its value and the allowed range.
-class ParamError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using ParamError = auriga_common::ConfigError;
 
 /// Everything the ICP odometry core reads. SI inside (m, rad, s); the YAML gives angles in deg.
 struct IcpOdometryParams {

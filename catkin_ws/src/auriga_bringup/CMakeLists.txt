@@ -1,0 +1,117 @@
+cmake_minimum_required(VERSION 3.16)
+project(auriga_bringup)
+
+# The vehicle's bringup: launch files that combine the packages, the repository's config/
+# (exposed through the `config` symlink and installed), the lane-experiment referee and scripts,
+# and the integration tests (rostests) of the whole stack.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib std_msgs nav_msgs geometry_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros
+  tf2_msgs visualization_msgs auriga_common auriga_trailers adas_haptics laser_odom)
+
+# config -> ../../../config (the repository's top-level config/, where people edit it)
+get_filename_component(BRINGUP_CONFIG_DIR "${PROJECT_SOURCE_DIR}/config" REALPATH)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES auriga_bringup_core
+  CATKIN_DEPENDS roscpp nodelet std_msgs nav_msgs auriga_common auriga_trailers adas_haptics
+    laser_odom
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# --- ROS-free core: the lane-experiment referee ---------------------------------------------------
+add_library(auriga_bringup_core src/experiment_monitor.cpp)
+target_link_libraries(auriga_bringup_core adas_haptics_core)
+
+# --- nodelets (nodelet_plugins.xml) -----------------------------------------------------------------
+add_library(auriga_bringup_nodelets src/nodelets/experiment_monitor_nodelet.cpp)
+target_link_libraries(auriga_bringup_nodelets auriga_bringup_core ${catkin_LIBRARIES})
+add_dependencies(auriga_bringup_nodelets ${catkin_EXPORTED_TARGETS})
+
+# Wheel sample -> /cmd_vel latency, nodelets in one manager against separate processes (make bench)
+configure_file(bench/bench_latency.sh ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/bench_latency
+  COPYONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+# --- install: everything a vehicle computer runs ----------------------------------------------------
+install(TARGETS auriga_bringup_core auriga_bringup_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY ${BRINGUP_CONFIG_DIR}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config)
+catkin_install_python(PROGRAMS scripts/analyze_bag scripts/run_experiments scripts/inspect_overlay
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/record_experiment scripts/two_computers.sh scripts/ros_firewall.sh
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# --- integration tests: rostests under simulated time, launch-file checks ----------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
+
+  # simulator alone: topics, rates, frames, the lockstep, bad files, a recorder at full rate
+  add_rostest_gtest(test_simulator_ros test/sim_off_on.test test/test_simulator_ros.cpp)
+  target_link_libraries(test_simulator_ros ${catkin_LIBRARIES})
+  if(TARGET auriga_trailers_sim_camera)
+    target_compile_definitions(test_simulator_ros PRIVATE EXPECT_CAMERAS=1)
+  endif()
+  add_rostest(test/sim_off_off.test DEPENDENCIES test_simulator_ros)
+  add_rostest(test/sim_bad_files.test)
+  add_rostest(test/sim_lockstep.test)
+  add_rostest(test/record_full_rate.test)
+
+  # ADAS, wheel, drivers and dashboard wired together; every nodelet refuses bad configuration
+  add_rostest_gtest(test_adas_wiring test/adas_wiring.test test/test_adas_wiring.cpp)
+  target_link_libraries(test_adas_wiring ${catkin_LIBRARIES})
+  add_dependencies(test_adas_wiring ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(test_constant_reverse test/sim_constant_reverse_off_off.test
+    test/test_constant_reverse.cpp)
+  target_link_libraries(test_constant_reverse ${catkin_LIBRARIES})
+  add_dependencies(test_constant_reverse ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
+  add_rostest(test/bad_config.test)
+  add_rostest_gtest(test_dashboard_cameras test/dashboard_cameras.test test/test_dashboard_cameras.cpp)
+  target_link_libraries(test_dashboard_cameras ${catkin_LIBRARIES})
+  add_dependencies(test_dashboard_cameras ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(test_dashboard_path test/dashboard_path.test test/test_dashboard_path.cpp)
+  target_link_libraries(test_dashboard_path adas_haptics_dashboard_core ${catkin_LIBRARIES})
+  target_compile_definitions(test_dashboard_path PRIVATE CONFIG_DIR="${BRINGUP_CONFIG_DIR}")
+  add_dependencies(test_dashboard_path ${catkin_EXPORTED_TARGETS})
+
+  # sensor faults injected by the simulator (test/faults/*.yaml): stop, cause, numbers
+  foreach(_fault hitch_stuck hitch_nan hitch_out_of_range hitch_dropout odom_scan_dropout)
+    add_rostest(test/fault_${_fault}.test)
+  endforeach()
+
+  # laser_odom on bags (node and nodelet), under sensor outages, with bad parameters
+  add_rostest_gtest(test_nodelet_bag test/nodelet_bag.test test/test_nodelet_bag.cpp)
+  target_link_libraries(test_nodelet_bag laser_odom_ros ${catkin_LIBRARIES})
+  add_rostest(test/node_bag.test DEPENDENCIES test_nodelet_bag)
+  add_rostest(test/sim_bag.test DEPENDENCIES test_nodelet_bag)
+  add_rostest(test/bad_params.test)
+  add_rostest_gtest(test_sensor_outages test/sensor_outages.test test/test_sensor_outages.cpp)
+  target_link_libraries(test_sensor_outages laser_odom_core ${catkin_LIBRARIES})
+
+  # lane experiments end to end, the bag analysis, RViz inspection of a bag
+  foreach(run off_on_reverse off_off_reverse off_off_forward off_on_reverse_unaided)
+    add_rostest(test/experiments/${run}.test)
+  endforeach()
+  add_rostest(test/analyze_bag.test)
+  add_rostest(test/inspect.test)
+
+  # two hosts in network namespaces (root): vehicle computer + interface PC, link faults; it
+  # skips, saying why, where namespaces cannot be made or entered. Outside `make test` unless
+  # ADAS_TWO_HOSTS_TEST is set; `make test-two-hosts` runs it alone.
+  if(DEFINED ENV{ADAS_TWO_HOSTS_TEST})
+    add_rostest(test/two_hosts.test)
+  endif()
+endif()

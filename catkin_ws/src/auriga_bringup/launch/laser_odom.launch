@@ -1,0 +1,32 @@
+<!-- laser_odom: MRPT ICP laser odometry fused with /odom; publishes /laser_odom/odom,
+     /laser_odom/pose, /recorded_pose (every record_period, 270 ms), /laser_odom/status and TF
+     map -> odom.
+     roslaunch auriga_bringup laser_odom.launch [params:=FILE.yaml] [standalone:=false]
+       [manager:=laser_odom_manager] [start_manager:=true] [scan:=/scan] [odom:=/odom]
+     standalone: true runs the node (a loader of the same nodelet); false loads the nodelet
+     laser_odom/IcpOdometry into `manager` (started here when start_manager is true). -->
+<launch>
+  <arg name="params" default="$(find auriga_bringup)/config/laser_odom.yaml"/>
+  <arg name="standalone" default="false"/>
+  <arg name="manager" default="laser_odom_manager"/>
+  <arg name="start_manager" default="true"/>
+  <arg name="scan" default="/scan"/>
+  <arg name="odom" default="/odom"/>
+
+  <node if="$(eval not standalone and start_manager)" pkg="nodelet" type="nodelet"
+        name="$(arg manager)" args="manager" output="screen" required="true"/>
+
+  <node unless="$(arg standalone)" pkg="nodelet" type="nodelet" name="laser_odom"
+        args="load laser_odom/IcpOdometry $(arg manager) --no-bond" output="screen" required="true">
+    <rosparam command="load" file="$(arg params)"/>
+    <remap from="scan" to="$(arg scan)"/>
+    <remap from="odom" to="$(arg odom)"/>
+  </node>
+
+  <node if="$(arg standalone)" pkg="laser_odom" type="laser_odom_node" name="laser_odom"
+        output="screen" required="true">
+    <rosparam command="load" file="$(arg params)"/>
+    <remap from="scan" to="$(arg scan)"/>
+    <remap from="odom" to="$(arg odom)"/>
+  </node>
+</launch>

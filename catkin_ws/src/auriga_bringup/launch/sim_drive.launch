@@ -1,0 +1,74 @@
+<!-- Everything with the simulator, headless, under simulated time, in one nodelet manager:
+     simulator + haptic wheel (sim) + simulated driver + ADAS transform.
+     roslaunch auriga_bringup sim_drive.launch vehicle:=auriga_off_on direction:=reverse
+               driver:=constant wheel_deg:=30 pedal:=0.5      (or driver:=sim, driver:=unaided) -->
+<launch>
+  <arg name="vehicle" default="auriga_off_on"/>
+  <arg name="world" default="lane"/>
+  <arg name="sim" default="default" doc="simulator parameters in config/sim, or a path"/>
+  <arg name="direction" default="reverse" doc="forward | reverse"/>
+  <arg name="driver" default="sim" doc="sim | unaided | constant"/>
+  <arg name="assist" default="$(eval driver != 'unaided')"/>
+  <arg name="wheel_deg" default="0.0"/>
+  <arg name="pedal" default="0.5"/>
+  <arg name="start_delay" default="0.5" doc="[s] the simulated driver waits before pressing the pedal"/>
+  <arg name="rate" default="3.0" doc="real-time factor of the simulation"/>
+  <arg name="seed" default="1"/>
+  <arg name="cmd_sync" default="0.03" doc="[s] lockstep of the simulator with /cmd_vel (0 = off)"/>
+  <!-- The whole control loop is in the lockstep (simulated driver -> wheel -> ADAS -> simulator):
+       a wheel or driver starved by a loaded machine is waited for, not a stale-wheel stop. -->
+  <arg name="sync_topics" default="[wheel/controls, wheel/driver_input]"
+       doc="topics besides /cmd_vel the lockstep waits for"/>
+  <arg name="cmd_sync_timeout" default="3.0" doc="[s of wall time] longest lockstep wait per topic"/>
+  <arg name="sync_outputs" default="[]" doc="consumers' outputs the lockstep waits for within 0.3 s (laser_odom/odom)"/>
+  <arg name="adas_file" default="$(find auriga_bringup)/config/adas/adas.yaml" doc="ADAS parameters"/>
+  <arg name="wait_for_subscribers" default="[]" doc="topics one node must subscribe to before the simulation starts"/>
+  <arg name="rviz" default="false"/>
+  <arg name="trailers" default="2" doc="number of trailers: the last one leads in reverse"/>
+  <arg name="start" default="$(eval 'lane_end' if direction == 'forward' else 'world')"
+       doc="world | lane_end: forward runs drive the lane back from its end"/>
+  <arg name="map_odom" default="true" doc="identity map->odom (false when laser_odom runs)"/>
+  <arg name="lead_topic" default="$(eval 'ground_truth/trailer_' + str(trailers) if direction == 'reverse' else 'ground_truth/base_link')"/>
+
+  <node pkg="nodelet" type="nodelet" name="sim_manager" args="manager" output="screen" required="true">
+    <param name="num_worker_threads" value="4"/>
+  </node>
+
+  <include file="$(find auriga_bringup)/launch/simulation.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="sim" value="$(arg sim)"/>
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="cmd_sync" value="$(arg cmd_sync)"/>
+    <arg name="sync_topics" value="$(arg sync_topics)"/>
+    <arg name="cmd_sync_timeout" value="$(arg cmd_sync_timeout)"/>
+    <arg name="sync_outputs" value="$(arg sync_outputs)"/>
+    <arg name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="manager" value="sim_manager"/>
+    <arg name="map_odom" value="$(arg map_odom)"/>
+    <arg name="start" value="$(arg start)"/>
+  </include>
+
+  <include file="$(find auriga_bringup)/launch/vehicle.launch">
+    <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="assist" value="$(arg assist)"/>
+    <arg name="adas_file" value="$(arg adas_file)"/>
+    <arg name="manager" value="sim_manager"/>
+  </include>
+
+  <include file="$(find auriga_bringup)/launch/interface.launch">
+    <arg name="manager" value="sim_manager"/>
+    <arg name="wheel" value="sim"/>
+    <arg name="driver" value="$(arg driver)"/>
+    <arg name="direction" value="$(arg direction)"/>
+    <arg name="wheel_deg" value="$(arg wheel_deg)"/>
+    <arg name="pedal" value="$(arg pedal)"/>
+    <arg name="start_delay" value="$(arg start_delay)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="lead_topic" value="$(arg lead_topic)"/>
+    <arg name="start" value="$(arg start)"/>
+    <arg name="vehicle_file" value="$(find auriga_bringup)/config/vehicles/$(arg vehicle).yaml"/>
+  </include>
+</launch>
