@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # The stack from an install space alone, as a vehicle computer is deployed: `catkin_make install`
-# into a temporary prefix (its own build folder, tests off), then, in an environment that knows
-# only that prefix and Debian's ROS (no source tree, no devel space):
+# of the built workspace staged into a temporary folder (DESTDIR: the objects of `make build` are
+# reused, nothing is compiled twice), then, in an environment that knows only that folder and
+# Debian's ROS (no source tree, no devel space, and the install prefix baked into the files does
+# not exist, so the install space must also be relocatable through its setup.bash):
 #   1. compute_limits on an installed vehicle file,
 #   2. one short lane experiment (simulator, wheel, driver, ADAS, laser_odom, recorder, referee)
 #      from the installed launch file and config, to its time limit,
 #   3. analyze_bag on the run's bag.
-#   install_test.sh [--junit FILE] [--keep]      (--keep leaves the prefix and the run's files)
-# Each step is a JUnit case; exits non-zero when one fails.
+#   install_test.sh [--junit FILE] [--keep]      (--keep leaves the staged install and the run)
+# Each step is a JUnit case; exits non-zero when one fails. Needs `make build` first.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
@@ -22,7 +24,7 @@ while [ $# -gt 0 ]; do
 done
 
 tmp=$(mktemp -d /tmp/auriga_install_test.XXXXXX)
-prefix="$tmp/install"
+stage="$tmp/stage"
 work="$tmp/run"
 mkdir -p "$work"
 $keep || trap 'rm -rf "$tmp"' EXIT
@@ -51,19 +53,23 @@ write_junit() {
   } > "$junit"
 }
 
-# --- catkin_make install into the temporary prefix ------------------------------------------------
-echo "[install] catkin_make install into $prefix (own build folder, tests off)"
+# --- catkin_make install, staged ------------------------------------------------------------------
+echo "[install] catkin_make install staged into $stage"
 t0=$SECONDS
-(export PATH=/usr/bin:$PATH; cd catkin_ws &&
-  catkin_make --build "$tmp/build" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-    -DCATKIN_ENABLE_TESTING=OFF -DCATKIN_DEVEL_PREFIX="$tmp/devel" -DCMAKE_INSTALL_PREFIX="$prefix" \
-    -j"${JOBS:-2}" install) > "$tmp/install.log" 2>&1
+(export PATH=/usr/bin:$PATH DESTDIR="$stage"; cd catkin_ws &&
+  catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON \
+    -j"${JOBS:-2}" install) \
+  > "$tmp/install.log" 2>&1
 rc=$?
-record "catkin_make_install" $rc "catkin_make install exited $rc (log: $tmp/install.log; --keep keeps it)" $((SECONDS - t0))
+prefix=$(find "$stage" -name setup.bash -path '*/install/setup.bash' -printf '%h\n' 2>/dev/null | head -n 1)
+[ $rc -eq 0 ] && [ -z "$prefix" ] && rc=1
+record "catkin_make_install" $rc "catkin_make install exited $rc or wrote no setup.bash (log: $tmp/install.log; --keep keeps it)" $((SECONDS - t0))
 if [ $rc -ne 0 ]; then tail -n 30 "$tmp/install.log"; write_junit; exit 1; fi
+installed_prefix=${prefix#"$stage"}
+[ -e "$installed_prefix" ] && echo "[install] note: $installed_prefix exists too; the checks use $prefix only"
 
 # Nothing installed may point back into the source tree or the devel space.
-leaks=$(grep -rIl -e "$repo/catkin_ws/src" -e "$repo/config" -e "$tmp/devel" "$prefix" 2>/dev/null |
+leaks=$(grep -rIl -e "$repo/catkin_ws/src" -e "$repo/config" -e "$repo/catkin_ws/devel" "$prefix" 2>/dev/null |
         grep -v -e '\.cmake$' -e '/cmake/' | head -n 5)
 record "no_source_paths" "$([ -z "$leaks" ] && echo 0 || echo 1)" "installed files name the source tree: $leaks" 0
 

@@ -58,8 +58,13 @@ def missing(tag):
     return os.path.join(TMP, "does_not_exist", tag + ".yaml")
 
 
+def plugin(nodelet):
+    """The nodelet's plugin name: the referee is auriga_bringup's, the others adas_haptics'."""
+    return ("auriga_bringup/" if nodelet == "ExperimentMonitor" else "adas_haptics/") + nodelet
+
+
 def run_standalone(nodelet, params, name, timeout=TIMEOUT):
-    args = ["rosrun", "nodelet", "nodelet", "standalone", "adas_haptics/" + nodelet,
+    args = ["rosrun", "nodelet", "nodelet", "standalone", plugin(nodelet),
             "__name:=" + name] + ["_%s:=%s" % kv for kv in params.items()]
     p = subprocess.run(args, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, timeout=timeout, universal_newlines=True)
@@ -332,7 +337,7 @@ class BadConfig(unittest.TestCase):
         cls.pty_slave = pty_slave
         for label, nodelet, params, _ in GOOD:
             p = params() if params else keyboard(tty=os.ttyname(pty_slave))
-            args = ["rosrun", "nodelet", "nodelet", "standalone", "adas_haptics/" + nodelet,
+            args = ["rosrun", "nodelet", "nodelet", "standalone", plugin(nodelet),
                     "__name:=good_" + label, "__ns:=/good_" + label]
             args += ["_%s:=%s" % kv for kv in p.items()]
             log = open(os.path.join(TMP, "good_%s.log" % label), "w+")
