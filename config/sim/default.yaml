@@ -55,3 +55,13 @@ faults:                     # for the reliability tests
                             # {hitch: 1, mode: out_of_range, value_deg: 120, start: 4.0}
   outages: []               # sensors silent for a window, e.g. [{sensor: scan, start: 6.0,
                             # duration: 2.0}]; sensor: odom, hitch_angles, scan or cameras
+
+plant:                      # the true train (plant mismatch): see campaign.yaml for ranges
+  perturbation:             # a number is fixed; {min, max} is drawn once per run from the seed;
+                            # a list gives one value per hitch (hitch 1 first). Here: none.
+    length_scale: 1.0       # factor on each trailer's length L_i
+    length_offset: 0.0      # [m] added to L_i
+    hitch_offset_scale: 1.0 # factor on each off-axle hitch offset Lh_{i-1} (on-axle stays on-axle)
+    hitch_offset_offset: 0.0   # [m] added to off-axle Lh_{i-1}
+    motor_time_constant_factor: 1.0   # factor on the tractor's motor_time_constant
+    hitch_sensor_bias_deg: 0.0        # [deg] each hitch sensor reads beta + bias

@@ -10,12 +10,46 @@
 
 namespace adas_haptics {
 
+namespace {
+constexpr DriverMode kModes[] = {DriverMode::kLaneFollowing, DriverMode::kUnaided,
+                                 DriverMode::kConstant,      DriverMode::kAggressive,
+                                 DriverMode::kNoisy,         DriverMode::kNoisyUnaided};
+constexpr double kDeg = M_PI / 180.0;
+
+// 53 random bits to [0, 1): the same numbers on every standard library.
+double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+}  // namespace
+
+const char* toString(DriverMode m) {
+  switch (m) {
+    case DriverMode::kLaneFollowing:
+      return "sim";
+    case DriverMode::kUnaided:
+      return "unaided";
+    case DriverMode::kConstant:
+      return "constant";
+    case DriverMode::kAggressive:
+      return "aggressive";
+    case DriverMode::kNoisy:
+      return "noisy";
+    case DriverMode::kNoisyUnaided:
+      return "noisy_unaided";
+  }
+  return "?";
+}
+
 DriverMode parseDriverMode(const std::string& s) {
-  if (s == "sim") return DriverMode::kLaneFollowing;
-  if (s == "unaided") return DriverMode::kUnaided;
-  if (s == "constant") return DriverMode::kConstant;
-  throw auriga_trailers::ConfigError("driver mode '" + s +
-                                     "' is not one of sim, unaided, constant");
+  std::string known;
+  for (DriverMode m : kModes) {
+    if (s == toString(m)) return m;
+    known += std::string(known.empty() ? "" : ", ") + toString(m);
+  }
+  throw auriga_trailers::ConfigError("driver mode '" + s + "' is not one of " + known);
+}
+
+bool followsLane(DriverMode m) {
+  return m == DriverMode::kLaneFollowing || m == DriverMode::kUnaided || m == DriverMode::kNoisy ||
+         m == DriverMode::kNoisyUnaided;
 }
 
 void validate(const DriverParams& p, const std::string& src) {
@@ -46,6 +80,17 @@ void validate(const DriverParams& p, const std::string& src) {
   check(std::abs(p.constant_wheel) <= M_PI, "constant_wheel", p.constant_wheel, "[-180, 180] deg");
   check(p.constant_pedal >= 0 && p.constant_pedal <= 1, "constant_pedal", p.constant_pedal,
         "[0, 1]");
+  check(p.aggressive_hold_min >= 0 && p.aggressive_hold_min <= 600, "driver.aggressive_hold_min",
+        p.aggressive_hold_min, "[0, 600] s");
+  check(p.aggressive_hold_max >= p.aggressive_hold_min && p.aggressive_hold_max <= 600,
+        "driver.aggressive_hold_max", p.aggressive_hold_max, "[aggressive_hold_min, 600] s");
+  check(p.aggressive_pedal >= 0 && p.aggressive_pedal <= 1, "driver.aggressive_pedal",
+        p.aggressive_pedal, "[0, 1]");
+  check(p.noise >= 0 && p.noise <= 30 * kDeg, "driver.noise_deg", p.noise / kDeg, "[0, 30] deg");
+  check(p.noise_time > 0 && p.noise_time <= 10, "driver.noise_time", p.noise_time, "(0, 10] s");
+  check(p.overshoot >= 0 && p.overshoot <= 2, "driver.overshoot", p.overshoot, "[0, 2]");
+  check(p.overshoot_time > 0 && p.overshoot_time <= 10, "driver.overshoot_time", p.overshoot_time,
+        "(0, 10] s");
 }
 
 DriverParams parseDriverParams(const std::string& text, const std::string& src) {
@@ -53,12 +98,25 @@ DriverParams parseDriverParams(const std::string& text, const std::string& src) 
   struct Key {
     const char* name;
     double* field;
+    double scale = 1.0;  // YAML unit -> SI
   };
-  const Key keys[] = {{"reaction_delay", &p.reaction_delay}, {"lookahead", &p.lookahead},
-                      {"max_torque", &p.max_torque},         {"torque_rate", &p.torque_rate},
-                      {"arm_stiffness", &p.arm_stiffness},   {"arm_damping", &p.arm_damping},
-                      {"cruise_pedal", &p.cruise_pedal},     {"turn_pedal", &p.turn_pedal},
-                      {"start_delay", &p.start_delay},       {"end_distance", &p.end_distance}};
+  const Key keys[] = {{"reaction_delay", &p.reaction_delay},
+                      {"lookahead", &p.lookahead},
+                      {"max_torque", &p.max_torque},
+                      {"torque_rate", &p.torque_rate},
+                      {"arm_stiffness", &p.arm_stiffness},
+                      {"arm_damping", &p.arm_damping},
+                      {"cruise_pedal", &p.cruise_pedal},
+                      {"turn_pedal", &p.turn_pedal},
+                      {"start_delay", &p.start_delay},
+                      {"end_distance", &p.end_distance},
+                      {"aggressive_hold_min", &p.aggressive_hold_min},
+                      {"aggressive_hold_max", &p.aggressive_hold_max},
+                      {"aggressive_pedal", &p.aggressive_pedal},
+                      {"noise_deg", &p.noise, kDeg},
+                      {"noise_time", &p.noise_time},
+                      {"overshoot", &p.overshoot},
+                      {"overshoot_time", &p.overshoot_time}};
   for (const auto& kv : detail::sectionOf(text, src, "driver")) {
     const std::string k = detail::keyName(kv.first, src, "driver");
     const Key* key = nullptr;
@@ -70,7 +128,7 @@ DriverParams parseDriverParams(const std::string& text, const std::string& src) 
       throw auriga_trailers::ConfigError(src + ": 'driver." + k +
                                          "' is not a known key (known: " + known + ")");
     }
-    *key->field = detail::number(kv.second, src, "driver." + k);
+    *key->field = detail::number(kv.second, src, "driver." + k) * key->scale;
   }
   validate(p, src);
   return p;
@@ -87,10 +145,31 @@ double LanePath::length() const {
 }
 
 SimDriver::SimDriver(const DriverParams& params, const LanePath& path, double wheel_stiffness)
-    : p_(params), path_(path), k_wheel_(wheel_stiffness) {
+    : p_(params),
+      path_(path),
+      k_wheel_(wheel_stiffness),
+      rng_(params.seed ^ 0x5851f42d4c957f2dULL) {
   validate(p_);
-  if (p_.mode != DriverMode::kConstant && (path_.x.size() < 2 || path_.x.size() != path_.y.size()))
+  if (followsLane(p_.mode) && (path_.x.size() < 2 || path_.x.size() != path_.y.size()))
     throw auriga_trailers::ConfigError("driver: the lane path needs at least two points");
+}
+
+double SimDriver::aggressiveSide(double now, double wheel_angle, double wheel_rate) {
+  auto next = [&](int side) {
+    side_ = side;
+    hold_ =
+        p_.aggressive_hold_min + (p_.aggressive_hold_max - p_.aggressive_hold_min) * uniform(rng_);
+    swing_start_ = now;
+    hold_start_ = -1.0;
+  };
+  if (side_ == 0) next(uniform(rng_) < 0.5 ? 1 : -1);
+  // At the lock: the wheel has stopped on the side it is pushed to (the stop holds it, wherever the
+  // bound is), or a swing that takes more than 1 s counts as arrived.
+  if (hold_start_ < 0 &&
+      ((wheel_angle * side_ > 0 && std::abs(wheel_rate) < 0.05) || now - swing_start_ > 1.0))
+    hold_start_ = now;
+  if (hold_start_ >= 0 && now - hold_start_ >= hold_) next(-side_);
+  return side_;
 }
 
 double SimDriver::wantedCurvature(const Pose2D& p) {
@@ -151,17 +230,31 @@ DriverCommand SimDriver::step(double now, const Pose2D& lead, double wheel_angle
   const Pose2D perceived = seen_.front().second;
 
   double wanted = 0.0, pedal = 0.0;
+  bool full_torque = false;
   if (p_.mode == DriverMode::kConstant) {
     wanted = p_.constant_wheel;
     pedal = p_.constant_pedal;
+  } else if (p_.mode == DriverMode::kAggressive) {
+    wanted = aggressiveSide(now, wheel_angle, wheel_rate) * theta_m;
+    pedal = p_.aggressive_pedal;
+    full_torque = true;
   } else {
     const double kappa = wantedCurvature(perceived);  // driver's frame, + = left
-    if (p_.mode == DriverMode::kUnaided && p_.lever < 0) {
+    const bool steers_tractor =
+        p_.mode == DriverMode::kUnaided || p_.mode == DriverMode::kNoisyUnaided;
+    if (steers_tractor && p_.lever < 0) {
       // Wheel -> tractor curvature (car convention); the driver gives the tractor the vehicle-
       // frame curvature it wants for the last trailer (-kappa: it faces backwards).
       wanted = theta_m * (-kappa) / g_m;
     } else {
       wanted = theta_m * kappa / g_m;
+    }
+    if (p_.mode == DriverMode::kNoisy || p_.mode == DriverMode::kNoisyUnaided) {
+      // Overshoot of a change of the wish (a lead term that fades), hands wandering around it.
+      const double wish = std::clamp(wanted, -1.2 * theta_m, 1.2 * theta_m);
+      wish_filtered_ += (wish - wish_filtered_) * (1.0 - std::exp(-dt / p_.overshoot_time));
+      if (dt > 0) wander_.step(dt, p_.noise_time, rng_);
+      wanted = wish + p_.overshoot * (wish - wish_filtered_) + p_.noise * wander_.value();
     }
     const double lock = std::min(1.0, std::abs(wanted) / theta_m);
     pedal = p_.cruise_pedal - (p_.cruise_pedal - p_.turn_pedal) * lock;
@@ -176,6 +269,7 @@ DriverCommand SimDriver::step(double now, const Pose2D& lead, double wheel_angle
   const double target = std::clamp(wanted, -1.2 * theta_m, 1.2 * theta_m);
   double tau = k_wheel_ * std::clamp(target, -theta_m, theta_m) +
                p_.arm_stiffness * (target - wheel_angle) - p_.arm_damping * wheel_rate;
+  if (full_torque) tau = wanted > 0 ? p_.max_torque : -p_.max_torque;  // no arm: all it has
   tau = std::clamp(tau, -p_.max_torque, p_.max_torque);
   const double step = p_.torque_rate * dt;
   torque_ += std::clamp(tau - torque_, -step, step);

@@ -121,8 +121,22 @@ TEST(AdasConfigMutations, Driver) {
        {"driver.turn_pedal", "1.1", ""},
        {"driver.start_delay", "-0.1", ""},
        {"driver.start_delay", "10.1", ""},
-       {"driver.end_distance", "-0.1", ""}},
-      {}, 10);
+       {"driver.end_distance", "-0.1", ""},
+       {"driver.aggressive_hold_min", "-0.1", ""},
+       {"driver.aggressive_hold_min", "9", "driver.aggressive_hold_max"},  // above the max
+       {"driver.aggressive_hold_max", "0.4", ""},                          // below the min
+       {"driver.aggressive_hold_max", "601", ""},
+       {"driver.aggressive_pedal", "-0.1", ""},
+       {"driver.aggressive_pedal", "1.1", ""},
+       {"driver.noise_deg", "-1", ""},
+       {"driver.noise_deg", "31", ""},
+       {"driver.noise_time", "0", ""},
+       {"driver.noise_time", "11", ""},
+       {"driver.overshoot", "-0.1", ""},
+       {"driver.overshoot", "2.1", ""},
+       {"driver.overshoot_time", "0", ""},
+       {"driver.overshoot_time", "11", ""}},
+      {}, 17);
 }
 
 TEST(AdasConfigMutations, Dashboard) {

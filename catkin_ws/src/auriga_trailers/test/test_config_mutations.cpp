@@ -5,7 +5,9 @@
 #include <auriga_common/testing/config_mutations.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 #include "auriga_trailers/sim/sim_params.h"
@@ -233,9 +235,46 @@ TEST(ConfigMutations, Worlds) {
 // --- simulator ----------------------------------------------------------------------------------
 
 const std::vector<Rule> kSimRules = {
+    // A range {min, max} needs both ends (the first rule that matches wins).
+    {"plant.perturbation.*.min", "delete", Expect::kRefused, ""},
+    {"plant.perturbation.*.max", "delete", Expect::kRefused, ""},
+    // A list gives one value per hitch: [1, 2] is valid for the two-trailer test vehicle where
+    // both values are in range...
+    accepted("plant.perturbation.length_scale,plant.perturbation.hitch_offset_scale,"
+             "plant.perturbation.hitch_sensor_bias_deg",
+             "list,section-list", "a list of one value per hitch (1 and 2 are in range)"),
+    // ...and refused naming the element that is not ([-1, 1] m).
+    refusedNaming("plant.perturbation.length_offset", "list,section-list",
+                  "plant.perturbation.length_offset[1]"),
+    refusedNaming("plant.perturbation.hitch_offset_offset", "list,section-list",
+                  "plant.perturbation.hitch_offset_offset[1]"),
     accepted("**", "delete,section-delete",
              "every key is optional: missing keys keep the defaults (sim/default.yaml header)"),
 };
+
+// The rules of `rules` that some mutation of `text` meets (a file without ranges has no .min to
+// delete): the engine fails on a rule that matches nothing, which guards the rules of the files
+// that do have them.
+std::vector<Rule> applicable(const std::vector<Rule>& rules, const std::string& text) {
+  const auto mutations = Generator(text, {}).all();
+  std::vector<Rule> out;
+  for (const auto& r : expand(rules))
+    for (const auto& m : mutations)
+      if (kindIn(r.kinds, m.kind) && matches(r.pattern, m.field)) {
+        out.push_back(r);
+        break;
+      }
+  return out;
+}
+
+// Every shipped simulator file, config/sim/*.yaml.
+std::vector<std::string> simFiles() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(config("sim")))
+    if (e.path().extension() == ".yaml") out.push_back("sim/" + e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 const std::vector<RangeCase> kSimRanges = {
     {"simulation.step", "0", ""},
@@ -356,16 +395,47 @@ const std::vector<RangeCase> kSimRanges = {
     {"faults.hitch_sensors", "[{hitch: 1, mode: nan, start: -1}]", "faults.hitch_sensors[0].start"},
     {"faults.hitch_sensors", "[{hitch: 1, mode: nan, strat: 1}]", "faults.hitch_sensors[0].strat"},
     {"faults.hitch_sensors", "[oops]", "faults.hitch_sensors[0]"},
+    {"plant.perturbation.length_scale", "0.4", ""},
+    {"plant.perturbation.length_scale", "2.5", ""},
+    {"plant.perturbation.length_scale", "{min: 1.05, max: 0.95}", ""},
+    {"plant.perturbation.length_scale", "{min: 0.95, max: 2.5}",
+     "plant.perturbation.length_scale.max"},
+    {"plant.perturbation.length_scale", "{min: 0.95}", "plant.perturbation.length_scale.max"},
+    {"plant.perturbation.length_scale", "[1.0, 1.0, 1.0]", ""},  // one per hitch: two
+    {"plant.perturbation.length_scale", "[]", ""},
+    {"plant.perturbation.length_offset", "-0.7", ""},  // the sprayer's 0.625 m would be < 0
+    {"plant.perturbation.length_offset", "1.5", ""},
+    {"plant.perturbation.hitch_offset_scale", "0.4", ""},
+    {"plant.perturbation.hitch_offset_offset", "-1.0", ""},  // 0.979 m off-axle would be < 0
+    {"plant.perturbation.motor_time_constant_factor", "0.05", ""},
+    {"plant.perturbation.motor_time_constant_factor", "11", ""},
+    {"plant.perturbation.motor_time_constant_factor", "[1.0, 2.0]", ""},
+    {"plant.perturbation.hitch_sensor_bias_deg", "11", ""},
+    {"plant.perturbation.hitch_sensor_bias_deg", "[0.5, -11]",
+     "plant.perturbation.hitch_sensor_bias_deg[1]"},
+    {"plant.perturbation.mean_length", "1.0", ""},
+    {"plant.vehicle", "oops", ""},
 };
 
 TEST(ConfigMutations, SimulatorParameters) {
   const auto vehicle = auriga_trailers::loadVehicleConfig(config("vehicles/auriga_off_on.yaml"));
-  const std::string path = config("sim/default.yaml"), text = readFile(path);
-  auto load = [&](const std::string& y) { auriga_trailers::sim::parseSimParams(y, vehicle, path); };
-  const Summary s = check<ConfigError>(text, path, load, kSimRules, {"simulation.seed"});
-  const std::size_t r = checkRanges<ConfigError>(text, path, load, kSimRanges);
-  report("sim/default.yaml", s, r);
-  EXPECT_GE(s.fields.size(), 45u);
+  const auto files = simFiles();
+  EXPECT_GE(files.size(), 2u);  // default.yaml and campaign.yaml at least
+  for (const auto& f : files) {
+    const std::string path = config(f), text = readFile(path);
+    auto load = [&](const std::string& y) {
+      auriga_trailers::sim::parseSimParams(y, vehicle, path);
+    };
+    const Summary s =
+        check<ConfigError>(text, path, load, applicable(kSimRules, text), {"simulation.seed"});
+    // The ranges are written into the complete file (the others keep the defaults for the rest).
+    const std::size_t r =
+        f == "sim/default.yaml" ? checkRanges<ConfigError>(text, path, load, kSimRanges) : 0;
+    report(f, s, r);
+    if (f == "sim/default.yaml") {
+      EXPECT_GE(s.fields.size(), 50u);
+    }
+  }
 }
 
 TEST(ConfigMutations, MissingFilesAreNamed) {

@@ -716,6 +716,172 @@ TEST(Urdf, HitchJointsLimitsAndFrames) {
             std::string::npos);
 }
 
+// ------------------------------------------------------------------------------------------------
+// Plant mismatch: the true train differs from the believed vehicle file
+// ------------------------------------------------------------------------------------------------
+
+TEST(PlantMismatch, FixedPerturbationChangesTheTrueTrainAndBiasesTheSensors) {
+  const auto believed = vehicle("auriga_off_on");
+  auto p = idealSensors(believed);
+  auto& q = p.plant.perturbation;
+  q.length_scale = {{1.05, 1.05}};
+  q.length_offset = {{0.0, 0.0}, {-0.02, -0.02}};  // per hitch
+  q.hitch_offset_scale = {{0.9, 0.9}};
+  q.motor_time_constant_factor = {2.0, 2.0};
+  q.hitch_sensor_bias = {{1.0 * kDeg, 1.0 * kDeg}, {-0.5 * kDeg, -0.5 * kDeg}};
+  sim::Simulation s(believed, believed, flatWorld(), p);
+  const auto& v = s.vehicle();
+  EXPECT_DOUBLE_EQ(v.length(1), believed.length(1) * 1.05);
+  EXPECT_DOUBLE_EQ(v.length(2), believed.length(2) * 1.05 - 0.02);
+  EXPECT_DOUBLE_EQ(v.tractor.hitch_offset, believed.tractor.hitch_offset * 0.9);
+  EXPECT_EQ(v.trailers[0].hitch_offset, 0.0);  // the on-axle hitch stays on-axle
+  EXPECT_DOUBLE_EQ(v.tractor.motor_time_constant, 2 * believed.tractor.motor_time_constant);
+  EXPECT_EQ(s.believedVehicle().length(1), believed.length(1));
+  // At rest, straight: the sensors read their bias (noise-free, no quantisation).
+  EXPECT_NEAR(s.hitchAngles()[0], 1.0 * kDeg, 1e-9);
+  EXPECT_NEAR(s.hitchAngles()[1], -0.5 * kDeg, 1e-9);
+  EXPECT_EQ(s.plant().state().beta[0], 0.0);
+  EXPECT_NE(sim::describe(s.perturbation()), "none");
+  EXPECT_EQ(
+      sim::describe(sim::Simulation(believed, flatWorld(), idealSensors(believed)).perturbation()),
+      "none");
+}
+
+TEST(PlantMismatch, ThePlantIntegratesTheTrueTrainNotTheBelievedOne) {
+  // A constant forward turn: the hitch angles settle at the steady state of the true (longer)
+  // train, computed by the chain's closed form, and away from the believed train's.
+  const auto believed = vehicle("auriga_off_off");
+  auto p = idealSensors(believed);
+  p.plant.perturbation.length_scale = {{1.05, 1.05}};
+  sim::Simulation s(believed, believed, flatWorld(), p);
+  const double g0 = 0.3;
+  for (int k = 0; k < 60000; ++k) {
+    s.setCommand({0.4, 0.4 * g0}, s.time());
+    s.step();
+  }
+  const auto truth = at::TrailerChain(s.vehicle()).steadyStateFromTractor(g0);
+  const auto model = at::TrailerChain(believed).steadyStateFromTractor(g0);
+  ASSERT_TRUE(truth.exists && model.exists);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(s.plant().state().beta[i], truth.beta[i], 0.05 * kDeg) << "hitch " << i + 1;
+    EXPECT_GT(std::abs(truth.beta[i] - model.beta[i]), 0.3 * kDeg) << "hitch " << i + 1;
+  }
+}
+
+TEST(PlantMismatch, RangesAreDrawnFromTheSeedInTheirRangeAndIndependently) {
+  const auto v = vehicle("auriga_off_off");
+  sim::PlantPerturbation q;
+  q.length_scale = {{0.95, 1.05}};
+  q.hitch_sensor_bias = {{-1 * kDeg, 1 * kDeg}};
+  q.motor_time_constant_factor = {0.5, 2.0};
+  const auto a = sim::drawPerturbation(q, 2, 7), b = sim::drawPerturbation(q, 2, 7);
+  const auto c = sim::drawPerturbation(q, 2, 8);
+  EXPECT_EQ(a.length_scale, b.length_scale);
+  EXPECT_EQ(a.hitch_sensor_bias, b.hitch_sensor_bias);
+  EXPECT_NE(a.length_scale, c.length_scale);
+  EXPECT_NE(a.length_scale[0], a.length_scale[1]);  // per hitch
+  // Over many seeds every draw is in its range and the range is covered.
+  double lo = 2, hi = 0;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    const auto d = sim::drawPerturbation(q, 2, seed);
+    for (double x : d.length_scale) {
+      EXPECT_GE(x, 0.95);
+      EXPECT_LE(x, 1.05);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    EXPECT_GE(d.motor_time_constant_factor, 0.5);
+    EXPECT_LE(d.motor_time_constant_factor, 2.0);
+    for (double x : d.hitch_sensor_bias) EXPECT_LE(std::abs(x), 1 * kDeg);
+    for (double x : d.length_offset) EXPECT_EQ(x, 0.0);
+  }
+  EXPECT_LT(lo, 0.955);
+  EXPECT_GT(hi, 1.045);
+  // Making the offsets random as well leaves the other draws as they were.
+  auto q2 = q;
+  q2.length_offset = {{-0.01, 0.01}};
+  const auto e = sim::drawPerturbation(q2, 2, 7);
+  EXPECT_EQ(e.length_scale, a.length_scale);
+  EXPECT_EQ(e.hitch_sensor_bias, a.hitch_sensor_bias);
+  EXPECT_EQ(e.motor_time_constant_factor, a.motor_time_constant_factor);
+  // The simulator draws them from its seed: same seed, same true train.
+  auto p = idealSensors(v);
+  p.plant.perturbation = q;
+  p.simulation.seed = 3;
+  sim::Simulation s1(v, flatWorld(), p), s2(v, flatWorld(), p);
+  EXPECT_EQ(s1.vehicle().length(1), s2.vehicle().length(1));
+  p.simulation.seed = 4;
+  sim::Simulation s3(v, flatWorld(), p);
+  EXPECT_NE(s1.vehicle().length(1), s3.vehicle().length(1));
+}
+
+TEST(PlantMismatch, APlantWithAnotherNumberOfHitchesIsRefusedNamingBoth) {
+  auto plant = vehicle("auriga_off_off");
+  plant.trailers.pop_back();
+  plant.name = "one_trailer";
+  const auto believed = vehicle("auriga_off_on");
+  expectConfigError([&] { sim::Simulation(believed, plant, flatWorld(), idealSensors(believed)); },
+                    {"one_trailer", "auriga_off_on", "1 trailers", "has 2"});
+}
+
+TEST(PlantMismatch, TheSectionIsParsedAndValidated) {
+  const auto v = vehicle("auriga_off_on");
+  const auto p = sim::parseSimParams(R"(
+plant:
+  perturbation:
+    length_scale: {min: 0.95, max: 1.05}
+    length_offset: [0.01, -0.01]
+    hitch_offset_scale: 1.02
+    hitch_offset_offset: {min: -0.01, max: 0.01}
+    motor_time_constant_factor: {min: 0.5, max: 2.0}
+    hitch_sensor_bias_deg: [{min: -1, max: 1}, 0.5]
+)",
+                                     v, "mismatch.yaml");
+  const auto& q = p.plant.perturbation;
+  ASSERT_EQ(q.length_scale.size(), 1u);
+  EXPECT_EQ(q.length_scale[0].min, 0.95);
+  EXPECT_EQ(q.length_offset.size(), 2u);
+  EXPECT_TRUE(q.hitch_offset_scale[0].fixed());
+  EXPECT_NEAR(q.hitch_sensor_bias[0].max, 1 * kDeg, 1e-12);
+  EXPECT_NEAR(q.hitch_sensor_bias[1].min, 0.5 * kDeg, 1e-12);
+  EXPECT_EQ(q.motor_time_constant_factor.max, 2.0);
+
+  auto refused = [&](const std::string& body, const std::vector<std::string>& parts) {
+    expectConfigError(
+        [&] { sim::parseSimParams("plant:\n  perturbation:\n    " + body + "\n", v, "m.yaml"); },
+        parts);
+  };
+  refused("length_scale: 2.5", {"m.yaml", "'plant.perturbation.length_scale'", "2.5", "[0.5, 2]"});
+  refused("length_scale: {min: 1.05, max: 0.95}", {"'plant.perturbation.length_scale'", "min"});
+  refused("length_scale: {min: 0.95}", {"'plant.perturbation.length_scale.max'"});
+  refused("length_scale: {min: 0.95, max: 1.0, mean: 1}",
+          {"'plant.perturbation.length_scale.mean'"});
+  refused("length_scale: [1, 1, 1]", {"'plant.perturbation.length_scale'", "(2 values)"});
+  refused("length_scale: []", {"'plant.perturbation.length_scale'", "empty"});
+  // the sprayer (0.625 m) would get a negative length
+  refused("length_offset: -0.7", {"'plant.perturbation.length_offset'", "trailer 2", "(0, 50]"});
+  refused("hitch_offset_offset: {min: -1.0, max: 0}",
+          {"'plant.perturbation.hitch_offset_offset'", "off-axle"});
+  refused("motor_time_constant_factor: [1, 2]",
+          {"'plant.perturbation.motor_time_constant_factor'", "not a list"});
+  refused("motor_time_constant_factor: 0.05", {"'plant.perturbation.motor_time_constant_factor'"});
+  refused("hitch_sensor_bias_deg: 11", {"'plant.perturbation.hitch_sensor_bias_deg'", "deg"});
+  refused("hitch_sensor_bias_deg: [0.5, .nan]", {"'plant.perturbation.hitch_sensor_bias_deg[1]'"});
+  refused("lenght_scale: 1.0", {"'plant.perturbation.lenght_scale'", "not a known key"});
+  expectConfigError([&] { sim::parseSimParams("plant: {perturbaton: {}}\n", v, "m.yaml"); },
+                    {"'plant.perturbaton'"});
+  // A sensor's bias widens the angles its draw wire must invert: lateral 0.115 m covers
+  // +-(68 + 2) deg (phi about 75 deg) but not with 10 deg of bias.
+  const std::string wire = "hitch_sensors: {lateral: 0.115}\n";
+  EXPECT_NO_THROW(sim::parseSimParams(wire, v, "m.yaml"));
+  expectConfigError(
+      [&] {
+        sim::parseSimParams(wire + "plant: {perturbation: {hitch_sensor_bias_deg: 10}}\n", v,
+                            "m.yaml");
+      },
+      {"'hitch_sensors.lateral'", "not invertible"});
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

@@ -4,9 +4,10 @@
 //            theta_m of the wheel's current mapping), ~lead_topic (nav_msgs/Odometry in `map`: the
 //            leading unit as the driver sees it through the camera; the simulator's ground truth)
 // Publishes  wheel/driver_input (DriverInput) at ~rate, driver/finished (std_msgs/Bool, latched)
-// Parameters ~mode (sim|unaided|constant), ~direction (forward|reverse), ~driver_file (YAML),
-//            ~world_file + ~lane (index) + ~path_reversed (lane centre line to follow),
-//            ~wheel_deg, ~pedal (constant mode), ~rate [Hz]
+// Parameters ~mode (sim|unaided|constant|aggressive|noisy|noisy_unaided), ~direction
+//            (forward|reverse), ~driver_file (YAML), ~world_file + ~lane (index) +
+//            ~path_reversed (lane centre line to follow; not for constant, aggressive),
+//            ~wheel_deg, ~pedal (constant mode), ~seed (aggressive holds, noisy hands), ~rate [Hz]
 #include <adas_haptics/AdasState.h>
 #include <adas_haptics/DriverControls.h>
 #include <adas_haptics/DriverInput.h>
@@ -54,13 +55,17 @@ class SimDriverNodelet : public nodelet::Nodelet {
         pp::check(p.start_delay >= 0 && p.start_delay <= 10, "start_delay", p.start_delay,
                   "[0, 10] s");
       p.constant_wheel = wheel_deg * M_PI / 180.0;
+      int seed = 1;
+      pp::get(pnh, "seed", seed);
+      pp::check(seed >= 0, "seed", seed, ">= 0");
+      p.seed = static_cast<std::uint64_t>(seed);
       double rate = 100.0;
       pp::get(pnh, "rate", rate);
       if (!(rate >= 10 && rate <= 1000))
         throw auriga_trailers::ConfigError("~rate must be in [10, 1000] Hz");
 
       LanePath path;
-      if (p.mode != DriverMode::kConstant) {
+      if (followsLane(p.mode)) {
         if (!pp::get(pnh, "world_file", world_file))
           throw auriga_trailers::ConfigError("~world_file is required with mode '" + mode + "'");
         int lane = 0;
@@ -97,7 +102,7 @@ class SimDriverNodelet : public nodelet::Nodelet {
       double k = feel.stiffness;
       pp::get(pnh, "wheel_stiffness", k);
       pp::check(k >= 0 && k < 100, "wheel_stiffness", k, "[0, 100) N m/rad");
-      constant_mode_ = p.mode == DriverMode::kConstant;
+      needs_lead_ = followsLane(p.mode);
       driver_ = std::make_unique<SimDriver>(p, path, k);
       NODELET_INFO("simulated driver: mode %s, %s, reaction %.2f s, max torque %.2f N m",
                    mode.c_str(), direction.c_str(), p.reaction_delay, p.max_torque);
@@ -144,7 +149,7 @@ class SimDriverNodelet : public nodelet::Nodelet {
     const ros::Time now = ros::Time::now();
     DriverInput in;
     in.header.stamp = now;
-    if (have_controls_ && (have_lead_ || constant())) {
+    if (have_controls_ && (have_lead_ || !needs_lead_)) {
       const DriverCommand c = driver_->step(now.toSec(), lead_, controls_.wheel_angle,
                                             controls_.wheel_rate, g_m_, theta_m_);
       in.torque = c.torque;
@@ -161,8 +166,7 @@ class SimDriverNodelet : public nodelet::Nodelet {
     pub_.publish(in);
   }
 
-  bool constant() const { return constant_mode_; }
-  bool constant_mode_ = false;
+  bool needs_lead_ = true;  // lane-following modes act on the leading unit's pose
 
   std::unique_ptr<SimDriver> driver_;
   ros::Publisher pub_, finished_pub_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace auriga_trailers {
 namespace sim {
@@ -9,6 +10,64 @@ namespace sim {
 void GaussMarkov::step(double dt, double tau, std::mt19937_64& rng) {
   const double a = std::exp(-dt / tau);
   x_ = a * x_ + std::sqrt(1.0 - a * a) * n_(rng);
+}
+
+DrawnPerturbation drawPerturbation(const PlantPerturbation& p, std::size_t hitches,
+                                   std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  // 53 random bits to [0, 1): the same numbers on every standard library.
+  auto draw = [&](const PerturbationValue& v) {
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    return v.min + (v.max - v.min) * u;
+  };
+  DrawnPerturbation d;
+  for (std::size_t i = 1; i <= hitches; ++i) {
+    d.length_scale.push_back(draw(PlantPerturbation::of(p.length_scale, i)));
+    d.length_offset.push_back(draw(PlantPerturbation::of(p.length_offset, i)));
+    d.hitch_offset_scale.push_back(draw(PlantPerturbation::of(p.hitch_offset_scale, i)));
+    d.hitch_offset_offset.push_back(draw(PlantPerturbation::of(p.hitch_offset_offset, i)));
+    d.hitch_sensor_bias.push_back(draw(PlantPerturbation::of(p.hitch_sensor_bias, i)));
+  }
+  d.motor_time_constant_factor = draw(p.motor_time_constant_factor);
+  return d;
+}
+
+VehicleConfig perturbedVehicle(const VehicleConfig& plant, const DrawnPerturbation& d) {
+  VehicleConfig v = plant;
+  const std::size_t n = v.numTrailers();
+  if (d.length_scale.size() != n || d.length_offset.size() != n ||
+      d.hitch_offset_scale.size() != n || d.hitch_offset_offset.size() != n)
+    throw ConfigError(plant.name + ": the perturbation was drawn for another number of hitches");
+  for (std::size_t i = 1; i <= n; ++i) {
+    v.trailers[i - 1].length = plant.length(i) * d.length_scale[i - 1] + d.length_offset[i - 1];
+    const double lh = plant.hitchOffset(i - 1);
+    if (lh == 0.0) continue;  // on-axle stays on-axle
+    const double perturbed = lh * d.hitch_offset_scale[i - 1] + d.hitch_offset_offset[i - 1];
+    if (i == 1)
+      v.tractor.hitch_offset = perturbed;
+    else
+      v.trailers[i - 2].hitch_offset = perturbed;
+  }
+  v.tractor.motor_time_constant *= d.motor_time_constant_factor;
+  validateVehicleConfig(v, plant.name + " (perturbed plant)");
+  return v;
+}
+
+std::string describe(const DrawnPerturbation& d) {
+  std::ostringstream s;
+  s.precision(4);
+  bool any = d.motor_time_constant_factor != 1.0;
+  for (std::size_t i = 0; i < d.length_scale.size(); ++i) {
+    any = any || d.length_scale[i] != 1.0 || d.length_offset[i] != 0.0 ||
+          d.hitch_offset_scale[i] != 1.0 || d.hitch_offset_offset[i] != 0.0 ||
+          d.hitch_sensor_bias[i] != 0.0;
+    s << (i ? "; " : "") << "hitch " << i + 1 << ": L x" << d.length_scale[i] << " " << std::showpos
+      << d.length_offset[i] << " m, Lh x" << std::noshowpos << d.hitch_offset_scale[i] << " "
+      << std::showpos << d.hitch_offset_offset[i] << " m, sensor bias "
+      << d.hitch_sensor_bias[i] * 180.0 / M_PI << " deg" << std::noshowpos;
+  }
+  s << "; motor time constant x" << d.motor_time_constant_factor;
+  return any ? s.str() : "none";
 }
 
 Plant::Plant(const VehicleConfig& vehicle, const World& world, std::uint64_t seed)

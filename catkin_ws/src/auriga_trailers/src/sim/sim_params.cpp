@@ -1,5 +1,6 @@
 #include "auriga_trailers/sim/sim_params.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "yaml_reader.h"
@@ -33,6 +34,111 @@ void readCamera(YamlReader& top, const std::string& k, CameraParams& c) {
   c.height = static_cast<int>(s.integer("height", c.height, 16, 4096));
   c.rate = s.number("rate", c.rate, 0, 60, "Hz", false, true);
   s.rejectUnknown();
+}
+
+// Allowed ranges of the perturbation fields (YAML units).
+constexpr double kScaleLo = 0.5, kScaleHi = 2.0;     // length / hitch-offset factors
+constexpr double kOffsetLo = -1.0, kOffsetHi = 1.0;  // [m]
+constexpr double kMotorLo = 0.1, kMotorHi = 10.0;    // motor time-constant factor
+constexpr double kBiasLo = -10.0, kBiasHi = 10.0;    // [deg]
+
+// A number (fixed) or {min: a, max: b} (drawn per run), each in [lo, hi].
+PerturbationValue readValue(const YAML::Node& n, const std::string& key, double lo, double hi,
+                            const std::string& unit, double scale, const std::string& source) {
+  YamlReader r(n.IsMap() ? n : YAML::Node(), key, source);
+  if (!n.IsMap()) {
+    const double x = r.checked(n, key, lo, hi, unit) * scale;
+    return {x, x};
+  }
+  if (!r.has("min") || !r.has("max"))
+    r.fail(key + (r.has("min") ? ".max" : ".min"),
+           "is required: '" + key + "' is a number or a range {min, max} (" + unit + ")");
+  PerturbationValue v;
+  v.min = r.number("min", 0, lo, hi, unit) * scale;
+  v.max = r.number("max", 0, lo, hi, unit) * scale;
+  r.rejectUnknown();
+  if (v.min > v.max)
+    r.fail(key, "= {min: " + fmt(v.min / scale) + ", max: " + fmt(v.max / scale) +
+                    "} is invalid: min must not exceed max");
+  return v;
+}
+
+// A per-hitch field: one value for every hitch, or a list of one value per hitch.
+void readPerHitch(YamlReader& s, const std::string& k, std::vector<PerturbationValue>& field,
+                  double lo, double hi, const std::string& unit, double scale = 1.0) {
+  s.markSeen(k);
+  if (!s.has(k)) return;
+  const YAML::Node n = s.child(k);
+  const std::string key = s.key(k);
+  field.clear();
+  if (!n.IsSequence()) {
+    field.push_back(readValue(n, key, lo, hi, unit, scale, s.source()));
+    return;
+  }
+  if (n.size() == 0)
+    s.fail(key, "is an empty list: give one value for every hitch, or one per hitch");
+  for (std::size_t i = 0; i < n.size(); ++i)
+    field.push_back(
+        readValue(n[i], key + "[" + std::to_string(i) + "]", lo, hi, unit, scale, s.source()));
+}
+
+template <class Fail>
+void validatePlant(const PlantPerturbation& q, const VehicleConfig& v, const Fail& fail) {
+  const std::size_t n = v.numTrailers();
+  auto value = [&](const std::string& key, const PerturbationValue& x, double lo, double hi,
+                   double scale) {
+    if (!(x.min >= lo * scale && x.max <= hi * scale && x.min <= x.max))
+      fail(key, (x.min > x.max ? x.min : (x.min < lo * scale ? x.min : x.max)) / scale,
+           "allowed [" + fmt(lo) + ", " + fmt(hi) + "] with min <= max");
+  };
+  auto field = [&](const std::string& name, const std::vector<PerturbationValue>& f, double lo,
+                   double hi, double scale) {
+    const std::string key = "plant.perturbation." + name;
+    if (f.size() != 1 && f.size() != n)
+      fail(key, static_cast<double>(f.size()),
+           "give one value for every hitch or a list of one per hitch (" + std::to_string(n) +
+               " values)");
+    for (std::size_t i = 0; i < f.size(); ++i)
+      value(f.size() == 1 ? key : key + "[" + std::to_string(i) + "]", f[i], lo, hi, scale);
+  };
+  field("length_scale", q.length_scale, kScaleLo, kScaleHi, 1.0);
+  field("length_offset", q.length_offset, kOffsetLo, kOffsetHi, 1.0);
+  field("hitch_offset_scale", q.hitch_offset_scale, kScaleLo, kScaleHi, 1.0);
+  field("hitch_offset_offset", q.hitch_offset_offset, kOffsetLo, kOffsetHi, 1.0);
+  field("hitch_sensor_bias_deg", q.hitch_sensor_bias, kBiasLo, kBiasHi, kDeg);
+  value("plant.perturbation.motor_time_constant_factor", q.motor_time_constant_factor, kMotorLo,
+        kMotorHi, 1.0);
+  // Both ends of every range must leave a valid vehicle (the loader's ranges).
+  for (std::size_t i = 1; i <= n; ++i) {
+    const auto& s = PlantPerturbation::of(q.length_scale, i);
+    const auto& o = PlantPerturbation::of(q.length_offset, i);
+    const double len = v.length(i);
+    const double lo = len * s.min + o.min, hi = len * s.max + o.max;
+    if (!(lo > 0 && hi <= 50))
+      fail(q.length_offset.size() == 1
+               ? "plant.perturbation.length_offset"
+               : "plant.perturbation.length_offset[" + std::to_string(i - 1) + "]",
+           lo > 0 ? o.max : o.min,
+           "trailer " + std::to_string(i) + "'s length " + fmt(len) + " m would become " +
+               fmt(lo > 0 ? hi : lo) + " m (allowed (0, 50] m)");
+    const double lh = v.hitchOffset(i - 1);
+    if (lh == 0.0) continue;  // on-axle stays on-axle
+    const auto& hs = PlantPerturbation::of(q.hitch_offset_scale, i);
+    const auto& ho = PlantPerturbation::of(q.hitch_offset_offset, i);
+    const double hlo = lh * hs.min + ho.min, hhi = lh * hs.max + ho.max;
+    if (!(hlo > 0 && hhi <= 20))
+      fail(q.hitch_offset_offset.size() == 1
+               ? "plant.perturbation.hitch_offset_offset"
+               : "plant.perturbation.hitch_offset_offset[" + std::to_string(i - 1) + "]",
+           hlo > 0 ? ho.max : ho.min,
+           "the off-axle hitch offset " + fmt(lh) + " m in front of trailer " + std::to_string(i) +
+               " would become " + fmt(hlo > 0 ? hhi : hlo) +
+               " m (allowed (0, 20] m: an off-axle hitch stays off-axle)");
+  }
+  const double tau = v.tractor.motor_time_constant;
+  if (!(tau * q.motor_time_constant_factor.max <= 5))
+    fail("plant.perturbation.motor_time_constant_factor", q.motor_time_constant_factor.max,
+         "the tractor's motor_time_constant " + fmt(tau) + " s would exceed 5 s");
 }
 
 }  // namespace
@@ -120,13 +226,17 @@ void validateSimParams(const SimParams& p, const VehicleConfig& v, const std::st
     fail("hitch_sensors.length_noise_std", h.length_noise_std, "allowed [0, 0.01] m");
   if (!(h.resolution >= 0 && h.resolution <= 0.01))
     fail("hitch_sensors.resolution", h.resolution, "allowed [0, 0.01] m");
+  validatePlant(p.plant.perturbation, v, fail);
   {
-    // The wire length must be monotonic over each hitch's whole range (plus 2 deg of margin).
+    // The wire length must be monotonic over each hitch's whole range (plus 2 deg of margin and
+    // the largest bias of its sensor: it measures beta + bias).
     const double k = h.front_arm * h.rear_arm - h.lateral * h.lateral;
     const double m = h.lateral * (h.front_arm + h.rear_arm);
     const double phi = std::atan2(m, k);
     for (std::size_t i = 0; i < v.numTrailers(); ++i) {
-      const double lim = v.trailers[i].hitch_limit + 2 * kDeg;
+      const auto& bias = PlantPerturbation::of(p.plant.perturbation.hitch_sensor_bias, i + 1);
+      const double lim =
+          v.trailers[i].hitch_limit + 2 * kDeg + std::max(std::abs(bias.min), std::abs(bias.max));
       if (!(-phi < -lim && M_PI - phi > lim))
         fail("hitch_sensors.lateral", h.lateral,
              "the draw wire is not invertible over hitch " + std::to_string(i + 1) + "'s +-" +
@@ -346,6 +456,27 @@ SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
       o.rejectUnknown();
       f.outages.push_back(so);
     }
+    s.rejectUnknown();
+  }
+  top.markSeen("plant");
+  {
+    YamlReader s(top.child("plant"), "plant", source);
+    s.markSeen("perturbation");
+    YamlReader d(s.child("perturbation"), "plant.perturbation", source);
+    auto& q = p.plant.perturbation;
+    readPerHitch(d, "length_scale", q.length_scale, kScaleLo, kScaleHi, "(factor)");
+    readPerHitch(d, "length_offset", q.length_offset, kOffsetLo, kOffsetHi, "m");
+    readPerHitch(d, "hitch_offset_scale", q.hitch_offset_scale, kScaleLo, kScaleHi, "(factor)");
+    readPerHitch(d, "hitch_offset_offset", q.hitch_offset_offset, kOffsetLo, kOffsetHi, "m");
+    readPerHitch(d, "hitch_sensor_bias_deg", q.hitch_sensor_bias, kBiasLo, kBiasHi, "deg", kDeg);
+    d.markSeen("motor_time_constant_factor");
+    if (d.has("motor_time_constant_factor")) {
+      const YAML::Node m = d.child("motor_time_constant_factor");
+      const std::string key = "plant.perturbation.motor_time_constant_factor";
+      if (m.IsSequence()) d.fail(key, "is a number or a range {min, max}, not a list");
+      q.motor_time_constant_factor = readValue(m, key, kMotorLo, kMotorHi, "(factor)", 1.0, source);
+    }
+    d.rejectUnknown();
     s.rejectUnknown();
   }
   top.rejectUnknown();

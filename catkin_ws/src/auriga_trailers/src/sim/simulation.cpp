@@ -13,17 +13,39 @@ std::uint64_t stream(std::uint64_t seed, std::uint64_t k) {
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
 }
+
+// The plant file checked against the believed vehicle and the parameters (before anything is
+// drawn from them).
+const VehicleConfig& checkedPlant(const VehicleConfig& believed, const VehicleConfig& plant,
+                                  const SimParams& params) {
+  if (plant.numTrailers() != believed.numTrailers())
+    throw ConfigError("plant vehicle '" + plant.name + "' has " +
+                      std::to_string(plant.numTrailers()) + " trailers but the believed vehicle '" +
+                      believed.name + "' has " + std::to_string(believed.numTrailers()) +
+                      ": the simulator publishes one hitch angle per plant hitch and the ADAS "
+                      "expects one per believed hitch; give vehicle files with as many trailers");
+  validateSimParams(params, plant, "simulator parameters");
+  return plant;
+}
 }  // namespace
 
 Simulation::Simulation(const VehicleConfig& vehicle, const World& world, const SimParams& params)
-    : vehicle_((validateSimParams(params, vehicle, "simulator parameters"), vehicle)),
+    : Simulation(vehicle, vehicle, world, params) {}
+
+Simulation::Simulation(const VehicleConfig& believed, const VehicleConfig& plant,
+                       const World& world, const SimParams& params)
+    : believed_(believed),
+      perturbation_(drawPerturbation(params.plant.perturbation,
+                                     checkedPlant(believed, plant, params).numTrailers(),
+                                     stream(params.simulation.seed, 5))),
+      vehicle_(perturbedVehicle(plant, perturbation_)),
       world_(world),
       params_(params),
       plant_(vehicle_, world_, stream(params.simulation.seed, 0)),
       caster_(world_, params.laser.mount_height),
-      odom_(params.odometry, vehicle.tractor.track_width, params.faults.noise_scale,
+      odom_(params.odometry, vehicle_.tractor.track_width, params.faults.noise_scale,
             stream(params.simulation.seed, 1)),
-      hitch_(params.hitch_sensors, params.faults, vehicle.numTrailers(),
+      hitch_(params.hitch_sensors, params.faults, vehicle_.numTrailers(),
              stream(params.simulation.seed, 2)),
       laser_(params.laser, params.faults.noise_scale, stream(params.simulation.seed, 3)),
       clock_s_(params.simulation.clock_period),
@@ -37,7 +59,10 @@ Simulation::Simulation(const VehicleConfig& vehicle, const World& world, const S
   plant_.reset(world_.start, params.simulation.initial_hitch_angles);
   // Readings at t = 0 so that every accessor is valid before the first step.
   odom_reading_ = odom_.sample(0.0);
-  hitch_.measure(plant_.state().beta, 0.0, hitch_reading_);
+  sensed_beta_ = plant_.state().beta;
+  for (std::size_t i = 0; i < sensed_beta_.size(); ++i)
+    sensed_beta_[i] += perturbation_.hitch_sensor_bias[i];
+  hitch_.measure(sensed_beta_, 0.0, hitch_reading_);
   scan_ranges_.assign(laser_.fan().beams, std::numeric_limits<float>::infinity());
 }
 
@@ -83,7 +108,10 @@ const StepEvents& Simulation::step() {
     events_.odom = kept(f.dropout_odom) && !f.silent(SensorOutage::Sensor::kOdom, t);
   }
   if (hitch_s_.due(t)) {
-    hitch_.measure(plant_.state().beta, t, hitch_reading_);
+    const auto& beta = plant_.state().beta;
+    for (std::size_t i = 0; i < beta.size(); ++i)
+      sensed_beta_[i] = beta[i] + perturbation_.hitch_sensor_bias[i];
+    hitch_.measure(sensed_beta_, t, hitch_reading_);
     events_.hitch = kept(f.dropout_hitch) && !f.silent(SensorOutage::Sensor::kHitch, t);
   }
   if (scan_s_.due(t) && kept(f.dropout_scan) && !f.silent(SensorOutage::Sensor::kScan, t)) {

@@ -2,7 +2,9 @@
 // /clock, and publishes what a real Auriga-alpha's computer would see (docs/architecture.md).
 //
 // Private parameters:
-//   ~vehicle_file (string, required)  vehicle YAML (config/vehicles/*.yaml)
+//   ~vehicle_file (string, required)  vehicle YAML (config/vehicles/*.yaml) the ADAS believes
+//   ~plant_vehicle_file (string, optional) the true train's YAML (default: ~vehicle_file), with
+//                 the sim file's plant.perturbation on top; as many trailers as ~vehicle_file
 //   ~world_file   (string, required)  world YAML (config/worlds/*.yaml)
 //   ~sim_file     (string, required)  simulator parameters (config/sim/*.yaml)
 //   ~real_time_factor (double, optional) overrides simulation.real_time_factor (0 = fastest)
@@ -139,7 +141,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
       const std::string vehicle_file = required("vehicle_file");
       const std::string world_file = required("world_file");
       const std::string sim_file = required("sim_file");
-      const VehicleConfig vehicle = loadVehicleConfig(vehicle_file);
+      const VehicleConfig believed = loadVehicleConfig(vehicle_file);
+      std::string plant_file = vehicle_file;
+      text("plant_vehicle_file", plant_file);
+      const VehicleConfig vehicle =
+          plant_file == vehicle_file ? believed : loadVehicleConfig(plant_file);
       sim::World world = sim::loadWorld(world_file);
       std::string start = "world";
       text("start", start);
@@ -199,7 +205,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
         params.simulation.seed = static_cast<std::uint64_t>(seed);
       }
       sim::validateSimParams(params, vehicle, "simulator parameters (" + sim_file + " + ROS)");
-      sim_ = std::make_unique<sim::Simulation>(vehicle, world, params);
+      sim_ = std::make_unique<sim::Simulation>(believed, vehicle, world, params);
 #ifdef AURIGA_WITH_CAMERA
       scene_ = sim::sceneFromWorld(world);
       for (int c = 0; c < 2; ++c) {
@@ -209,11 +215,12 @@ class SimulatorNodelet : public nodelet::Nodelet {
       }
 #endif
       NODELET_INFO_STREAM("simulator: vehicle '"
-                          << vehicle.name << "' (" << vehicle_file << "), world '" << world.name
-                          << "' (" << world_file << "), parameters " << sim_file << "; step "
-                          << params.simulation.step << " s, real-time factor "
-                          << params.simulation.real_time_factor << ", seed "
-                          << params.simulation.seed);
+                          << vehicle.name << "' (" << plant_file << ", ADAS believes "
+                          << vehicle_file << "), world '" << world.name << "' (" << world_file
+                          << "), parameters " << sim_file << "; step " << params.simulation.step
+                          << " s, real-time factor " << params.simulation.real_time_factor
+                          << ", seed " << params.simulation.seed
+                          << "; plant perturbation: " << sim::describe(sim_->perturbation()));
     } catch (const std::exception& e) {
       NODELET_FATAL_STREAM("simulator refused to start: " << e.what());
       throw;  // the loader reports the failure; nothing was advertised

@@ -14,13 +14,17 @@
 //  * terrain under each trailer's axle adds d_i |v_i| dt to beta_i, d_i Gauss-Markov of std
 //    hitch_disturbance (bumps of irregular soil);
 //  * a hitch angle that reaches its limit stays at it (the mechanical stop) and counts a contact.
+// The plant's vehicle is the true train: its file may differ from the one the ADAS believes, and
+// `plant.perturbation` (sim_params.h) changes it further per run (perturbedVehicle below).
 #pragma once
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "auriga_trailers/kinematics.h"
+#include "auriga_trailers/sim/sim_params.h"
 #include "auriga_trailers/sim/world.h"
 #include "auriga_trailers/vehicle_config.h"
 
@@ -38,6 +42,30 @@ class GaussMarkov {
   double x_ = 0.0;
   std::normal_distribution<double> n_{0.0, 1.0};
 };
+
+/// The perturbation of one run, drawn from its seed: every per-hitch vector has one entry per
+/// hitch i = 1..N (index i - 1).
+struct DrawnPerturbation {
+  std::vector<double> length_scale, length_offset;              ///< L_i -> L_i * scale + offset
+  std::vector<double> hitch_offset_scale, hitch_offset_offset;  ///< off-axle Lh_{i-1} likewise
+  double motor_time_constant_factor = 1.0;
+  std::vector<double> hitch_sensor_bias;  ///< [rad]
+};
+
+/// Draws every value of `p` for `hitches` hitches, uniformly in its range (a fixed value is its
+/// own draw). Each value takes one draw from the stream whatever its range, in a fixed order, so
+/// that making one field random does not change the others.
+DrawnPerturbation drawPerturbation(const PlantPerturbation& p, std::size_t hitches,
+                                   std::uint64_t seed);
+
+/// The true train: `plant` with the drawn lengths, off-axle hitch offsets and motor time constant
+/// (bodies, limits and everything else as in its file). Validated like a loaded vehicle; throws
+/// ConfigError when a value leaves the loader's ranges (validateSimParams checks the ranges'
+/// ends first).
+VehicleConfig perturbedVehicle(const VehicleConfig& plant, const DrawnPerturbation& d);
+
+/// One line for logs: "L x1.012 +0 m, ... " per hitch; "none" when the identity.
+std::string describe(const DrawnPerturbation& d);
 
 class Plant {
  public:

@@ -126,6 +126,39 @@ struct FaultParams {
   }
 };
 
+/// One perturbation of the true plant: fixed (min == max) or drawn uniformly in [min, max] once
+/// per run from the seed (YAML: a number, or {min: a, max: b}).
+struct PerturbationValue {
+  double min = 0.0;
+  double max = 0.0;
+  bool fixed() const { return min == max; }
+};
+
+/// How the true train differs from its vehicle file (section `plant.perturbation`): what a
+/// mis-measured trailer, a worn motor or a mis-mounted hitch sensor does to a run. Every per-hitch
+/// field holds one value for every hitch, or one per hitch i = 1..N (YAML: a list).
+struct PlantPerturbation {
+  std::vector<PerturbationValue> length_scale{{1.0, 1.0}};   ///< factor on L_i
+  std::vector<PerturbationValue> length_offset{{0.0, 0.0}};  ///< [m] added to L_i after the scale
+  /// Factor on the hitch offset in front of trailer i, Lh_{i-1}, when it is off-axle (an on-axle
+  /// hitch stays on-axle: the pin is over the axle).
+  std::vector<PerturbationValue> hitch_offset_scale{{1.0, 1.0}};
+  std::vector<PerturbationValue> hitch_offset_offset{{0.0, 0.0}};  ///< [m] added, off-axle only
+  PerturbationValue motor_time_constant_factor{1.0, 1.0};  ///< factor on the tractor's motor lag
+  /// [rad] bias of hitch sensor i: it measures beta_i + bias_i (a sensor mounted rotated).
+  std::vector<PerturbationValue> hitch_sensor_bias{{0.0, 0.0}};
+
+  /// The entry for hitch i (1..N) of a per-hitch field.
+  static const PerturbationValue& of(const std::vector<PerturbationValue>& field, std::size_t i) {
+    return field.size() == 1 ? field[0] : field.at(i - 1);
+  }
+};
+
+/// The true plant (section `plant`).
+struct PlantParams {
+  PlantPerturbation perturbation;
+};
+
 struct SimParams {
   SimulationParams simulation;
   OdometryParams odometry;
@@ -134,6 +167,7 @@ struct SimParams {
   CameraParams front_camera;
   CameraParams rear_camera;
   FaultParams faults;
+  PlantParams plant;
 };
 
 /// Defaults of the cameras (front on the tractor's top looking ahead, rear overhead on the last
@@ -148,7 +182,9 @@ SimParams loadSimParams(const std::string& path, const VehicleConfig& vehicle);
 
 /// Cross-checks that need the vehicle and the whole set: periods are multiples of the step, the
 /// DSP's control period is a multiple of the step, hitch-sensor geometry invertible over each
-/// hitch's range, faults name existing hitches, laser rate allowed at its resolution...
+/// hitch's range (plus the largest sensor bias), faults name existing hitches, laser rate allowed
+/// at its resolution, every perturbation of the plant leaves a valid vehicle at both ends of its
+/// range... `vehicle` is the plant's file (the true train before its perturbation).
 /// Throws ConfigError naming the parameter, its value and the allowed range.
 void validateSimParams(const SimParams& params, const VehicleConfig& vehicle,
                        const std::string& source = "<sim>");

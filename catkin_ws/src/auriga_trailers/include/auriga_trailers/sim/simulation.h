@@ -1,5 +1,8 @@
 // The whole simulated vehicle in its world, without ROS: plant, sensors at their rates, faults,
 // command watchdog. The nodelet calls step() in its own thread and publishes what it reports.
+// Plant mismatch: the simulated (true) train is the plant's vehicle file with the run's
+// `plant.perturbation` drawn from the seed; the vehicle the ADAS believes only has to have as many
+// hitches (one hitch-angle sensor each). Ground truth, bodies and sensors follow the true train.
 #pragma once
 
 #include <cstdint>
@@ -46,8 +49,14 @@ struct StepEvents {
 
 class Simulation {
  public:
-  /// Throws ConfigError when the parameters do not fit the vehicle.
+  /// Throws ConfigError when the parameters do not fit the vehicle. The plant is `vehicle`
+  /// (perturbed by params.plant).
   Simulation(const VehicleConfig& vehicle, const World& world, const SimParams& params);
+  /// `believed`: the vehicle file the ADAS uses; `plant`: the true train's file (perturbed by
+  /// params.plant, which is validated against it). Throws ConfigError when the plant's number of
+  /// hitches differs from the believed vehicle's, naming both.
+  Simulation(const VehicleConfig& believed, const VehicleConfig& plant, const World& world,
+             const SimParams& params);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -62,7 +71,12 @@ class Simulation {
   const Plant& plant() const { return plant_; }
   const World& world() const { return world_; }
   const SimParams& params() const { return params_; }
+  /// The true (simulated) train, perturbed.
   const VehicleConfig& vehicle() const { return vehicle_; }
+  /// The vehicle the ADAS believes (only its number of hitches is used here).
+  const VehicleConfig& believedVehicle() const { return believed_; }
+  /// The perturbation drawn for this run (identity when plant.perturbation is the default).
+  const DrawnPerturbation& perturbation() const { return perturbation_; }
   /// The command the controller is being given (zero when stale).
   Twist2D activeCommand() const;
 
@@ -78,6 +92,8 @@ class Simulation {
   std::uint64_t stepCount() const { return steps_; }
 
  private:
+  VehicleConfig believed_;
+  DrawnPerturbation perturbation_;
   VehicleConfig vehicle_;
   World world_;
   SimParams params_;
@@ -94,6 +110,7 @@ class Simulation {
   StepEvents events_;
   OdometrySensor::Reading odom_reading_;
   std::vector<double> hitch_reading_;
+  std::vector<double> sensed_beta_;  // true angles + sensor bias (scratch)
   std::vector<float> scan_ranges_;
   double scan_time_ = 0.0;
   std::vector<Segment> dynamic_;
