@@ -18,7 +18,7 @@ get_filename_component(BRINGUP_CONFIG_DIR "${PROJECT_SOURCE_DIR}/config" REALPAT
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES auriga_bringup_core
+  LIBRARIES auriga_bringup_core auriga_bringup_campaign
   CATKIN_DEPENDS roscpp nodelet std_msgs nav_msgs auriga_common auriga_trailers adas_haptics
     laser_odom
 )
@@ -28,6 +28,14 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # --- ROS-free core: the lane-experiment referee ---------------------------------------------------
 add_library(auriga_bringup_core src/experiment_monitor.cpp)
 target_link_libraries(auriga_bringup_core adas_haptics_core)
+
+# --- ROS-free validation campaign: one drive in-process (simulator core, wheel, driver, ADAS core) --
+# It needs adas_haptics' ADAS core and auriga_trailers' simulator core, so it lives here, above both.
+add_library(auriga_bringup_campaign src/campaign_drive.cpp)
+target_link_libraries(auriga_bringup_campaign auriga_bringup_core adas_haptics_core
+  auriga_trailers_sim)
+add_executable(campaign_drive src/campaign_drive_main.cpp)
+target_link_libraries(campaign_drive auriga_bringup_campaign)
 
 # --- nodelets (nodelet_plugins.xml) -----------------------------------------------------------------
 add_library(auriga_bringup_nodelets src/nodelets/experiment_monitor_nodelet.cpp)
@@ -39,7 +47,7 @@ configure_file(bench/bench_latency.sh ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BI
   COPYONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
 # --- install: everything a vehicle computer runs ----------------------------------------------------
-install(TARGETS auriga_bringup_core auriga_bringup_nodelets
+install(TARGETS auriga_bringup_core auriga_bringup_nodelets auriga_bringup_campaign campaign_drive
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -48,6 +56,7 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY ${BRINGUP_CONFIG_DIR}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config)
 catkin_install_python(PROGRAMS scripts/analyze_bag scripts/run_experiments scripts/inspect_overlay
+  scripts/campaign
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/record_experiment scripts/two_computers.sh scripts/ros_firewall.sh
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -107,6 +116,21 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/analyze_bag.test)
   add_rostest(test/inspect.test)
+
+  # the validation campaign, small (50 drives through a Dask LocalCluster, twice): every drive
+  # ran, the same drives give the same results, the figures true today (test/test_campaign.py)
+  catkin_run_tests_target(campaign small campaign-small.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/test_campaign.py --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/campaign-small.xml"
+    DEPENDENCIES campaign_drive)
+
+  # An aggressive driver reversing both Auriga configurations with assistance: no hitch within
+  # 2 deg of its limit. Today's ADAS fails them (the hitch reaches its limit: docs/results.md);
+  # they are registered once the runtime safety envelope is in the ADAS (-DAURIGA_ENVELOPE_TESTS=ON).
+  option(AURIGA_ENVELOPE_TESTS "Register the rostests that need the runtime safety envelope" OFF)
+  if(AURIGA_ENVELOPE_TESTS)
+    add_rostest(test/aggressive_reverse_off_off.test)
+    add_rostest(test/aggressive_reverse_off_on.test)
+  endif()
 
   # two hosts in network namespaces (root): vehicle computer + interface PC, link faults; it
   # skips, saying why, where namespaces cannot be made or entered. Outside `make test` unless

@@ -10,7 +10,9 @@
   <arg name="device" default="logitech_g29" doc="mapping in config/adas/devices (evdev only)"/>
   <arg name="wheel_file" default="$(arg config_dir)/adas/wheel.yaml"/>
   <arg name="driver" default="sim"
-       doc="sim | unaided | constant | none (a person at the wheel) | keyboard (a person at a keyboard: replaces the wheel)"/>
+       doc="sim | unaided | constant | aggressive | noisy | noisy_unaided (simulated drivers, driver_model.h) | none (a person at the wheel) | keyboard (a person at a keyboard: replaces the wheel)"/>
+  <arg name="driver_file" default="$(arg config_dir)/adas/driver.yaml" doc="simulated driver's parameters"/>
+  <arg name="seed" default="1" doc="simulated driver: the aggressive driver's holds, the noisy driver's hands"/>
   <arg name="tty" default="" doc="keyboard: terminal to read (empty: standard input)"/>
   <arg name="dashboard" default="true" doc="start the driver's dashboard (dashboard.launch)"/>
   <arg name="view" default="" doc="dashboard: auto | front | rear | both (empty: config/adas/dashboard.yaml)"/>
@@ -60,7 +62,8 @@
         args="load adas_haptics/SimDriver $(arg mgr) --no-bond" output="screen" required="true">
     <param name="mode" value="$(arg driver)"/>
     <param name="direction" value="$(arg direction)"/>
-    <param name="driver_file" value="$(arg config_dir)/adas/driver.yaml"/>
+    <param name="driver_file" value="$(arg driver_file)"/>
+    <param name="seed" value="$(arg seed)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="path_reversed" value="$(arg path_reversed)"/>
     <param name="wheel_deg" value="$(arg wheel_deg)"/>

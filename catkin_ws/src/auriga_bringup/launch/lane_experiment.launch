@@ -1,15 +1,21 @@
 <!-- One lane experiment, headless, under simulated time, faster than real time (issue 6):
      simulator, haptic wheel, simulated driver, ADAS transform, laser_odom, recorder, referee.
      roslaunch auriga_bringup lane_experiment.launch vehicle:=auriga_off_on direction:=reverse
-               driver:=sim assist:=true [rate:=3] [name:=...]
+               driver:=sim assist:=true [rate:=3] [name:=...] [plant_vehicle:=...] [sim:=campaign]
+     driver:=aggressive swings the wheel lock to lock (driver_model.h); plant_vehicle:= and the sim
+     file's plant.perturbation make the simulated train differ from the one the ADAS believes
+     (the referee judges the true one).
      Ends by itself (the referee exits): end of the lane, jackknife, inter-unit collision,
      leaving the lane, a safety stop or the time limit; it says which and writes
      bags/<name>/run.bag and bags/<name>/outcome.json. -->
 <launch>
-  <arg name="vehicle" default="auriga_off_on"/>
+  <arg name="vehicle" default="auriga_off_on" doc="the vehicle the ADAS believes"/>
+  <arg name="plant_vehicle" default="$(arg vehicle)"
+       doc="the true train the simulator integrates and the referee judges (name or path)"/>
+  <arg name="sim" default="default" doc="simulator parameters in config/sim, or a path"/>
   <arg name="direction" default="reverse" doc="forward | reverse"/>
-  <arg name="driver" default="sim" doc="sim | unaided | constant"/>
-  <arg name="assist" default="$(eval driver != 'unaided')"/>
+  <arg name="driver" default="sim" doc="sim | unaided | constant | aggressive | noisy | noisy_unaided"/>
+  <arg name="assist" default="$(eval driver not in ('unaided', 'noisy_unaided'))"/>
   <arg name="world" default="lane"/>
   <arg name="rate" default="3.0" doc="real-time factor"/>
   <arg name="seed" default="1"/>
@@ -24,9 +30,12 @@
   <arg name="pedal" default="0.5"/>
 
   <arg name="config" value="$(find auriga_bringup)/config"/>
+  <arg name="plant_vehicle_file" value="$(eval plant_vehicle if '/' in plant_vehicle else config + '/vehicles/' + plant_vehicle + '.yaml')"/>
 
   <include file="$(find auriga_bringup)/launch/sim_drive.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="plant_vehicle" value="$(arg plant_vehicle)"/>
+    <arg name="sim" value="$(arg sim)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="direction" value="$(arg direction)"/>
     <arg name="driver" value="$(arg driver)"/>
@@ -60,7 +69,7 @@
 
   <node pkg="nodelet" type="nodelet" name="experiment_monitor" required="$(arg monitor_required)" output="screen"
         args="standalone auriga_bringup/ExperimentMonitor">
-    <param name="vehicle_file" value="$(arg config)/vehicles/$(arg vehicle).yaml"/>
+    <param name="vehicle_file" value="$(arg plant_vehicle_file)"/>
     <param name="world_file" value="$(arg config)/worlds/$(arg world).yaml"/>
     <param name="direction" value="$(arg direction)"/>
     <param name="max_duration" value="$(arg max_duration)"/>

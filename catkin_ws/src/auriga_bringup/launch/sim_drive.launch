@@ -1,14 +1,19 @@
 <!-- Everything with the simulator, headless, under simulated time, in one nodelet manager:
      simulator + haptic wheel (sim) + simulated driver + ADAS transform.
      roslaunch auriga_bringup sim_drive.launch vehicle:=auriga_off_on direction:=reverse
-               driver:=constant wheel_deg:=30 pedal:=0.5      (or driver:=sim, driver:=unaided) -->
+               driver:=constant wheel_deg:=30 pedal:=0.5      (or driver:=sim, driver:=unaided)
+     roslaunch auriga_bringup sim_drive.launch vehicle:=auriga_off_off world:=flat driver:=aggressive
+     plant_vehicle:= simulates another train than the one the ADAS believes (plant mismatch). -->
 <launch>
-  <arg name="vehicle" default="auriga_off_on"/>
+  <arg name="vehicle" default="auriga_off_on" doc="the vehicle the ADAS believes (name in config/vehicles)"/>
+  <arg name="plant_vehicle" default="$(arg vehicle)"
+       doc="the true train the simulator integrates (name or path); as many trailers as vehicle"/>
   <arg name="world" default="lane"/>
   <arg name="sim" default="default" doc="simulator parameters in config/sim, or a path"/>
   <arg name="direction" default="reverse" doc="forward | reverse"/>
-  <arg name="driver" default="sim" doc="sim | unaided | constant"/>
-  <arg name="assist" default="$(eval driver != 'unaided')"/>
+  <arg name="driver" default="sim"
+       doc="sim | unaided | constant | aggressive (full torque lock to lock, random holds, full pedal) | noisy | noisy_unaided"/>
+  <arg name="assist" default="$(eval driver not in ('unaided', 'noisy_unaided'))"/>
   <arg name="wheel_deg" default="0.0"/>
   <arg name="pedal" default="0.5"/>
   <arg name="start_delay" default="0.5" doc="[s] the simulated driver waits before pressing the pedal"/>
@@ -29,6 +34,8 @@
        doc="world | lane_end: forward runs drive the lane back from its end"/>
   <arg name="map_odom" default="true" doc="identity map->odom (false when laser_odom runs)"/>
   <arg name="lead_topic" default="$(eval 'ground_truth/trailer_' + str(trailers) if direction == 'reverse' else 'ground_truth/base_link')"/>
+  <arg name="driver_file" default="$(find auriga_bringup)/config/adas/driver.yaml" doc="simulated driver's parameters"/>
+  <arg name="plant_vehicle_file" value="$(eval plant_vehicle if '/' in plant_vehicle else find('auriga_bringup') + '/config/vehicles/' + plant_vehicle + '.yaml')"/>
 
   <node pkg="nodelet" type="nodelet" name="sim_manager" args="manager" output="screen" required="true">
     <param name="num_worker_threads" value="4"/>
@@ -36,6 +43,7 @@
 
   <include file="$(find auriga_bringup)/launch/simulation.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
+    <arg name="plant_vehicle" value="$(arg plant_vehicle)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="sim" value="$(arg sim)"/>
     <arg name="rate" value="$(arg rate)"/>
@@ -69,6 +77,9 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="lead_topic" value="$(arg lead_topic)"/>
     <arg name="start" value="$(arg start)"/>
-    <arg name="vehicle_file" value="$(find auriga_bringup)/config/vehicles/$(arg vehicle).yaml"/>
+    <!-- the start pose (lane_end) is the simulator's: computed from the true train -->
+    <arg name="vehicle_file" value="$(arg plant_vehicle_file)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="driver_file" value="$(arg driver_file)"/>
   </include>
 </launch>

@@ -1,14 +1,19 @@
 <!-- The simulated Auriga-alpha with its trailers in a world (issue 3).
-     roslaunch auriga_bringup simulation.launch vehicle:=auriga_off_on [world:=lane] [rviz:=true]
+     roslaunch auriga_bringup simulation.launch vehicle:=auriga_off_on [plant_vehicle:=...] [world:=lane] [rviz:=true]
        [rate:=1.0] [seed:=1] [duration:=0] [sim:=default] [manager:=NAME] [map_odom:=true]
        [stats_file:=PATH] [wait_for_subscribers:="[/scan, /odom]"]
        [cmd_sync:=0.03] [sync_topics:="[wheel/controls]"] [cmd_sync_timeout:=0.5]
        [sync_outputs:="[laser_odom/odom]"] [sync_outputs_window:=0.3]
      vehicle/world/sim: a name in config/vehicles|worlds|sim, or a path to a YAML file.
+     plant_vehicle: the true train the simulator integrates (default: vehicle, the one the ADAS
+     believes); it must have as many trailers. The sim file's plant.perturbation (drawn from seed)
+     changes it further. The robot model (URDF) and the ground truth follow the plant.
      rate: real-time factor (simulated s per wall s), 0 = as fast as possible (headless).
      Every node here runs on /clock (use_sim_time), which the simulator drives. -->
 <launch>
-  <arg name="vehicle" default="auriga_off_on"/>
+  <arg name="vehicle" default="auriga_off_on" doc="the vehicle the ADAS believes (name or path)"/>
+  <arg name="plant_vehicle" default="$(arg vehicle)"
+       doc="the true train the simulator integrates (name or path); as many trailers as vehicle"/>
   <arg name="world" default="lane"/>
   <arg name="sim" default="default"/>
   <arg name="rviz" default="false"/>
@@ -38,16 +43,18 @@
 
   <arg name="config" value="$(find auriga_bringup)/config"/>
   <arg name="vehicle_file" value="$(eval vehicle if '/' in vehicle else config + '/vehicles/' + vehicle + '.yaml')"/>
+  <arg name="plant_vehicle_file" value="$(eval plant_vehicle if '/' in plant_vehicle else config + '/vehicles/' + plant_vehicle + '.yaml')"/>
   <arg name="world_file" value="$(eval world if '/' in world else config + '/worlds/' + world + '.yaml')"/>
   <arg name="sim_file" value="$(eval sim if '/' in sim else config + '/sim/' + sim + '.yaml')"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description"
-         command="rosrun auriga_trailers make_urdf $(arg vehicle_file) $(arg sim_file)"/>
+         command="rosrun auriga_trailers make_urdf $(arg plant_vehicle_file) $(arg sim_file) $(arg seed)"/>
 
   <node if="$(eval manager == '')" pkg="auriga_trailers" type="simulator_node" name="simulator"
         output="screen" required="true">
     <param name="vehicle_file" value="$(arg vehicle_file)"/>
+    <param name="plant_vehicle_file" value="$(arg plant_vehicle_file)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="sim_file" value="$(arg sim_file)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
@@ -65,6 +72,7 @@
   <node unless="$(eval manager == '')" pkg="nodelet" type="nodelet" name="simulator"
         args="load auriga_trailers/Simulator $(arg manager) --no-bond" output="screen" required="true">
     <param name="vehicle_file" value="$(arg vehicle_file)"/>
+    <param name="plant_vehicle_file" value="$(arg plant_vehicle_file)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="sim_file" value="$(arg sim_file)"/>
     <param name="real_time_factor" value="$(arg rate)"/>

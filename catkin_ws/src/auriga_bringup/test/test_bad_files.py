@@ -137,6 +137,41 @@ class BadFiles(unittest.TestCase):
         except subprocess.TimeoutExpired:
             pass
 
+    # --- plant mismatch: the true train (~plant_vehicle_file) and plant.perturbation ---
+    def test_plant_with_another_number_of_hitches_is_refused(self):
+        with open(self.config("vehicles", "auriga_off_off.yaml")) as f:
+            text = f.read()
+        # the sprayer dropped: a one-trailer plant under a two-trailer ADAS
+        one = re.sub(r"  - name: sprayer\n(    .*\n)+", "", text, count=1)
+        self.assertNotEqual(one, text)
+        path = os.path.join(self.tmp, "one_trailer.yaml")
+        with open(path, "w") as f:
+            f.write(one.replace("name: auriga_off_off", "name: one_trailer"))
+        rc, out = self.run_sim(self.config("vehicles", "auriga_off_on.yaml"),
+                               self.config("worlds", "lane.yaml"),
+                               params=["_plant_vehicle_file:=" + path])
+        self.assert_refused(rc, out, "'one_trailer' has 1 trailers",
+                            "believed vehicle 'auriga_off_on' has 2")
+
+    def test_plant_vehicle_file_missing_is_refused(self):
+        rc, out = self.run_sim(self.config("vehicles", "auriga_off_on.yaml"),
+                               self.config("worlds", "lane.yaml"),
+                               params=["_plant_vehicle_file:=/nonexistent/plant.yaml"])
+        self.assert_refused(rc, out, "/nonexistent/plant.yaml", "cannot open")
+
+    def test_sim_perturbation_out_of_range(self):
+        self.sim_refused("length_scale", r"^    length_scale: 1.0 ", "    length_scale: 2.5 ",
+                         "'plant.perturbation.length_scale' = 2.5", "[0.5, 2]")
+
+    def test_sim_perturbation_leaves_an_invalid_train(self):
+        self.sim_refused("length_offset", r"^    length_offset: 0.0 ", "    length_offset: -0.7 ",
+                         "'plant.perturbation.length_offset'", "trailer 2")
+
+    def test_sim_perturbation_range_inverted(self):
+        self.sim_refused("bias", r"^    hitch_sensor_bias_deg: 0.0 ",
+                         "    hitch_sensor_bias_deg: {min: 1.0, max: -1.0} ",
+                         "'plant.perturbation.hitch_sensor_bias_deg'", "min must not exceed max")
+
     # --- private parameters (override the file) ---
     def param_refused(self, param, *needles, lists=None):
         rc, out = self.run_sim(self.config("vehicles", "auriga_off_on.yaml"),
