@@ -15,6 +15,7 @@ import json
 import math
 import os
 import sys
+import threading
 import unittest
 
 import rospy
@@ -45,10 +46,17 @@ class AggressiveReverse(unittest.TestCase):
         pending = {}  # stamp -> {unit: (yaw, x, y)}
         peak = [0.0] * n  # [deg] largest |beta_i|
         peak_at = [0.0] * n
+        first_within = [None] * n  # [s] first time |beta_i| > limit_i - margin
         state = {"last": None, "distance": 0.0, "wheel_min": 0.0, "wheel_max": 0.0,
                  "wheel_limit": math.radians(60), "samples": 0}
 
+        lock = threading.Lock()  # rospy runs each subscriber's callbacks in its own thread
+
         def on_pose(unit, msg):
+            with lock:
+                record(unit, msg)
+
+        def record(unit, msg):
             stamp = msg.header.stamp.to_nsec()
             p = msg.pose.pose.position
             entry = pending.setdefault(stamp, {})
@@ -64,6 +72,8 @@ class AggressiveReverse(unittest.TestCase):
                 if abs(beta) > peak[i - 1]:
                     peak[i - 1] = abs(beta)
                     peak_at[i - 1] = msg.header.stamp.to_sec()
+                if first_within[i - 1] is None and abs(beta) > limits[i - 1] - margin:
+                    first_within[i - 1] = msg.header.stamp.to_sec()
             last = entry[units[n]][1:]
             if state["last"] is not None:
                 state["distance"] += math.hypot(last[0] - state["last"][0],
@@ -72,6 +82,10 @@ class AggressiveReverse(unittest.TestCase):
             state["samples"] += 1
 
         def on_controls(msg):
+            with lock:
+                controls(msg)
+
+        def controls(msg):
             state["wheel_min"] = min(state["wheel_min"], msg.wheel_angle)
             state["wheel_max"] = max(state["wheel_max"], msg.wheel_angle)
             if msg.wheel_limit > 0:
@@ -83,12 +97,16 @@ class AggressiveReverse(unittest.TestCase):
                                      queue_size=100))
         while not rospy.is_shutdown() and rospy.get_time() < duration:
             rospy.sleep(0.5)
+        for sub in subs:
+            sub.unregister()
+        lock.acquire()
         margins = [lim - p for lim, p in zip(limits, peak)]
         result = {"vehicle": vehicle.get("name"), "duration": rospy.get_time(),
                   "samples": state["samples"], "distance_last_trailer": state["distance"],
                   "wheel_range_deg": [math.degrees(state["wheel_min"]),
                                       math.degrees(state["wheel_max"])],
                   "limit_deg": limits, "peak_deg": peak, "peak_time": peak_at,
+                  "first_within_margin_time": first_within,
                   "margin_deg": margins, "required_margin_deg": margin}
         print("[aggressive_reverse] %s" % json.dumps(result), file=sys.stderr)
         if result_file:
@@ -108,7 +126,8 @@ class AggressiveReverse(unittest.TestCase):
         for i, (m, p, lim) in enumerate(zip(margins, peak, limits)):
             self.assertGreaterEqual(
                 m, margin, "hitch %d reached %.2f deg of its %.1f deg limit (margin %.2f deg < "
-                "%.1f deg) at t = %.1f s" % (i + 1, p, lim, m, margin, peak_at[i]))
+                "%.1f deg; within the margin first at t = %.1f s)"
+                % (i + 1, p, lim, m, margin, first_within[i] or -1.0))
 
 
 if __name__ == "__main__":
