@@ -4,6 +4,9 @@
 #               last line "N passed, N failed"
 #   make bench  Google Benchmark binaries of the cores
 #   make fuzz   libFuzzer targets of the loaders and kinematics, FUZZ_TIME s each (fuzz/README.md)
+#   make campaign  the validation campaign: 1000 randomised drives in-process on a Dask
+#               LocalCluster (one worker per core), into bags/campaign (CAMPAIGN_ARGS: --drives,
+#               --seed, --scheduler tcp://host:8786, ...; docs/campaign.md)
 SHELL := /bin/bash
 WS    := $(CURDIR)/catkin_ws
 # Debian's ROS needs Debian's python3 (the machine's pyenv python lacks catkin_pkg).
@@ -18,7 +21,7 @@ FUZZ_TIME ?= 60
 # make test fuzzes every target this long (7 targets: about 1.5 min, plus 2 min to build once)
 FUZZ_TEST_TIME ?= 10
 
-.PHONY: all deps build test test-install test-two-hosts demo bench screenshots fuzz format format-check clean
+.PHONY: all deps build test test-install test-two-hosts demo bench campaign screenshots fuzz format format-check clean
 
 all: build
 
@@ -59,6 +62,10 @@ demo: build
 	@$(ROSENV) source $(WS)/devel/setup.bash && \
 	  for f in $(VEHICLES); do rosrun auriga_trailers compute_limits $$f || exit 1; echo; done && \
 	  rosrun auriga_bringup run_experiments --rate $(DEMO_RATE)
+
+CAMPAIGN_ARGS ?=
+campaign: build
+	@$(ROSENV) source $(WS)/devel/setup.bash && rosrun auriga_bringup campaign $(CAMPAIGN_ARGS)
 
 # RViz views rendered offscreen (Xvfb): the simulator live, and an experiment bag at chosen times
 screenshots: build

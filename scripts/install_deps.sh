@@ -15,6 +15,8 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   # analysis, plots, headless rendering
   python3-numpy python3-matplotlib python3-yaml python3-opencv python3-pyqt5 xvfb imagemagick
+  # the validation campaign's cluster (Dask)
+  python3-distributed
   # two-host tests (network namespaces, link faults, firewall) and fuzzing (libFuzzer + sanitizers)
   iproute2 nftables clang-14 libclang-rt-14-dev
 )

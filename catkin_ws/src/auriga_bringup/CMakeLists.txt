@@ -117,6 +117,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/analyze_bag.test)
   add_rostest(test/inspect.test)
 
+  # one campaign drive in-process (no roscore): spec refusals, failed setups, determinism
+  catkin_add_gtest(test_campaign_drive test/test_campaign_drive.cpp)
+  target_link_libraries(test_campaign_drive auriga_bringup_campaign)
+  target_compile_definitions(test_campaign_drive PRIVATE CONFIG_DIR="${BRINGUP_CONFIG_DIR}")
+
   # the validation campaign, small (50 drives through a Dask LocalCluster, twice): every drive
   # ran, the same drives give the same results, the figures true today (test/test_campaign.py)
   catkin_run_tests_target(campaign small campaign-small.xml

@@ -6,8 +6,9 @@
     Bringup of the trailer ADAS stack: the launch files that combine the simulator or vehicle,
     the ADAS, the haptic wheel, laser odometry, recording and RViz; the repository's config/
     (vehicles, worlds, sim, adas, rviz, network), installed; the lane-experiment referee and the
-    experiment scripts (run_experiments, analyze_bag, record_experiment, two_computers.sh); and
-    the stack's integration tests.
+    experiment scripts (run_experiments, analyze_bag, record_experiment, two_computers.sh); the
+    validation campaign (campaign_drive, ROS-free, and the campaign script on Dask); and the
+    stack's integration tests.
   </description>
   <maintainer email="adas-trailers@example.org">ADAS trailers team</maintainer>
   <license>BSD-3-Clause</license>
@@ -38,6 +39,7 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
+  <exec_depend>python3-distributed</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>roslaunch</test_depend>
