@@ -111,6 +111,7 @@ class AggressiveReverse(unittest.TestCase):
         print("[aggressive_reverse] %s" % json.dumps(result), file=sys.stderr)
         if result_file:
             try:
+                os.makedirs(os.path.dirname(result_file) or ".", exist_ok=True)
                 with open(result_file, "w") as f:
                     json.dump(result, f, indent=2)
             except OSError as e:
