@@ -253,8 +253,11 @@ DriverCommand SimDriver::step(double now, const Pose2D& lead, double wheel_angle
       // Overshoot of a change of the wish (a lead term that fades), hands wandering around it.
       const double wish = std::clamp(wanted, -1.2 * theta_m, 1.2 * theta_m);
       wish_filtered_ += (wish - wish_filtered_) * (1.0 - std::exp(-dt / p_.overshoot_time));
-      if (dt > 0) wander_.step(dt, p_.noise_time, rng_);
-      wanted = wish + p_.overshoot * (wish - wish_filtered_) + p_.noise * wander_.value();
+      if (dt > 0) {  // first-order Gauss-Markov, exact discretisation
+        const double a = std::exp(-dt / p_.noise_time);
+        wander_ = a * wander_ + std::sqrt(1.0 - a * a) * normal_(rng_);
+      }
+      wanted = wish + p_.overshoot * (wish - wish_filtered_) + p_.noise * wander_;
     }
     const double lock = std::min(1.0, std::abs(wanted) / theta_m);
     pedal = p_.cruise_pedal - (p_.cruise_pedal - p_.turn_pedal) * lock;
