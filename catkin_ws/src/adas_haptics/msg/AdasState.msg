@@ -6,6 +6,9 @@ bool assist              # false: unaided baseline (wheel -> tractor directly)
 float64 g_m              # [1/m] curvature limit of the leading unit now in force
 float64 wheel_angle      # [rad]
 float64 wheel_limit      # [rad] theta_m
+float64 wheel_range      # [rad] the wheel's range from its controls (0: not stated, theta_m applies)
+bool wheel_at_limit      # |wheel_angle| >= theta_m: the driver holds the wheel at or past its bound,
+                         # g_s is held at +-g_m (not a fault up to wheel_range)
 float64 pedal            # [0..1]
 float64 v_s              # [m/s] speed set-point of the leading unit (magnitude)
 float64 g_s              # [1/m] curvature set-point of the leading unit (driver's frame: + = left)

@@ -8,4 +8,7 @@ int8 lever               # +1 forward, -1 reverse, 0 neutral
 int8 LEVER_FORWARD = 1
 int8 LEVER_NEUTRAL = 0
 int8 LEVER_REVERSE = -1
-bool at_limit            # the wheel is against its end stop
+bool at_limit            # the wheel is at or past its bound (force-feedback: the driver leans on it)
+float64 wheel_range      # [rad] the largest |wheel_angle| the device can report (its travel each side:
+                         # EVIOCGABS min/max over the mapping's degrees lock to lock); a reading beyond
+                         # it is a fault. 0: not stated (the bound is a mechanical stop, e.g. keyboard)

@@ -227,8 +227,10 @@ StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
                                : "last hitch angles " + str(now - hitch_stamp_) + " s old";
     return StopReason::kHitchStale;
   }
-  if (!std::isfinite(controls_.wheel_angle) || !std::isfinite(controls_.pedal)) {
-    *detail = "wheel_angle = " + str(controls_.wheel_angle) + ", pedal = " + str(controls_.pedal);
+  if (!std::isfinite(controls_.wheel_angle) || !std::isfinite(controls_.pedal) ||
+      !std::isfinite(controls_.wheel_range)) {
+    *detail = "wheel_angle = " + str(controls_.wheel_angle) + ", pedal = " + str(controls_.pedal) +
+              ", wheel_range = " + str(controls_.wheel_range);
     return StopReason::kNonFiniteInput;
   }
   if (hitch_count_received_ != beta_.size()) {
@@ -242,9 +244,17 @@ StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
       return StopReason::kNonFiniteInput;
     }
   }
-  if (std::abs(controls_.wheel_angle) > p.wheel_limit + p.wheel_tolerance) {
-    *detail = "wheel_angle = " + str(controls_.wheel_angle / kDeg) + " deg beyond +-" +
-              str(p.wheel_limit / kDeg) + " deg";
+  // Past theta_m is the driver leaning on the bound (g_s saturates); past the wheel's own range
+  // the reading cannot be a wheel's.
+  if (controls_.wheel_range < 0) {
+    *detail = "wheel_range = " + str(controls_.wheel_range / kDeg) + " deg is negative";
+    return StopReason::kOutOfRangeInput;
+  }
+  const double range = controls_.wheel_range > 0 ? controls_.wheel_range : p.wheel_limit;
+  if (std::abs(controls_.wheel_angle) > range + p.wheel_tolerance) {
+    *detail = "wheel_angle = " + str(controls_.wheel_angle / kDeg) + " deg beyond the wheel's " +
+              (controls_.wheel_range > 0 ? "range +-" : "bound (no range given) +-") +
+              str(range / kDeg) + " deg";
     return StopReason::kOutOfRangeInput;
   }
   if (controls_.pedal < 0 || controls_.pedal > 1) {
@@ -358,6 +368,7 @@ const AdasOutput& AdasTransform::step(double now) {
                             : (params_.assist ? g_forward_ : params_.unaided_max_curvature);
   const double theta = std::clamp(controls_.wheel_angle, -params_.wheel_limit, params_.wheel_limit);
   out_.g_s = std::isfinite(theta) ? out_.g_m * theta / params_.wheel_limit : 0.0;
+  out_.wheel_at_limit = std::abs(controls_.wheel_angle) >= params_.wheel_limit;
   out_.v_s = 0.0;
   out_.cmd = {0.0, 0.0};
   out_.saturation = 1.0;

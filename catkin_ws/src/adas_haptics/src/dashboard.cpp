@@ -416,6 +416,24 @@ void DashboardComposer::drawStrip(const StateView& s) {
   label(0, fmt("wheel %.1f / %.0f deg", s.wheel_angle / kDeg, s.wheel_limit / kDeg), label_y,
         kText);
   centredBar(canvas_, bar(0), s.wheel_angle, s.wheel_limit, colourOf(stats_.wheel));
+  if (s.wheel_at_limit) {
+    // Held at (or leant past) the bound: the set-point stays at g_m, which the driver must see.
+    stats_.wheel_at_bound = true;
+    const cv::Rect b = bar(0);
+    const int side = s.wheel_angle > 0 ? b.x : b.x + b.width - 4;  // + = left, drawn to the left
+    cv::rectangle(canvas_, cv::Rect(side, b.y - 4, 4, b.height + 8), colourOf(Level::kDanger),
+                  cv::FILLED);
+    const std::string text = "AT BOUND: g_s held at g_m";
+    int base = 0;
+    const cv::Size ts = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.45 * fs, 1, &base);
+    const int h = ts.height + 8;
+    stats_.wheel_badge = cv::Rect(b.x, std::max(top + 1, label_y - ts.height - h - 4),
+                                  std::min(b.width, ts.width + 10), h);
+    cv::rectangle(canvas_, stats_.wheel_badge, colourOf(Level::kDanger), cv::FILLED);
+    cv::putText(canvas_, text,
+                cv::Point(stats_.wheel_badge.x + 5, stats_.wheel_badge.y + ts.height + 4),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45 * fs, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
   label(0, fmt("pedal %.2f  v_s %.2f m/s", s.pedal, s.v_s), sub_y, kDim);
   // Curvature set-point against the limit in force.
   const Level gl = std::isfinite(s.g_s) && std::isfinite(s.g_m) && s.g_m > 0

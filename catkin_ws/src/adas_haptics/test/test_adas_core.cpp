@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "adas_haptics/adas_core.h"
@@ -102,7 +103,8 @@ TEST(AdasCore, WheelToCurvatureMapForward) {
     EXPECT_NEAR(o.cmd.w, 0.25 * o.g_s, 1e-12);
     t += 0.01;
   }
-  // Within the tolerance past the stop: bounded at g_m, never beyond.
+  // Controls that state no range (a wheel whose stop at theta_m is mechanical): within the
+  // tolerance past the stop bounded at g_m, never beyond.
   feed(a, t, 61 * kDeg, 0.5, 1);
   EXPECT_NEAR(a.step(t).g_s, 0.44, 1e-12);
   // Beyond it: an out-of-range input stops the vehicle in this very cycle.
@@ -181,6 +183,24 @@ TEST(AdasCore, EveryFaultStopsWithinOneCycleAndSaysWhy) {
          a.setSecondPublisher(true, "/rogue");
        },
        StopReason::kSecondPublisher},
+      {"wheel beyond its range",
+       [](AdasTransform& a, double t) {
+         a.setHitchAngles(t, {0, 0});
+         a.setControls({t, 453 * kDeg, 0.5, 1, 450 * kDeg});
+       },
+       StopReason::kOutOfRangeInput},
+      {"NaN wheel range",
+       [nan](AdasTransform& a, double t) {
+         a.setHitchAngles(t, {0, 0});
+         a.setControls({t, 0.1, 0.5, 1, nan});
+       },
+       StopReason::kNonFiniteInput},
+      {"negative wheel range",
+       [](AdasTransform& a, double t) {
+         a.setHitchAngles(t, {0, 0});
+         a.setControls({t, 0.1, 0.5, 1, -1.0});
+       },
+       StopReason::kOutOfRangeInput},
   };
   for (const auto& f : faults) {
     AdasTransform a(vehicle("auriga_off_off"), fastParams());
@@ -208,6 +228,63 @@ TEST(AdasCore, EveryFaultStopsWithinOneCycleAndSaysWhy) {
     t += 0.01;
     feed(a, t, 0.1, 0.5, 1);
     EXPECT_FALSE(a.step(t).stopped) << f.name << " " << a.output().detail;
+  }
+}
+
+TEST(AdasCore, WheelLeantPastItsBoundSaturatesUpToTheWheelsRange) {
+  // A force-feedback wheel of 900 deg lock to lock (travel +-450 deg) with a 60 deg bound.
+  const double range = 450 * kDeg;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  AdasParams p = fastParams();
+  p.hitch_stuck_change = 0.0;  // the hitch readings are held at 0 here: no plant moves them
+  for (int lever : {1, -1}) {
+    AdasTransform a(vehicle("auriga_off_on"), p);
+    double t = start(a, lever);
+    const double g_m = lever > 0 ? 0.44 : 0.40;
+    auto leanAt = [&](double wheel) -> const AdasOutput& {
+      t += 0.01;
+      a.setHitchAngles(t, {0, 0});
+      a.setControls({t, wheel, 0.5, lever, range});
+      return a.step(t);
+    };
+    // 70 deg on the 60 deg bound, both ways, and far past it: g_s = +-g_m, moving, no stop.
+    for (double wheel : {70 * kDeg, -70 * kDeg, 200 * kDeg, 450 * kDeg, -451 * kDeg}) {
+      for (int k = 0; k < 50; ++k) {
+        const AdasOutput& o = leanAt(wheel);
+        ASSERT_FALSE(o.stopped) << wheel / kDeg << " deg: " << toString(o.reason) << " "
+                                << o.detail;
+        EXPECT_EQ(o.reason, StopReason::kOk);
+        EXPECT_TRUE(o.wheel_at_limit);
+        EXPECT_DOUBLE_EQ(o.g_s, std::copysign(g_m, wheel));
+        EXPECT_NEAR(std::abs(o.v_s), 0.25, 1e-12);
+        EXPECT_NE(o.cmd.v, 0.0);
+        EXPECT_EQ(o.cmd.v > 0, lever > 0);
+      }
+    }
+    // Exactly at the bound: saturated too; inside: not.
+    EXPECT_TRUE(leanAt(60 * kDeg).wheel_at_limit);
+    EXPECT_FALSE(leanAt(59.9 * kDeg).wheel_at_limit);
+    EXPECT_NEAR(a.output().g_s, g_m * 59.9 / 60, 1e-12);
+    // Beyond the wheel's range (+ the 2 deg tolerance): a fault, named, in this very cycle.
+    const AdasOutput& beyond = leanAt(452.5 * kDeg);
+    EXPECT_TRUE(beyond.stopped);
+    EXPECT_EQ(beyond.reason, StopReason::kOutOfRangeInput);
+    EXPECT_NE(beyond.detail.find("range +-450"), std::string::npos) << beyond.detail;
+    EXPECT_EQ(beyond.cmd.v, 0.0);
+    EXPECT_EQ(beyond.cmd.w, 0.0);
+    // Back on the bound with the pedal down: standing until the pedal is released.
+    EXPECT_EQ(leanAt(70 * kDeg).reason, StopReason::kWaitingPedalRelease);
+    EXPECT_EQ(a.output().cmd.v, 0.0);
+    // A non-finite reading is a fault too.
+    t += 0.01;
+    a.setHitchAngles(t, {0, 0});
+    a.setControls({t, 0.0, 0.0, lever, range});
+    a.step(t);
+    EXPECT_FALSE(leanAt(70 * kDeg).stopped);
+    const AdasOutput& bad = leanAt(nan);
+    EXPECT_TRUE(bad.stopped);
+    EXPECT_EQ(bad.reason, StopReason::kNonFiniteInput);
+    EXPECT_EQ(bad.cmd.v, 0.0);
   }
 }
 

@@ -140,6 +140,43 @@ TEST(DashboardLevels, ComposedGaugesTakeTheLevelColour) {
   EXPECT_EQ(c.lastStats().wheel, db::Level::kDanger);
 }
 
+TEST(DashboardState, WheelHeldPastItsBoundIsShownAndIsNotAStop) {
+  const db::DashboardParams p = shipped();
+  db::DashboardComposer c(p);
+  db::DashboardInput in;
+  in.state = reverseState();
+  const int cw = p.width / 4;
+  const cv::Rect wheel_col(0, c.stripTop(), cw, p.height - c.stripTop());
+  const cv::Scalar red = db::colourOf(db::Level::kDanger);
+  // Inside the bound: no badge.
+  c.compose(in);
+  EXPECT_FALSE(c.lastStats().wheel_at_bound);
+  const int red_inside = countColour(c.compose(in), wheel_col, red);
+  EXPECT_EQ(red_inside, 0);
+  // Leaning on it at 70 deg of 60: g_s held at g_m, the badge over the wheel gauge, the marker on
+  // the bound pushed against, the gauge red -- and no stop banner.
+  in.state.wheel_angle = 70 * kDeg;
+  in.state.g_s = in.state.g_m;
+  in.state.wheel_at_limit = true;
+  const cv::Mat& img = c.compose(in);
+  const db::ComposeStats& st = c.lastStats();
+  EXPECT_TRUE(st.wheel_at_bound);
+  EXPECT_FALSE(st.stop_banner);
+  EXPECT_EQ(st.wheel, db::Level::kDanger);
+  ASSERT_GT(st.wheel_badge.area(), 0);
+  EXPECT_TRUE((wheel_col & st.wheel_badge) == st.wheel_badge) << "badge outside the wheel column";
+  EXPECT_GT(countColour(img, st.wheel_badge, red), st.wheel_badge.area() / 2);
+  int white = 0;  // its text
+  for (int y = st.wheel_badge.y; y < st.wheel_badge.y + st.wheel_badge.height; ++y)
+    for (int x = st.wheel_badge.x; x < st.wheel_badge.x + st.wheel_badge.width; ++x)
+      white += sameColour(img.at<cv::Vec3b>(y, x), cv::Scalar(255, 255, 255), 30) ? 1 : 0;
+  EXPECT_GT(white, 20);
+  // The marker on the left end of the bar (+ = left): red pixels left of the bar's middle
+  // outside the filled part are there.
+  const cv::Rect left_edge(8, c.stripTop(), 8, p.height - c.stripTop());
+  EXPECT_GT(countColour(img, left_edge, red), 20);
+}
+
 TEST(DashboardPath, ArcsInTheLeadingUnitsFrame) {
   // Forward, straight: along +x.
   auto p = db::predictedPath(0.0, 1, 5.0, 0.1);

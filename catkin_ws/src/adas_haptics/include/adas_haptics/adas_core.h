@@ -17,6 +17,10 @@
 // Safety: a stale, non-finite or out-of-range input, a hitch at its limit, or a second publisher
 // on the command topic stop the vehicle (zero twist) in the same cycle, with the reason. After a
 // stop the vehicle moves again only once the fault is gone and the pedal has been released.
+// A wheel pushed past theta_m (a force-feedback bound the driver can lean on) is not a fault: up to
+// the wheel's own range (ControlsSample::wheel_range, + wheel_tolerance) g_s is held at +-g_m and
+// AdasOutput::wheel_at_limit is raised; only a reading beyond that range, or a non-finite one,
+// stops the vehicle.
 #pragma once
 
 #include <auriga_trailers/kinematics.h>
@@ -59,9 +63,9 @@ struct AdasParams {
   double hitch_timeout = 0.1;                ///< [s] older hitch angles stop the vehicle
   double hitch_stop_margin = 0.0;            ///< [rad] stop when |beta_i| >= limit_i - margin
   double hitch_sensor_range = 1.5707963;     ///< [rad] |beta| beyond it is a sensor fault (90 deg)
-  double wheel_tolerance = 0.0349066;        ///< [rad] accepted overshoot past theta_m (2 deg)
-  double standstill_time = 0.3;              ///< [s] zero command before the direction may change
-  double pedal_release = 0.05;               ///< pedal below it counts as released
+  double wheel_tolerance = 0.0349066;  ///< [rad] accepted overshoot past the wheel's range (2 deg)
+  double standstill_time = 0.3;        ///< [s] zero command before the direction may change
+  double pedal_release = 0.05;         ///< pedal below it counts as released
   /// [rad] a hitch reading that stays bit-identical while the kinematics, driven by the commanded
   /// twist from the reading's last change, predict this much change is a stuck sensor (0: no
   /// check). Real readings jitter with noise and quantisation.
@@ -80,16 +84,20 @@ struct ControlsSample {
   double wheel_angle = 0.0;  ///< [rad] + = left
   double pedal = 0.0;        ///< [0..1]
   int lever = 0;             ///< +1 forward, -1 reverse, 0 neutral
+  /// [rad] the largest |wheel_angle| the wheel can report (a force-feedback device's travel);
+  /// 0: not stated, theta_m is taken (a wheel whose stop at theta_m is mechanical).
+  double wheel_range = 0.0;
 };
 
 /// Everything the ADAS decided in one cycle (mirrors AdasState.msg).
 struct AdasOutput {
-  Twist2D cmd;              ///< tractor command for /cmd_vel
-  int direction = 0;        ///< +1 forward, -1 reverse, 0 none yet
-  double g_m = 0.0;         ///< [1/m]
-  double v_s = 0.0;         ///< [m/s]
-  double g_s = 0.0;         ///< [1/m] driver's frame
-  double saturation = 1.0;  ///< factor applied to keep the tracks within their speed
+  Twist2D cmd;                  ///< tractor command for /cmd_vel
+  int direction = 0;            ///< +1 forward, -1 reverse, 0 none yet
+  double g_m = 0.0;             ///< [1/m]
+  double v_s = 0.0;             ///< [m/s]
+  double g_s = 0.0;             ///< [1/m] driver's frame
+  double saturation = 1.0;      ///< factor applied to keep the tracks within their speed
+  bool wheel_at_limit = false;  ///< |theta| >= theta_m: g_s is held at +-g_m
   bool stopped = true;
   StopReason reason = StopReason::kNoDirection;
   std::string detail;           ///< e.g. "hitch_2 = nan"

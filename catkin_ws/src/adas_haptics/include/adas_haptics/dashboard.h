@@ -3,7 +3,9 @@
 // overlays drawn offscreen with OpenCV:
 //   - top-left: direction and leading unit, assistance on/off;
 //   - bottom strip: wheel angle against its bound, g_s against g_m, every hitch angle against its
-//     limit, each bar in the colour of its level (green / amber / red, see Level);
+//     limit, each bar in the colour of its level (green / amber / red, see Level); a wheel held at
+//     or past its bound (a force-feedback bound the driver leans on: not a fault) gets an
+//     "AT BOUND" badge over its gauge and a marker on the bound it is pushed against;
 //   - a red banner with the reason of a safety stop;
 //   - the predicted path of the leading unit for the current set-point, projected into the image
 //     of the camera carried by the leading unit (ground plane z = 0 of that unit's frame), through
@@ -87,9 +89,10 @@ struct StateView {
   int direction = 0;   ///< +1 forward, -1 reverse, 0 none
   std::string leading_unit;
   bool assist = true;
-  double g_m = 0.0, g_s = 0.0, v_s = 0.0;                         ///< [1/m], [1/m], [m/s]
-  double wheel_angle = 0.0, wheel_limit = 1.0;                    ///< [rad]
-  double pedal = 0.0;                                             ///< [0..1]
+  double g_m = 0.0, g_s = 0.0, v_s = 0.0;       ///< [1/m], [1/m], [m/s]
+  double wheel_angle = 0.0, wheel_limit = 1.0;  ///< [rad]
+  bool wheel_at_limit = false;  ///< the ADAS holds g_s at +-g_m: the wheel is at/past its bound
+  double pedal = 0.0;           ///< [0..1]
   std::vector<double> hitch_angles, hitch_limits, hitch_margins;  ///< [rad]
   bool stopped = false;
   int stop_reason = 0;  ///< AdasState.msg constants (adas_haptics::StopReason)
@@ -119,6 +122,8 @@ struct ComposeStats {
   int missing = 0;                    ///< of them, showing NO SIGNAL
   int path_pieces = 0;                ///< pieces of predicted path drawn
   bool stop_banner = false;           ///< the safety-stop banner is shown
+  bool wheel_at_bound = false;        ///< the AT BOUND badge is shown over the wheel gauge
+  cv::Rect wheel_badge;               ///< where it went
   Level wheel = Level::kOk;           ///< wheel gauge level
   std::vector<Level> hitches;         ///< hitch gauge levels
   std::vector<cv::Rect> panel_rects;  ///< where each camera image went

@@ -81,6 +81,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     c.wheel_angle = m->wheel_angle;
     c.pedal = m->pedal;
     c.lever = m->lever;
+    c.wheel_range = m->wheel_range;
     adas_->setControls(c);
   }
 
@@ -140,6 +141,8 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     state_.leading_unit = adas_->leadingUnit(o.direction);
     state_.g_m = o.g_m;
     state_.wheel_angle = adas_->controls().wheel_angle;
+    state_.wheel_range = adas_->controls().wheel_range;
+    state_.wheel_at_limit = o.wheel_at_limit;
     state_.pedal = adas_->controls().pedal;
     state_.v_s = o.v_s;
     state_.g_s = o.g_s;

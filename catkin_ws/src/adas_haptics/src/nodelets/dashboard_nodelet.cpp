@@ -195,6 +195,7 @@ class DashboardNodelet : public nodelet::Nodelet {
       s.v_s = state_.v_s;
       s.wheel_angle = state_.wheel_angle;
       s.wheel_limit = state_.wheel_limit;
+      s.wheel_at_limit = state_.wheel_at_limit;
       s.pedal = state_.pedal;
       s.hitch_angles = state_.hitch_angles;
       s.hitch_limits = state_.hitch_limits;
