@@ -73,7 +73,8 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_wheel test/test_wheel.cpp)
   target_link_libraries(test_wheel adas_haptics_core)
-  target_compile_definitions(test_wheel PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+  target_compile_definitions(test_wheel PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config"
+    EVDEV_DIR="${PROJECT_SOURCE_DIR}/test/evdev")
 
   catkin_add_gtest(test_driver_model test/test_driver_model.cpp)
   target_link_libraries(test_driver_model adas_haptics_core)
@@ -88,6 +89,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_constant_reverse ${catkin_LIBRARIES})
   add_dependencies(test_constant_reverse ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
+  # the controls say 70 deg on a 60 deg force-feedback bound (a driver leaning on it): the
+  # vehicle keeps moving at g_m; past the wheel's range it stops
+  add_rostest_gtest(test_wheel_past_bound test/wheel_past_bound.test test/test_wheel_past_bound.cpp)
+  target_link_libraries(test_wheel_past_bound ${catkin_LIBRARIES})
+  add_dependencies(test_wheel_past_bound ${PROJECT_NAME}_generate_messages_cpp)
   # two hosts in network namespaces (root): vehicle computer + interface PC, link faults; it
   # skips, saying why, where namespaces cannot be made or entered (not root, a container).
   # Outside `make test` (ADAS_TWO_HOSTS_TEST set: inside): in full-suite rehearsals on 2 cores,

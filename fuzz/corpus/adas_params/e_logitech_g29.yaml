@@ -10,4 +10,8 @@ reverse_button: BTN_BASE2
 ff_mode: constant
 max_torque: 2.2
 update_rate: 1000
-stop_stiffness: 20.0
+stop_ramp_deg: 1.0
+stop_damping: 0.02
+exit_gain: 1.0
+exit_autocenter: 0.0
+reconnect_period: 0.5

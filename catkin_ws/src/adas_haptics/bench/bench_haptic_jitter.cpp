@@ -44,11 +44,13 @@ class MemoryWheel : public adas_haptics::EvdevIo {
       return -1;
     }
     --pending_;
-    input_event e{};
-    e.type = EV_ABS;
-    e.code = ABS_X;
-    e.value = 32768 + (tick_++ % 2000) - 1000;
-    std::memcpy(buf, &e, sizeof e);
+    input_event e[2]{};  // one frame: the axis, then SYN_REPORT
+    e[0].type = EV_ABS;
+    e[0].code = ABS_X;
+    e[0].value = 32768 + (tick_++ % 2000) - 1000;
+    e[1].type = EV_SYN;
+    e[1].code = SYN_REPORT;
+    std::memcpy(buf, e, sizeof e);
     return sizeof e;
   }
   ssize_t write(int, const void*, size_t n) override { return static_cast<ssize_t>(n); }

@@ -203,8 +203,15 @@ TEST(AdasConfigMutations, Devices) {
       {"max_torque", "51", ""},
       {"update_rate", "499", ""},
       {"update_rate", "10001", ""},
-      {"stop_stiffness", "0.05", ""},
-      {"stop_stiffness", "1001", ""},
+      {"stop_ramp_deg", "0.05", ""},
+      {"stop_ramp_deg", "5.1", ""},
+      {"stop_damping", "-0.1", ""},
+      {"stop_damping", "1.1", ""},
+      {"exit_gain", "-0.1", ""},
+      {"exit_gain", "1.1", ""},
+      {"exit_autocenter", "1.5", ""},
+      {"reconnect_period", "0.01", ""},
+      {"reconnect_period", "11", ""},
   };
   for (const char* d : {"gamepad", "logitech_g29", "logitech_g923"}) {
     std::vector<Rule> rules = {

@@ -187,17 +187,20 @@ TEST(EvdevMappings, ShippedDevicesGiveTheDocumentedWheelAndPedalValues) {
     w.open();
     dev.push(EV_ABS, ABS_X, 20389);  // 170 deg left: 12379 counts of 65535 over 900 deg
     dev.push(EV_ABS, ABS_Y, 255);
+    dev.push(EV_SYN, SYN_REPORT, 0);
     w.poll(0.0);
     EXPECT_NEAR(w.reading().angle, 170 * kDeg, 0.05 * kDeg) << name;
     EXPECT_NEAR(w.reading().pedal, 0.0, 1e-9) << name;
     dev.push(EV_ABS, ABS_X, 45146);  // 170 deg right
     dev.push(EV_ABS, ABS_Y, 0);      // accelerator down
+    dev.push(EV_SYN, SYN_REPORT, 0);
     w.poll(0.01);
     EXPECT_NEAR(w.reading().angle, -170 * kDeg, 0.05 * kDeg) << name;
     EXPECT_NEAR(w.reading().pedal, 1.0, 1e-9) << name;
     dev.push(EV_ABS, ABS_X, 32768 - 4369);  // 60 deg left = 4369 counts of 65535 over 900 deg
     dev.push(EV_ABS, ABS_Y, 191);           // a quarter pressed
     dev.push(EV_KEY, BTN_BASE2, 1);         // reverse
+    dev.push(EV_SYN, SYN_REPORT, 0);
     w.poll(0.02);
     EXPECT_NEAR(w.reading().angle, 60 * kDeg, 0.05 * kDeg) << name;
     EXPECT_NEAR(w.reading().pedal, 64.0 / 255.0, 1e-9) << name;
@@ -213,12 +216,14 @@ TEST(EvdevMappings, ShippedDevicesGiveTheDocumentedWheelAndPedalValues) {
   pad.push(EV_ABS, ABS_X, 16384);  // half right: -30 deg
   pad.push(EV_ABS, ABS_RZ, 255);
   pad.push(EV_KEY, BTN_SOUTH, 1);
+  pad.push(EV_SYN, SYN_REPORT, 0);
   g.poll(0.0);
   EXPECT_NEAR(g.reading().angle, -30 * kDeg, 0.01 * kDeg);
   EXPECT_NEAR(g.reading().pedal, 1.0, 1e-9);
   EXPECT_EQ(g.reading().lever, 1);
   pad.push(EV_ABS, ABS_RZ, 0);
   pad.push(EV_KEY, BTN_EAST, 1);
+  pad.push(EV_SYN, SYN_REPORT, 0);
   g.poll(0.01);
   EXPECT_NEAR(g.reading().pedal, 0.0, 1e-9);
   EXPECT_EQ(g.reading().lever, -1);

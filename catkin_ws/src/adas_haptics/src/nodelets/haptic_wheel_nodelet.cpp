@@ -3,7 +3,11 @@
 // ~backend: sim   SimulatedWheel integrated in 1 ms steps over the elapsed (simulated) time,
 //                 driven by wheel/driver_input (adas_haptics/DriverInput: torque, pedal, lever);
 //           evdev EvdevWheel on a Linux input device, polled and force-updated in its own thread
-//                 at the mapping's update_rate (wall clock), with ~device_file as the mapping.
+//                 at the mapping's update_rate (wall clock), with ~device_file as the mapping. The
+//                 bound is a force: the reading goes on past it (at_limit raised) up to the
+//                 device's travel (wheel_range). A lost device (unplugged) withholds
+//                 wheel/controls, so the ADAS stops on stale controls, and is reopened when it is
+//                 back (its path is tried every reconnect_period).
 // Publishes wheel/controls (adas_haptics/DriverControls) at ~publish_rate.
 // Subscribes adas/wheel_limit (std_msgs/Float64 [rad]): the bound to render; the feel changes.
 // Parameters ~wheel_file (YAML: inertia, damping, stiffness, limit_deg, publish_rate,
@@ -112,6 +116,7 @@ class HapticWheelNodelet : public nodelet::Nodelet {
       c.wheel_angle = sim_->angle();
       c.wheel_rate = sim_->rate();
       c.at_limit = sim_->atLimit();
+      c.wheel_range = params_.feel.limit;  // its stop is inelastic at the bound: nothing beyond
       // Without driver input (the driver's node gone, or its clock stopped with a cut link) the
       // pedal and lever are unknown: nothing is published, so the ADAS stops on stale controls,
       // and only a real pedal release can lift its latch (a made-up "pedal up" would).
@@ -130,39 +135,52 @@ class HapticWheelNodelet : public nodelet::Nodelet {
       c.wheel_angle = reading_.angle;
       c.wheel_rate = reading_.rate;
       c.at_limit = reading_.at_limit;
+      c.wheel_range = range_;
       c.pedal = reading_.pedal;
       c.lever = static_cast<std::int8_t>(reading_.lever);
     }
     pub_.publish(c);
   }
 
-  /// evdev: poll and render at update_rate in wall time, reopening the device when it fails.
+  /// evdev: poll and render at update_rate in wall time; EvdevWheel::service reopens a lost
+  /// device every reconnect_period.
   void deviceLoop() {
     using clock = std::chrono::steady_clock;
     const auto period = std::chrono::duration<double>(1.0 / mapping_.update_rate);
     auto next = clock::now();
     while (running_) {
-      try {
-        if (!evdev_->isOpen()) {
-          evdev_->open();
-          NODELET_INFO("wheel device %s open, force mode %s", mapping_.device.c_str(),
-                       toString(evdev_->mode()));
-        }
-        const double t = std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+      const double t = std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+      EvdevWheel::Status st;
+      {
         std::lock_guard<std::mutex> lock(mutex_);
-        evdev_->poll(t);
-        evdev_->updateForce();
-        reading_ = evdev_->reading();
-        device_ok_ = true;
-      } catch (const std::exception& e) {
-        device_ok_ = false;
-        NODELET_ERROR_THROTTLE(5.0, "wheel device: %s (retrying every second)", e.what());
-        evdev_->close();
-        std::this_thread::sleep_for(std::chrono::seconds(1));
-        next = clock::now();
-        continue;
+        st = evdev_->service(t);
+        device_ok_ = evdev_->isOpen();
+        if (device_ok_) {
+          reading_ = evdev_->reading();
+          range_ = evdev_->range();
+        }
+      }
+      switch (st.event) {
+        case EvdevWheel::Event::kOpened:
+          NODELET_INFO("wheel device %s; wheel/controls published", st.message.c_str());
+          break;
+        case EvdevWheel::Event::kLost:
+          NODELET_ERROR(
+              "wheel device lost: %s. wheel/controls withheld: the ADAS stops (WHEEL_STALE) "
+              "within its controls timeout. Trying %s every %.1f s; after it is back the pedal "
+              "must be released and the direction selected again",
+              st.message.c_str(), mapping_.device.c_str(), mapping_.reconnect_period);
+          break;
+        case EvdevWheel::Event::kOpenFailed:
+          NODELET_ERROR_THROTTLE(10.0, "wheel device: %s (trying again every %.1f s)",
+                                 st.message.c_str(), mapping_.reconnect_period);
+          break;
+        case EvdevWheel::Event::kNone:
+          break;
       }
       next += std::chrono::duration_cast<clock::duration>(period);
+      const auto now = clock::now();
+      if (next < now) next = now;  // a late cycle (a loaded machine) is not made up in a burst
       std::this_thread::sleep_until(next);
     }
   }
@@ -173,6 +191,7 @@ class HapticWheelNodelet : public nodelet::Nodelet {
   EvdevMapping mapping_;
   std::unique_ptr<EvdevWheel> evdev_;
   WheelReading reading_;
+  double range_ = 0.0;  // [rad] the device's travel each side
   std::atomic<bool> running_{false};
   bool device_ok_ = false;
   std::thread thread_;
