@@ -11,7 +11,9 @@ adas:
   hitch_timeout: 0.2           # [s] older hitch angles stop the vehicle
   hitch_stop_margin_deg: 0.0   # [deg] stop when |beta_i| >= limit_i - margin
   hitch_sensor_range_deg: 90.0 # [deg] a reading beyond it is a sensor fault
-  wheel_tolerance_deg: 2.0     # [deg] accepted overshoot of the wheel past theta_m
+  wheel_tolerance_deg: 2.0     # [deg] accepted overshoot of a reading past the wheel's range
+                               # (wheel/controls wheel_range, or theta_m when it states none);
+                               # between theta_m and the range g_s is held at g_m, no stop
   standstill_time: 0.3         # [s] of zero command before the direction may change
   pedal_release: 0.05          # pedal below it counts as released (needed to resume after a stop)
   hitch_stuck_deg: 0.0         # [deg] a hitch reading frozen while the kinematics of the commanded
