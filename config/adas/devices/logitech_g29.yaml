@@ -1,7 +1,7 @@
 # Logitech G29 on the mainline hid-lg4ff driver: FF_CONSTANT and FF_AUTOCENTER (FF_GAIN through
 # ff-memless) only, so the centring spring, damper and end stop are rendered in software with one
-# FF_CONSTANT effect at update_rate, uploaded again only when its level changes by a 1/256 step
-# (the resolution ff-memless passes on to the wheel).
+# FF_CONSTANT effect at update_rate, uploaded again only when its 8-bit value changes (ff-memless
+# passes 256 levels from -full to +full on to the wheel: 0.017 N m a step).
 # The bound theta_m (+-limit_deg of wheel.yaml, or what the ADAS sends on adas/wheel_limit) is a
 # force, not a mechanical stop: the driver can turn past it, up to the wheel's travel (+-450 deg
 # here: EVIOCGABS min/max of ABS_X over steering_range_deg). The reading goes on past the bound

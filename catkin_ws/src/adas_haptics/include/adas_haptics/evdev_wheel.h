@@ -10,8 +10,8 @@
 // Force modes:
 //   - `constant` (only FF_CONSTANT, e.g. hid-lg4ff G25/G27/G29 through ff-memless): the centring
 //     spring -k theta, the damper -b theta' and the end stop are computed here at `update_rate`
-//     and sent as one FF_CONSTANT level, uploaded again only when its 1/256 step changes (the
-//     resolution ff-memless passes on to the wheel);
+//     and sent as one FF_CONSTANT level, uploaded again only when its 8-bit value changes
+//     (ff-memless passes 256 levels from -full to +full on to the wheel);
 //   - `condition` (FF_SPRING and FF_DAMPER, e.g. hid-logitech-hidpp G920/G923): the centring
 //     spring and the damper are condition effects the wheel renders itself; the end stop is a
 //     saturated FF_SPRING whose dead band spans [lower, upper] (rendered by the device without the
