@@ -299,7 +299,7 @@ GOOD = [
     ("adas_transform", "AdasTransform", lambda: adas(), ["ADAS for 'auriga_off_on'"]),
     ("haptic_wheel", "HapticWheel", lambda: wheel(), ["haptic wheel (sim)"]),
     # A valid evdev mapping whose device is not plugged in: by design the wheel keeps running,
-    # retries every second and names the device (the ADAS sees stale controls and stops).
+    # retries every reconnect_period and names the device (the ADAS sees stale controls and stops).
     ("haptic_wheel_evdev_absent_device", "HapticWheel",
      lambda: evdev(device_file=mutate(G29, r"^device: .*$", "device: " + ABSENT_DEVICE,
                                       "good_evdev_absent_device")),

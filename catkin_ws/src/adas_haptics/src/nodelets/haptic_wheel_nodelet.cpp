@@ -172,7 +172,7 @@ class HapticWheelNodelet : public nodelet::Nodelet {
               st.message.c_str(), mapping_.device.c_str(), mapping_.reconnect_period);
           break;
         case EvdevWheel::Event::kOpenFailed:
-          NODELET_ERROR_THROTTLE(10.0, "wheel device: %s (trying again every %.1f s)",
+          NODELET_ERROR_THROTTLE(10.0, "wheel device: %s (retrying every %.1f s)",
                                  st.message.c_str(), mapping_.reconnect_period);
           break;
         case EvdevWheel::Event::kNone:
