@@ -71,7 +71,8 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_wheel test/test_wheel.cpp)
   target_link_libraries(test_wheel adas_haptics_core)
-  target_compile_definitions(test_wheel PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+  target_compile_definitions(test_wheel PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config"
+    EVDEV_DIR="${PROJECT_SOURCE_DIR}/test/evdev")
 
   catkin_add_gtest(test_driver_model test/test_driver_model.cpp)
   target_link_libraries(test_driver_model adas_haptics_core)

@@ -79,6 +79,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_constant_reverse ${catkin_EXPORTED_TARGETS})
   add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
   add_rostest(test/bad_config.test)
+  # the controls say 70 deg on a 60 deg force-feedback bound (a driver leaning on it): the
+  # vehicle keeps moving at g_m; past the wheel's range it stops
+  add_rostest_gtest(test_wheel_past_bound test/wheel_past_bound.test test/test_wheel_past_bound.cpp)
+  target_link_libraries(test_wheel_past_bound ${catkin_LIBRARIES})
+  add_dependencies(test_wheel_past_bound ${catkin_EXPORTED_TARGETS})
   add_rostest_gtest(test_dashboard_cameras test/dashboard_cameras.test test/test_dashboard_cameras.cpp)
   target_link_libraries(test_dashboard_cameras ${catkin_LIBRARIES})
   add_dependencies(test_dashboard_cameras ${catkin_EXPORTED_TARGETS})
