@@ -29,8 +29,11 @@ deps:
 # configures, and only with the directories that exist then: on a fresh clone the generated Python
 # messages (devel/lib/python3/dist-packages) come later, so CMake is run once more when they are
 # missing from it.
+# Progress: one line per built target (scripts/progress.py); the whole output in build/make_build.log.
 build: deps
-	@$(CATKIN) -j$(JOBS) 2>&1 | tail -n 40; exit $${PIPESTATUS[0]}
+	@mkdir -p $(WS)/build; echo "[build] catkin_make -j$(JOBS) (log: $(WS)/build/make_build.log)"
+	@$(CATKIN) -j$(JOBS) 2>&1 | /usr/bin/python3 $(CURDIR)/scripts/progress.py build $(WS)/build/make_build.log; \
+	  rc=$${PIPESTATUS[0]}; if [ $$rc -ne 0 ]; then tail -n 30 $(WS)/build/make_build.log; fi; exit $$rc
 	@if [ -d $(WS)/devel/lib/python3/dist-packages ] && \
 	    ! grep -q "devel/lib/python3/dist-packages" $(WS)/build/catkin_generated/setup_cached.sh; then \
 	  echo "[build] re-running CMake: the test environment lacks the generated Python messages"; \
@@ -38,9 +41,10 @@ build: deps
 
 test: build
 	@rm -rf $(WS)/build/test_results
-	@$(CATKIN) -j$(JOBS) run_tests > $(WS)/build/run_tests.log 2>&1; \
-	  rc=$$?; tail -n 30 $(WS)/build/run_tests.log; \
-	  if [ $$rc -ne 0 ]; then echo "[test] catkin_make run_tests exited $$rc (see $(WS)/build/run_tests.log)"; fi
+	@echo "[test] catkin_make run_tests: building the tests, then one line per test started (log: $(WS)/build/run_tests.log)"
+	@$(CATKIN) -j$(JOBS) run_tests 2>&1 | /usr/bin/python3 $(CURDIR)/scripts/progress.py test $(WS)/build/run_tests.log; \
+	  rc=$${PIPESTATUS[0]}; \
+	  if [ $$rc -ne 0 ]; then tail -n 30 $(WS)/build/run_tests.log; echo "[test] catkin_make run_tests exited $$rc (see $(WS)/build/run_tests.log)"; fi
 	@bash scripts/format_check.sh --junit $(WS)/build/test_results/format/format_check.xml || true
 	@bash scripts/install_test.sh --junit $(WS)/build/test_results/install/install_space.xml || true
 	@bash scripts/fuzz.sh --time $(FUZZ_TEST_TIME) --junit $(WS)/build/test_results/fuzz/fuzz.xml || true
