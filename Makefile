@@ -18,7 +18,7 @@ FUZZ_TIME ?= 60
 # make test fuzzes every target this long (7 targets: about 1.5 min, plus 2 min to build once)
 FUZZ_TEST_TIME ?= 10
 
-.PHONY: all deps build test test-install test-two-hosts demo bench screenshots fuzz format format-check clean
+.PHONY: all deps build test test-install test-repeat test-two-hosts demo bench screenshots fuzz format format-check clean
 
 all: build
 
@@ -54,6 +54,12 @@ test: build
 # analyze_bag (also part of `make test`)
 test-install: deps
 	@bash scripts/install_test.sh
+
+# the whole suite N times from fresh clones of HEAD (HOGS busy loops beside it), with a table
+N ?= 10
+HOGS ?= 0
+test-repeat: deps
+	@bash scripts/test_repeat.sh -n $(N) --hogs $(HOGS)
 
 # the two-computer rostest (root: network namespaces, veth, tc, nftables); not in `make test` yet
 test-two-hosts: build
