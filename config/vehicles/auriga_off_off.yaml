@@ -6,7 +6,7 @@
 # the settings below) reproduces the paper's Table 1 for both configurations at once, with the
 # off/on file differing from this one only by trailer 1's axle position:
 #   rosrun auriga_trailers identify_lengths config/vehicles/auriga_off_off.yaml
-# (Nelder-Mead on the RMS error of the four limits, inside a box of plausible sizes; see README).
+# (Nelder-Mead on the RMS error of the four limits, inside a box of plausible sizes; see docs/limits.md).
 # Result (limit vs Table 1 [1/m]): forward 0.435 vs 0.44, backward 0.453 vs 0.45;
 # off/on forward 0.470 vs 0.46, backward 0.398 vs 0.40; RMS residual 0.006 1/m.
 # The hitch limits are the paper's; everything else is a plausible assumption, not a measurement.
