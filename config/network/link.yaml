@@ -1,5 +1,5 @@
 # The link between the interface PC and the vehicle computer (paper Figure 4: a wireless link).
-# Read by scripts/two_computers.sh, which sets ROS_MASTER_URI and ROS_IP from it on each computer.
+# Read by `rosrun auriga_bringup two_computers.sh`, which sets ROS_MASTER_URI and ROS_IP from it on each computer.
 # The vehicle computer runs the master. ROS 1 nodes bind their XML-RPC and TCPROS ports on every
 # address of the computer; scripts/ros_firewall.sh limits them to `interface` (and loopback).
 vehicle_computer:

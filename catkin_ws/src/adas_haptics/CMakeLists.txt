@@ -79,7 +79,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_driver_model PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
 endif()
 
-# --- dashboard and keyboard driver (issue 8): their own CMake fragment -----------------------------
+# --- dashboard and keyboard driver: their own CMake fragment -----------------------------
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
 endif()

@@ -1,4 +1,4 @@
-<!-- RViz offline inspection of an experiment bag (issue 6):
+<!-- RViz offline inspection of an experiment bag:
      roslaunch auriga_bringup inspect.launch bag:=bags/<experiment>/run.bag [vehicle:=auriga_off_on]
        [start:=0] [duration:=0] [rate:=1] [rviz:=true]
      Plays the bag with its clock; RViz shows the robot model from the bag's TF, the path of every

@@ -1,8 +1,8 @@
 <!-- The interface PC of the two-computer split (paper Figure 4): the driver's wheel, lever and
      pedal, and the dashboard, talking to the vehicle computer's master over the link.
-     Start it through scripts/two_computers.sh (sets ROS_MASTER_URI / ROS_IP):
-       scripts/two_computers.sh interface [wheel:=evdev device:=logitech_g29] [view:=auto]
-       scripts/two_computers.sh interface wheel:=sim driver:=sim      (no person: simulated driver)
+     Start it through rosrun auriga_bringup two_computers.sh (sets ROS_MASTER_URI / ROS_IP):
+       rosrun auriga_bringup two_computers.sh interface [wheel:=evdev device:=logitech_g29] [view:=auto]
+       rosrun auriga_bringup two_computers.sh interface wheel:=sim driver:=sim      (no person: simulated driver)
      Every node uses the vehicle's simulated clock (/clock over the link): when the link is cut
      the interface's time stops with it, and the vehicle stops on stale wheel/pedal data. -->
 <launch>

@@ -1,10 +1,10 @@
-<!-- One lane experiment, headless, under simulated time, faster than real time (issue 6):
+<!-- One lane experiment, headless, under simulated time, faster than real time:
      simulator, haptic wheel, simulated driver, ADAS transform, laser_odom, recorder, referee.
      roslaunch auriga_bringup lane_experiment.launch vehicle:=auriga_off_on direction:=reverse
                driver:=sim assist:=true [rate:=3] [name:=...]
      Ends by itself (the referee exits): end of the lane, jackknife, inter-unit collision,
      leaving the lane, a safety stop or the time limit; it says which and writes
-     bags/<name>/run.bag and bags/<name>/outcome.json. -->
+     $AURIGA_BAGS/<name>/run.bag and outcome.json (bag_dir:=). -->
 <launch>
   <arg name="vehicle" default="auriga_off_on"/>
   <arg name="direction" default="reverse" doc="forward | reverse"/>

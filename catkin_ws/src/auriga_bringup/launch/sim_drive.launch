@@ -17,7 +17,9 @@
   <arg name="cmd_sync" default="0.03" doc="[s] lockstep of the simulator with /cmd_vel (0 = off)"/>
   <!-- The whole control loop is in the lockstep (simulated driver -> wheel -> ADAS -> simulator):
        a wheel or driver starved by a loaded machine is waited for, not a stale-wheel stop. -->
-  <arg name="sync_topics" default="[wheel/controls, wheel/driver_input]"
+  <!-- wheel/driver_input only exists with a simulated driver (keyboard and person: none) -->
+  <arg name="sync_topics"
+       default="$(eval '[wheel/controls]' if driver in ('keyboard', 'none') else '[wheel/controls, wheel/driver_input]')"
        doc="topics besides /cmd_vel the lockstep waits for"/>
   <arg name="cmd_sync_timeout" default="3.0" doc="[s of wall time] longest lockstep wait per topic"/>
   <arg name="sync_outputs" default="[]" doc="consumers' outputs the lockstep waits for within 0.3 s (laser_odom/odom)"/>

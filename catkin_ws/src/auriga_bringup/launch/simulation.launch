@@ -1,4 +1,4 @@
-<!-- The simulated Auriga-alpha with its trailers in a world (issue 3).
+<!-- The simulated Auriga-alpha with its trailers in a world.
      roslaunch auriga_bringup simulation.launch vehicle:=auriga_off_on [world:=lane] [rviz:=true]
        [rate:=1.0] [seed:=1] [duration:=0] [sim:=default] [manager:=NAME] [map_odom:=true]
        [stats_file:=PATH] [wait_for_subscribers:="[/scan, /odom]"]

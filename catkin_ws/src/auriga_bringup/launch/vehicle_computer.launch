@@ -1,9 +1,9 @@
 <!-- The vehicle computer of the two-computer split (paper Figure 4): the ROS master, the motor
      interface (the simulator here), the ADAS transform, laser_odom and the recorder. The driver's
      wheel and the dashboard run on the interface PC (interface_pc.launch) over the link.
-     Start it through scripts/two_computers.sh, which sets ROS_MASTER_URI / ROS_IP from
+     Start it through rosrun auriga_bringup two_computers.sh, which sets ROS_MASTER_URI / ROS_IP from
      config/network/link.yaml and checks them:
-       scripts/two_computers.sh vehicle [vehicle:=auriga_off_on] [record:=true] [bag_dir:=...]
+       rosrun auriga_bringup two_computers.sh vehicle [vehicle:=auriga_off_on] [record:=true] [bag_dir:=...]
      All nodes run on simulated time (/clock from the simulator); the interface PC uses it too. -->
 <launch>
   <arg name="vehicle" default="auriga_off_on" doc="vehicle name in config/vehicles"/>
