@@ -1,6 +1,7 @@
 # One entry point for the whole stack. See README.md.
 #   make demo   install what is missing, build, run the main job headless
-#   make test   install, build, run every gtest/rostest + format check + short fuzz run;
+#   make test   install, build, run every gtest/rostest (two_hosts alone after the others),
+#               the install-space test, format check and a short fuzz run;
 #               last line "N passed, N failed"
 #   make bench  Google Benchmark binaries of the cores
 #   make fuzz   libFuzzer targets of the loaders and kinematics, FUZZ_TIME s each (fuzz/README.md)
@@ -45,6 +46,11 @@ test: build
 	@$(CATKIN) -j$(JOBS) run_tests 2>&1 | /usr/bin/python3 $(CURDIR)/scripts/progress.py test $(WS)/build/run_tests.log; \
 	  rc=$${PIPESTATUS[0]}; \
 	  if [ $$rc -ne 0 ]; then tail -n 30 $(WS)/build/run_tests.log; echo "[test] catkin_make run_tests exited $$rc (see $(WS)/build/run_tests.log)"; fi
+	@echo "[test] two_hosts.test alone (its stop-time claims need the cores to itself; log: $(WS)/build/two_hosts.log)"
+	@$(ROSENV) source $(WS)/devel/setup.bash && \
+	  rostest --results-base-dir $(WS)/build/test_results --results-filename two_hosts.xml \
+	    auriga_bringup two_hosts.test > $(WS)/build/two_hosts.log 2>&1; \
+	  grep -E "^(fault|link down|delay|60 %|stops without)|RESULT|skipped" $(WS)/build/two_hosts.log | sed 's/^/[two_hosts] /' || true
 	@bash scripts/format_check.sh --junit $(WS)/build/test_results/format/format_check.xml || true
 	@bash scripts/install_test.sh --junit $(WS)/build/test_results/install/install_space.xml || true
 	@bash scripts/fuzz.sh --time $(FUZZ_TEST_TIME) --junit $(WS)/build/test_results/fuzz/fuzz.xml || true
@@ -61,7 +67,7 @@ HOGS ?= 0
 test-repeat: deps
 	@bash scripts/test_repeat.sh -n $(N) --hogs $(HOGS)
 
-# the two-computer rostest (root: network namespaces, veth, tc, nftables); not in `make test` yet
+# the two-computer rostest alone (root: network namespaces, veth, tc, nftables; also in `make test`)
 test-two-hosts: build
 	@$(ROSENV) source $(WS)/devel/setup.bash && rostest auriga_bringup two_hosts.test --text
 

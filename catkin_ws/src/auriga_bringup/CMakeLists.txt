@@ -113,10 +113,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/analyze_bag.test)
   add_rostest(test/inspect.test)
 
-  # two hosts in network namespaces (root): vehicle computer + interface PC, link faults; it
-  # skips, saying why, where namespaces cannot be made or entered. Outside `make test` unless
-  # ADAS_TWO_HOSTS_TEST is set; `make test-two-hosts` runs it alone.
-  if(DEFINED ENV{ADAS_TWO_HOSTS_TEST})
-    add_rostest(test/two_hosts.test)
-  endif()
+  # two_hosts.test (root: network namespaces, veth, tc, nftables) is not registered here: `make
+  # test` runs it alone after the others, because it measures stop times on the link.
 endif()
