@@ -2,15 +2,18 @@
 // side of the configuration toolkit). roscpp's NodeHandle::param() and getParam() silently keep
 // the default when a parameter is set with another type (`_max_duration:=long`,
 // `_quality:=50.5`, `_assist:=maybe`); here that is a ConfigError naming the parameter, so the
-// nodelet refuses to start.
+// nodelet refuses to start. Ranged reads refuse a value outside its range with the shape of the
+// YAML reader: "'~cmd_sync' = 2 is out of range: allowed [0, 1] s".
 #pragma once
 
 #include <auriga_common/error.h>
+#include <auriga_common/range.h>
 #include <ros/ros.h>
 
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace auriga_common {
 namespace ros_params {
@@ -61,7 +64,57 @@ inline bool get(const ros::NodeHandle& pnh, const std::string& key, std::string&
   return true;
 }
 
-/// ConfigError "~key = value is out of range: range" unless `ok`.
+/// Reads ~key as a list of strings (topic names...) when it is set.
+inline bool get(const ros::NodeHandle& pnh, const std::string& key, std::vector<std::string>& v) {
+  XmlRpc::XmlRpcValue x;
+  if (!pnh.getParam(key, x)) return false;
+  bool ok = x.getType() == XmlRpc::XmlRpcValue::TypeArray;
+  for (int i = 0; ok && i < x.size(); ++i) ok = x[i].getType() == XmlRpc::XmlRpcValue::TypeString;
+  if (!ok) throw ConfigError("~" + key + " = " + shown(x) + " must be a list of strings");
+  v.clear();
+  for (int i = 0; i < x.size(); ++i) v.push_back(static_cast<std::string>(x[i]));
+  return true;
+}
+
+/// ConfigError "'~key' = value is out of range: allowed <range> <unit>" unless `range` holds it.
+inline void checkRange(const std::string& key, double value, const Range& range,
+                       const std::string& unit) {
+  if (range.contains(value)) return;
+  throw ConfigError("'~" + key + "' = " + formatNumber(value) + " is out of range: allowed " +
+                    range.str() + (unit.empty() ? "" : " " + unit));
+}
+
+/// Reads ~key (a number) into `v` when it is set, refusing it outside `range` ([unit]).
+inline bool get(const ros::NodeHandle& pnh, const std::string& key, double& v, const Range& range,
+                const std::string& unit) {
+  double x = v;
+  if (!get(pnh, key, x)) return false;
+  checkRange(key, x, range, unit);
+  v = x;
+  return true;
+}
+
+/// Reads ~key (an integer) into `v` when it is set, refusing it outside `range`.
+inline bool get(const ros::NodeHandle& pnh, const std::string& key, int& v, const Range& range) {
+  int x = v;
+  if (!get(pnh, key, x)) return false;
+  checkRange(key, x, range, "");
+  v = x;
+  return true;
+}
+
+/// The string ~key, which must be set and not empty: ConfigError "parameter '<resolved name>' is
+/// required (<what>)" otherwise.
+inline std::string required(const ros::NodeHandle& pnh, const std::string& key,
+                            const std::string& what) {
+  std::string v;
+  if (!get(pnh, key, v) || v.empty())
+    throw ConfigError("parameter '" + pnh.resolveName(key) + "' is required (" + what + ")");
+  return v;
+}
+
+/// ConfigError "~key = value is out of range: range" unless `ok` (the unquoted shape the
+/// adas_haptics nodelets' messages have).
 inline void check(bool ok, const std::string& key, double value, const std::string& range) {
   if (ok) return;
   std::ostringstream o;
