@@ -40,6 +40,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 
 # --- the project's cores, compiled once as object libraries ----------------------------------------
 add_library(core_objs OBJECT
+  ${SRC}/auriga_common/src/yaml_reader.cpp
   ${SRC}/auriga_trailers/src/vehicle_config.cpp
   ${SRC}/auriga_trailers/src/kinematics.cpp
   ${SRC}/auriga_trailers/src/curvature_limits.cpp)
@@ -53,7 +54,9 @@ add_library(adas_objs OBJECT
   ${SRC}/adas_haptics/src/evdev_wheel.cpp
   ${SRC}/adas_haptics/src/dashboard.cpp
   ${SRC}/adas_haptics/src/keyboard_driver.cpp
-  ${SRC}/auriga_trailers/src/camera_renderer.cpp)
+  ${SRC}/auriga_trailers/src/camera/camera_model.cpp
+  ${SRC}/auriga_trailers/src/camera/scene.cpp
+  ${SRC}/auriga_trailers/src/camera/rasterizer.cpp)
 add_library(laser_odom_objs OBJECT ${SRC}/laser_odom/src/params.cpp)
 
 # --- the targets -------------------------------------------------------------------------------------

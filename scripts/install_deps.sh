@@ -9,7 +9,7 @@ PACKAGES=(
   # ROS 1 (Debian's own packages)
   ros-desktop-dev python3-rostest python3-roslaunch python3-rosbag librosbag-dev
   libnodelet-dev libtf2-ros-dev libtf2-geometry-msgs-dev libcv-bridge-dev topic-tools libtopic-tools-dev
-  libimage-transport-dev ros-robot-state-publisher
+  libimage-transport-dev ros-robot-state-publisher libdiagnostic-updater-dev
   # libraries
   libmrpt-dev libmrpt-ros1bridge-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev

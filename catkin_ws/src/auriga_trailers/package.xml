@@ -7,8 +7,8 @@
     loader, ROS-free kinematics core (propagation, virtual-tractor set-point inversion, steady
     states), the off-line curvature-limit tool, and the simulator (plant, terrain, odometry,
     draw-wire hitch sensors, SICK LMS 200, PTZ cameras, lane world, URDF generator) as the
-    nodelet auriga_trailers/Simulator. Launch files that run it live in
-    auriga_bringup.
+    nodelet auriga_trailers/Simulator (health on /diagnostics), the offscreen PTZ camera (camera
+    model, scene, rasterizer). Launch files that run it live in auriga_bringup.
   </description>
   <maintainer email="adas-trailers@example.org">ADAS trailers team</maintainer>
   <license>BSD-3-Clause</license>
@@ -27,6 +27,8 @@
   <depend>image_transport</depend>
   <depend>tf2_msgs</depend>
   <depend>topic_tools</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>auriga_common</depend>
   <depend>yaml-cpp</depend>
   <depend>eigen</depend>

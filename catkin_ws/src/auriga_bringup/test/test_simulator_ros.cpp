@@ -171,14 +171,12 @@ TEST_F(SimulatorRos, TopicsRatesTfTreeAndTrailerPosesFromHitchAngles) {
   EXPECT_TRUE(hitch_names_ok_c);
   EXPECT_TRUE(scan_ok_c);
   EXPECT_GT(markers_c, 40);
-#ifdef EXPECT_CAMERAS
   for (const char* cam : {"front_camera/image_raw", "rear_camera/image_raw"}) {
     EXPECT_GT(count(cam), 5) << cam;
     if (count(cam) > 5) {
       EXPECT_NEAR(rate(cam), 12.0, 1.5) << cam;
     }
   }
-#endif
 
   // TF tree complete: every frame of docs/architecture.md reaches `world`
   std::vector<std::string> frames = {"map",
@@ -234,7 +232,6 @@ TEST_F(SimulatorRos, TopicsRatesTfTreeAndTrailerPosesFromHitchAngles) {
             << rsp_stamps_c.size() << " of " << count("hitch") << " hitch messages), worst "
             << worst_pos * 1000 << " mm, " << worst_yaw * 180 / M_PI << " deg\n";
 
-#ifdef EXPECT_CAMERAS
   // PTZ: a valid command moves the head (TF of the pan and tilt joints) and zooms (CameraInfo);
   // a command outside the limits is refused, not clamped.
   double fx = 0.0;
@@ -283,7 +280,6 @@ TEST_F(SimulatorRos, TopicsRatesTfTreeAndTrailerPosesFromHitchAngles) {
     std::lock_guard<std::mutex> l(im);
     EXPECT_NEAR(fx, 2.0 * fx1, 1e-6 * fx1);
   }
-#endif
   spinner.stop();
 }
 

@@ -1,111 +1,30 @@
 #include "auriga_trailers/vehicle_config.h"
 
-#include <yaml-cpp/yaml.h>
+#include <auriga_common/units.h>
+#include <auriga_common/yaml_reader.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <set>
-#include <sstream>
+#include <limits>
 
 namespace auriga_trailers {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using auriga_common::formatNumber;
+using auriga_common::kDeg;
+using auriga_common::NumberSpec;
+using auriga_common::Range;
+using auriga_common::YamlSection;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string fmt(double x) {
-  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-/// Reads the keys of one YAML mapping, rejecting unknown ones, with range checks.
-class Section {
- public:
-  Section(const YAML::Node& node, std::string path, std::string source)
-      : node_(node), path_(std::move(path)), source_(std::move(source)) {
-    if (node_ && !node_.IsMap()) fail(path_, "must be a mapping");
-  }
-
-  bool has(const std::string& key) const { return node_ && node_[key]; }
-  YAML::Node child(const std::string& key) const { return node_ ? node_[key] : YAML::Node(); }
-  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
-
-  [[noreturn]] void fail(const std::string& key, const std::string& why) const {
-    throw ConfigError(source_ + ": '" + key + "' " + why);
-  }
-
-  /// A number in [lo, hi] (closed unless open_lo/open_hi). `unit` is printed in messages.
-  /// `scale` converts the YAML unit to SI (degrees -> radians).
-  double number(const std::string& k, double def, double lo, double hi, const std::string& unit,
-                bool required = false, bool open_lo = false, double scale = 1.0) {
-    seen_.insert(k);
-    if (!has(k)) {
-      if (required) fail(key(k), "is required (" + unit + ")");
-      return def * scale;
-    }
-    const YAML::Node n = child(k);
-    double v;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key(k), "= '" + (n.IsScalar() ? n.Scalar() : std::string("<non-scalar>")) +
-                       "' is not a number (" + unit + ")");
-    }
-    const bool below = open_lo ? !(v > lo) : !(v >= lo);
-    if (std::isnan(v) || below || v > hi) {
-      fail(key(k), "= " + fmt(v) + " is out of range: allowed " + (open_lo ? "(" : "[") + fmt(lo) +
-                       ", " + fmt(hi) + "] " + unit);
-    }
-    return v * scale;
-  }
-
-  std::string text(const std::string& k, const std::string& def, bool required = false) {
-    seen_.insert(k);
-    if (!has(k)) {
-      if (required) fail(key(k), "is required");
-      return def;
-    }
-    const YAML::Node n = child(k);
-    if (!n.IsScalar()) fail(key(k), "must be a string");
-    return n.Scalar();
-  }
-
-  void markSeen(const std::string& k) { seen_.insert(k); }
-  const std::string& source() const { return source_; }
-
-  /// Rejects keys that were never asked for: a typo must not silently fall back to a default.
-  void rejectUnknown() const {
-    if (!node_) return;
-    for (const auto& kv : node_) {
-      if (kv.first.IsSequence() || kv.first.IsMap())
-        fail(path_.empty() ? "(top level)" : path_, "has a list or a mapping as a key, not a name");
-      const std::string k = kv.first.as<std::string>();
-      if (!seen_.count(k)) {
-        std::string allowed;
-        for (const auto& s : seen_) allowed += (allowed.empty() ? "" : ", ") + s;
-        fail(key(k), "is not a known key (known here: " + allowed + ")");
-      }
-    }
-  }
-
- private:
-  YAML::Node node_;
-  std::string path_;
-  std::string source_;
-  std::set<std::string> seen_;
-};
-
-BodyBox readBody(Section& parent, const std::string& k, const BodyBox& def) {
-  parent.markSeen(k);
-  if (!parent.has(k)) return def;
-  Section body(parent.child(k), parent.key(k), parent.source());
+BodyBox readBody(YamlSection& parent, const std::string& k, const BodyBox& def) {
+  YamlSection body = parent.section(k);
+  if (!body.exists()) return def;
   BodyBox b;
-  b.front = body.number("front", def.front, -20, 20, "m");
-  b.rear = body.number("rear", def.rear, -20, 20, "m");
-  b.width = body.number("width", def.width, 0, 10, "m", false, true);
-  b.height = body.number("height", def.height, 0, 10, "m", false, true);
+  b.front = body.number("front", def.front, {"m", Range::closed(-20, 20)});
+  b.rear = body.number("rear", def.rear, {"m", Range::closed(-20, 20)});
+  b.width = body.number("width", def.width, {"m", Range::leftOpen(0, 10)});
+  b.height = body.number("height", def.height, {"m", Range::leftOpen(0, 10)});
   body.rejectUnknown();
   if (b.front + b.rear <= 0)  // names both fields: either may be the wrong one
     parent.fail(body.key("front") + "' + '" + body.key("rear"),
@@ -140,101 +59,83 @@ void validateVehicleConfig(const VehicleConfig& c, const std::string& source) {
     if (!(tr.hitch_offset >= 0)) fail(k + ".hitch_offset", "must be >= 0 m");
   }
   if (!(c.reverse.on_axle_gain > 1.0))
-    fail("reverse.on_axle_gain", "= " + fmt(c.reverse.on_axle_gain) +
+    fail("reverse.on_axle_gain", "= " + formatNumber(c.reverse.on_axle_gain) +
                                      " must exceed 1 (pushed on-axle hitches diverge otherwise)");
   const auto& tc = c.transient;
   if (!(tc.speed > 0 && tc.speed <= t.max_track_speed))
-    fail("transient.speed", "= " + fmt(tc.speed) + " must be in (0, tractor.max_track_speed = " +
-                                fmt(t.max_track_speed) + "] m/s");
+    fail("transient.speed", "= " + formatNumber(tc.speed) +
+                                " must be in (0, tractor.max_track_speed = " +
+                                formatNumber(t.max_track_speed) + "] m/s");
   if (!(tc.integration_step > 0 && tc.integration_step <= t.control_period))
     fail("transient.integration_step", "must be in (0, tractor.control_period] s");
 }
 
 VehicleConfig parseVehicleConfig(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ": not valid YAML: " + e.what());
-  }
-  if (!root || !root.IsMap()) throw ConfigError(source + ": the file must be a YAML mapping");
-
   VehicleConfig c;
-  Section top(root, "", source);
+  YamlSection top(auriga_common::parseYamlText(yaml_text, source, "vehicle"), "", source);
   c.name = top.text("name", "");
   c.description = top.text("description", "");
 
   // --- tractor ---------------------------------------------------------------------------------
-  top.markSeen("tractor");
-  if (!top.has("tractor")) top.fail("tractor", "is required");
-  Section tr(root["tractor"], "tractor", source);
-  const std::string type = tr.text("type", "", true);
-  if (type == "differential") {
-    c.tractor.type = SteeringType::kDifferential;
-  } else if (type == "ackermann") {
-    c.tractor.type = SteeringType::kAckermann;
-  } else {
-    tr.fail("tractor.type", "= '" + type + "' is not one of: differential, ackermann");
-  }
-  c.tractor.max_curvature = tr.number("max_curvature", kInf, 0, kInf, "1/m", true, true);
-  c.tractor.hitch_offset = tr.number("hitch_offset", 0, 0, 20, "m (positive behind)", true);
-  c.tractor.wheelbase = tr.number("wheelbase", 0, 0, 20, "m");
-  c.tractor.track_width = tr.number("track_width", c.tractor.track_width, 0, 10, "m", false, true);
-  c.tractor.max_track_speed =
-      tr.number("max_track_speed", c.tractor.max_track_speed, 0, 50, "m/s", false, true);
-  c.tractor.motor_time_constant =
-      tr.number("motor_time_constant", c.tractor.motor_time_constant, 0, 5, "s");
-  c.tractor.control_period =
-      tr.number("control_period", c.tractor.control_period, 0, 1, "s", false, true);
-  c.tractor.body = readBody(tr, "body", c.tractor.body);
+  YamlSection tr = top.requiredSection("tractor");
+  c.tractor.type = tr.requiredChoice("type", {"differential", "ackermann"}) == "ackermann"
+                       ? SteeringType::kAckermann
+                       : SteeringType::kDifferential;
+  auto& t = c.tractor;
+  t.max_curvature = tr.required("max_curvature", {"1/m", Range::leftOpen(0, kInf)});
+  t.hitch_offset = tr.required("hitch_offset", {"m (positive behind)", Range::closed(0, 20)});
+  t.wheelbase = tr.number("wheelbase", 0.0, {"m", Range::closed(0, 20)});
+  t.track_width = tr.number("track_width", t.track_width, {"m", Range::leftOpen(0, 10)});
+  t.max_track_speed =
+      tr.number("max_track_speed", t.max_track_speed, {"m/s", Range::leftOpen(0, 50)});
+  t.motor_time_constant =
+      tr.number("motor_time_constant", t.motor_time_constant, {"s", Range::closed(0, 5)});
+  t.control_period = tr.number("control_period", t.control_period, {"s", Range::leftOpen(0, 1)});
+  t.body = readBody(tr, "body", t.body);
   tr.rejectUnknown();
 
   // --- trailers --------------------------------------------------------------------------------
-  top.markSeen("trailers");
-  const YAML::Node trailers = root["trailers"];
-  if (!trailers) top.fail("trailers", "is required (a list of at least one trailer)");
-  if (!trailers.IsSequence() || trailers.size() == 0)
-    top.fail("trailers", "must be a non-empty list of trailers");
+  const auriga_common::YamlList trailers = top.list("trailers", "a non-empty list of trailers", 1);
   for (std::size_t i = 0; i < trailers.size(); ++i) {
-    const std::string k = "trailers[" + std::to_string(i) + "]";
-    Section s(trailers[i], k, source);
-    TrailerConfig t;
-    t.name = s.text("name", "", true);
-    t.length = s.number("length", 0, 0, 50, "m", true, true);
-    t.hitch_offset = s.number("hitch_offset", 0, 0, 20, "m", true);
-    t.hitch_limit = s.number("hitch_limit", 0, 0, 89.9, "deg", true, true, kDeg);
-    const BodyBox def{t.length * 0.75, std::max(t.hitch_offset, 0.25 * t.length), 0.6, 0.5};
-    t.body = readBody(s, "body", def);
+    YamlSection s = trailers.section(i);
+    TrailerConfig tc;
+    tc.name = s.requiredText("name");
+    tc.length = s.required("length", {"m", Range::leftOpen(0, 50)});
+    tc.hitch_offset = s.required("hitch_offset", {"m", Range::closed(0, 20)});
+    tc.hitch_limit = s.required("hitch_limit", {"deg", Range::leftOpen(0, 89.9), kDeg});
+    const BodyBox def{tc.length * 0.75, std::max(tc.hitch_offset, 0.25 * tc.length), 0.6, 0.5};
+    tc.body = readBody(s, "body", def);
     s.rejectUnknown();
-    c.trailers.push_back(t);
+    c.trailers.push_back(tc);
   }
 
   // --- transient refinement of the limits -------------------------------------------------------
-  top.markSeen("transient");
   {
-    Section s(root["transient"], "transient", source);
-    auto& t = c.transient;
-    t.speed = s.number("speed", t.speed, 0, 50, "m/s", false, true);
-    t.wheel_rate = s.number("wheel_rate", t.wheel_rate / kDeg, 0, 1e5, "deg/s", false, true, kDeg);
-    t.wheel_limit = s.number("wheel_limit", t.wheel_limit / kDeg, 0, 180, "deg", false, true, kDeg);
-    t.settle_distance = s.number("settle_distance", t.settle_distance, 0, 1e3, "m", false, true);
-    t.margin = s.number("margin", t.margin / kDeg, 0, 45, "deg", false, false, kDeg);
-    t.tolerance = s.number("tolerance", t.tolerance, 1e-9, 0.1, "1/m");
-    t.integration_step = s.number("integration_step", t.integration_step, 0, 0.1, "s", false, true);
+    YamlSection s = top.section("transient");
+    auto& tt = c.transient;
+    tt.speed = s.number("speed", tt.speed, {"m/s", Range::leftOpen(0, 50)});
+    tt.wheel_rate = s.number("wheel_rate", tt.wheel_rate, {"deg/s", Range::leftOpen(0, 1e5), kDeg});
+    tt.wheel_limit =
+        s.number("wheel_limit", tt.wheel_limit, {"deg", Range::leftOpen(0, 180), kDeg});
+    tt.settle_distance =
+        s.number("settle_distance", tt.settle_distance, {"m", Range::leftOpen(0, 1e3)});
+    tt.margin = s.number("margin", tt.margin, {"deg", Range::closed(0, 45), kDeg});
+    tt.tolerance = s.number("tolerance", tt.tolerance, {"1/m", Range::closed(1e-9, 0.1)});
+    tt.integration_step =
+        s.number("integration_step", tt.integration_step, {"s", Range::leftOpen(0, 0.1)});
     s.rejectUnknown();
   }
-  top.markSeen("reverse");
   {
-    Section s(root["reverse"], "reverse", source);
+    YamlSection s = top.section("reverse");
     c.reverse.on_axle_gain =
-        s.number("on_axle_gain", c.reverse.on_axle_gain, 1, 100, "(k*L, > 1)", false, true);
+        s.number("on_axle_gain", c.reverse.on_axle_gain, {"(k*L, > 1)", Range::leftOpen(1, 100)});
     s.rejectUnknown();
   }
-  top.markSeen("reference_limits");
   {
-    Section s(root["reference_limits"], "reference_limits", source);
-    c.reference.forward = s.number("forward", c.reference.forward, 0, 1e3, "1/m");
-    c.reference.backward = s.number("backward", c.reference.backward, 0, 1e3, "1/m");
+    YamlSection s = top.section("reference_limits");
+    c.reference.forward = s.number("forward", c.reference.forward, {"1/m", Range::closed(0, 1e3)});
+    c.reference.backward =
+        s.number("backward", c.reference.backward, {"1/m", Range::closed(0, 1e3)});
     s.rejectUnknown();
   }
   // Sections owned by other packages (sensors, simulator, ADAS) are read where they are used.
@@ -246,11 +147,7 @@ VehicleConfig parseVehicleConfig(const std::string& yaml_text, const std::string
 }
 
 VehicleConfig loadVehicleConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open vehicle file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  VehicleConfig c = parseVehicleConfig(buf.str(), path);
+  VehicleConfig c = parseVehicleConfig(auriga_common::readTextFile(path, "vehicle"), path);
   if (c.name.empty()) {
     std::string stem = path.substr(path.find_last_of('/') + 1);
     c.name = stem.substr(0, stem.find_last_of('.'));

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "auriga_trailers/camera_renderer.h"
+#include "auriga_trailers/sim/camera_bridge.h"
+#include "auriga_trailers/sim/world.h"
 #include "auriga_trailers/vehicle_config.h"
 
 namespace cam = auriga_trailers::camera;
@@ -17,6 +19,13 @@ using Eigen::Vector3d;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+/// The shipped lane world (config/worlds/lane.yaml) as a scene: a lane of cones from (-2, 0)
+/// heading +x, walls, trees, a soil zone.
+cam::Scene laneScene() {
+  return auriga_trailers::sim::sceneFromWorld(
+      auriga_trailers::sim::loadWorld(std::string(CONFIG_DIR) + "/worlds/lane.yaml"));
+}
 
 /// A level camera 1 m above the origin of a unit at the map origin, looking along +x.
 cam::CameraParams levelCamera() {
@@ -418,7 +427,7 @@ TEST(CameraRenderer, FarObjectsAreSkipped) {
 }
 
 TEST(CameraRenderer, SameSceneTwiceGivesIdenticalImages) {
-  const cam::Scene scene = cam::exampleLaneScene();
+  const cam::Scene scene = laneScene();
   cam::CameraParams p;
   p.mount = {0.3, 0.0, 1.5, kPi, 0.6};
   const Pose2D unit{-0.5, 0.2, kPi - 0.05};
@@ -492,7 +501,7 @@ TEST(CameraOverlay, GroundPathBehindTheCameraIsClipped) {
 TEST(CameraRenderer, AnyPoseInTheLaneRendersWithoutTrouble) {
   // Deterministic sweep of poses, including cameras inside cones, walls and trees, below the
   // ground, looking straight up or down, at every zoom: a valid image every time.
-  const cam::Scene scene = cam::exampleLaneScene(2.0);
+  const cam::Scene scene = laneScene();
   cam::CameraParams p;
   p.ptz_limits.zoom_max = 10.0;
   cam::CameraRenderer r(p);
@@ -576,7 +585,7 @@ TEST(CameraValidation, PtzCommandsOutsideTheLimitsAreRefused) {
 }
 
 TEST(CameraValidation, SceneErrorsNameTheItem) {
-  EXPECT_NO_THROW(cam::validateScene(cam::exampleLaneScene()));
+  EXPECT_NO_THROW(cam::validateScene(laneScene()));
   auto expectError = [](const cam::Scene& s, const std::string& what) {
     try {
       cam::validateScene(s);
@@ -606,25 +615,9 @@ TEST(CameraValidation, SceneErrorsNameTheItem) {
   s.trees.push_back(cam::Tree{});
   s.trees[0].crown_radius = -1.0;
   expectError(s, "trees[0].crown_radius = -1");
-  EXPECT_THROW(cam::exampleLaneScene(0.0), cam::CameraError);
 }
 
-// ---- scene helpers
-// -------------------------------------------------------------------------------
-
-TEST(CameraScene, ExampleLaneIsThePapersCourse) {
-  const auto line = cam::exampleLaneCentreLine();
-  double len = 0.0;
-  for (std::size_t i = 1; i < line.size(); ++i) len += (line[i] - line[i - 1]).norm();
-  EXPECT_NEAR(len, 60.7, 0.1);  // about 60 m
-  EXPECT_TRUE(line.front().isApprox(Vector2d(0, 0)));
-  // Two 90 deg turns (left then right): the course ends heading +x again, 22 m to the left.
-  EXPECT_NEAR(line.back().y(), 22.0, 1e-6);
-  const cam::Scene s = cam::exampleLaneScene(3.0);
-  EXPECT_EQ(s.cones.size(), 2u * (static_cast<std::size_t>(60.7 / 3.0) + 1));
-  // Cones pair up 3 m apart across the lane.
-  EXPECT_NEAR(std::hypot(s.cones[0].x - s.cones[1].x, s.cones[0].y - s.cones[1].y), 3.0, 1e-9);
-}
+// ---- scene helpers -----------------------------------------------------------------------------
 
 TEST(CameraScene, VehicleBoxesFollowTheUnitPoses) {
   const auto v =

@@ -1,4 +1,5 @@
 // Off-line curvature limits: no roscore.
+#include <auriga_common/units.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -10,7 +11,7 @@ using namespace auriga_trailers;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using auriga_common::kDeg;
 
 VehicleConfig oneTrailer(double l, double lh0, double limit_deg) {
   VehicleConfig c;

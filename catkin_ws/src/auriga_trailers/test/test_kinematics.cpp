@@ -1,4 +1,5 @@
 // Pure kinematics: no roscore.
+#include <auriga_common/units.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +11,7 @@ using namespace auriga_trailers;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using auriga_common::kDeg;
 
 /// Closed-loop reverse drive: the last trailer's set-point is propagated from the hitch angles
 /// every `period`, applied to the tractor instantly (no actuator lag), integrated with RK4.

@@ -1,5 +1,6 @@
 // Simulation core without ROS: plant vs analytic circles, odometry drift statistics, LMS 200
 // against a known wall, ray caster vs brute force, draw-wire sensors, faults, loaders, URDF.
+#include <auriga_common/units.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,7 +21,7 @@ namespace sim = auriga_trailers::sim;
 namespace {
 
 const std::string kConfig = CONFIG_DIR;
-constexpr double kDeg = M_PI / 180.0;
+using auriga_common::kDeg;
 
 at::VehicleConfig vehicle(const std::string& name) {
   return at::loadVehicleConfig(kConfig + "/vehicles/" + name + ".yaml");
@@ -564,7 +565,8 @@ default_terrain: paved
   expectConfigError([&] { sim::loadWorld("/nonexistent/world.yaml"); }, {"cannot open"});
 }
 
-// Found by fuzz/fuzz_world (reproducers in fuzz/corpus/world/regress_*).
+// Inputs of fuzz/corpus/world/regress_*: keys that are lists or mappings, lanes too long to sample,
+// a last path element shorter than the coordinates' resolution.
 TEST(WorldLoader, ListKeysOverlongLanesAndATinyLastElement) {
   const std::string start = "start: {x: 0, y: 0, yaw: 0}\n";
   // a list or a mapping as a key: ConfigError, not yaml-cpp's TypedBadConversion
@@ -688,6 +690,36 @@ TEST(SimFaults, OutagesSilenceTheirSensorOnlyAndOutOfRangeReadsItsValue) {
   bad("faults: {outages: {sensor: scan}}\n", {"faults.outages", "must be a list"});
   bad("faults: {hitch_sensors: [{hitch: 1, mode: nan, value_deg: 3}]}\n",
       {"value_deg", "only for mode: out_of_range"});
+}
+
+TEST(SimFaults, ActiveFaultsAreNamedWhileTheyAct) {
+  sim::FaultParams f;
+  EXPECT_TRUE(sim::activeFaults(f, 0.0).empty());  // nominal noise, no dropout: none
+  f.noise_scale = 2.0;
+  f.dropout_scan = 0.1;
+  f.hitch.push_back({2, sim::HitchFaultMode::kStuck, 10.0, 0.0});
+  f.outages.push_back({sim::SensorOutage::Sensor::kOdom, 6.0, 2.0});
+  EXPECT_EQ(sim::activeFaults(f, 5.0), (std::vector<std::string>{"noise x2", "dropout scan 10 %"}));
+  EXPECT_EQ(sim::activeFaults(f, 7.0),
+            (std::vector<std::string>{"noise x2", "dropout scan 10 %", "odom outage 6-8 s"}));
+  EXPECT_EQ(sim::activeFaults(f, 10.0), (std::vector<std::string>{"noise x2", "dropout scan 10 %",
+                                                                  "hitch 2 stuck since 10 s"}));
+}
+
+TEST(WorldFrames, TheLaneInMapStartsAtTheVehicle) {
+  // lane.yaml: the tractor starts at the world's origin facing west (yaw 180 deg); the lane
+  // starts 2 m west of it heading east, so in `map` it starts 2 m ahead and runs backwards.
+  const sim::World w = sim::loadWorld(kConfig + "/worlds/lane.yaml");
+  const auto line = sim::centreLineInMap(w, 0);
+  ASSERT_EQ(line.size(), w.lanes[0].centre_line.size());
+  EXPECT_NEAR(line.front().x, 2.0, 1e-9);
+  EXPECT_NEAR(line.front().y, 0.0, 1e-9);
+  EXPECT_NEAR(line.back().x, -40.0, 1e-6);  // the world's (40, 25)
+  EXPECT_NEAR(line.back().y, -25.0, 1e-6);
+  const at::Pose2D p = sim::toMap(w, {40.0, 25.0, 0.0});
+  EXPECT_NEAR(p.x, -40.0, 1e-9);
+  EXPECT_NEAR(std::abs(p.theta), M_PI, 1e-12);
+  expectConfigError([&] { sim::centreLineInMap(w, 1); }, {"no lane 1"});
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -4,6 +4,8 @@
 // twist is that of the unit's axle midpoint in its own body frame (v < 0 when moving backwards).
 #pragma once
 
+#include <auriga_common/geometry.h>
+
 #include <cstddef>
 #include <vector>
 
@@ -17,11 +19,8 @@ struct Twist2D {
   double w = 0.0;  ///< [rad/s] yaw rate, positive counter-clockwise
 };
 
-struct Pose2D {
-  double x = 0.0;      ///< [m]
-  double y = 0.0;      ///< [m]
-  double theta = 0.0;  ///< [rad]
-};
+/// Pose of a unit's axle midpoint: x, y [m], heading theta [rad] (auriga_common/geometry.h).
+using Pose2D = auriga_common::Pose2D;
 
 /// Steady state of the whole chain turning about one centre.
 struct SteadyState {

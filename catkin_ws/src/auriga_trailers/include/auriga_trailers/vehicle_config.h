@@ -3,6 +3,7 @@
 #pragma once
 
 #include <auriga_common/error.h>
+#include <auriga_common/units.h>
 
 #include <cmath>
 #include <limits>
@@ -49,12 +50,13 @@ struct TrailerConfig {
 /// Settings of the off-line transient refinement of the curvature limits (curvature_limits.h).
 struct TransientConfig {
   double speed = 0.5;  ///< [m/s] leading-unit speed during the test manoeuvres
-  double wheel_rate = 240.0 * M_PI / 180.0;  ///< [rad/s] fastest wheel swing a driver makes
-  double wheel_limit = 60.0 * M_PI / 180.0;  ///< [rad] theta_m, the haptic wheel's bound (60 deg)
-  double settle_distance = 15.0;             ///< [m] travelled at each lock before the next swing
-  double margin = 0.0;                       ///< [rad] required clearance below every hitch limit
-  double tolerance = 1e-3;                   ///< [1/m] bisection tolerance of the refined limit
-  double integration_step = 1e-3;            ///< [s] plant integration step (RK4)
+  double wheel_rate = 240.0 * auriga_common::kDeg;  ///< [rad/s] fastest wheel swing a driver makes
+  double wheel_limit =
+      60.0 * auriga_common::kDeg;  ///< [rad] theta_m, the haptic wheel's bound (60 deg)
+  double settle_distance = 15.0;   ///< [m] travelled at each lock before the next swing
+  double margin = 0.0;             ///< [rad] required clearance below every hitch limit
+  double tolerance = 1e-3;         ///< [1/m] bisection tolerance of the refined limit
+  double integration_step = 1e-3;  ///< [s] plant integration step (RK4)
 };
 
 /// Set-point propagation in reverse (kinematics.h, SetpointPropagator).

@@ -1,44 +1,121 @@
 #include "auriga_trailers/sim/sim_params.h"
 
-#include <cmath>
+#include <auriga_common/units.h>
+#include <auriga_common/yaml_reader.h>
 
-#include "yaml_reader.h"
+#include <algorithm>
+#include <cmath>
 
 namespace auriga_trailers {
 namespace sim {
 namespace {
 
-using sim_detail::fmt;
-using sim_detail::YamlReader;
-constexpr double kDeg = M_PI / 180.0;
+using auriga_common::FieldSpec;
+using auriga_common::kDeg;
+using auriga_common::kPi;
+using auriga_common::NumberSpec;
+using auriga_common::Range;
+using auriga_common::YamlSection;
+const auto fmt = auriga_common::formatNumber;
 
-void readCamera(YamlReader& top, const std::string& k, CameraParams& c) {
-  top.markSeen(k);
-  if (!top.has(k)) return;
-  YamlReader s(top.child(k), k, top.source());
+NumberSpec degrees(double lo, double hi) { return {"deg", Range::closed(lo, hi), kDeg}; }
+
+const std::vector<FieldSpec<OdometryParams>>& odometryFields() {
+  using O = OdometryParams;
+  static const std::vector<FieldSpec<O>> t = {
+      {"period", {"s", Range::leftOpen(0, 1)}, &O::period, "odometry period"},
+      {"tick_distance", {"m", Range::leftOpen(0, 0.05)}, &O::tick_distance, "track per tick"},
+      {"scale_error_std", {"", Range::closed(0, 0.1)}, &O::scale_error_std, "track scale error"},
+      {"track_width_error_std",
+       {"", Range::closed(0, 0.2)},
+       &O::track_width_error_std,
+       "relative track-width error"},
+      {"speed_noise_std", {"m/s", Range::closed(0, 1)}, &O::speed_noise_std, "track speed noise"},
+      {"reported_v_std", {"m/s", Range::leftOpen(0, 10)}, &O::reported_v_std, "twist covariance"},
+      {"reported_w_std", {"rad/s", Range::leftOpen(0, 10)}, &O::reported_w_std, "twist covariance"},
+      {"reported_position_drift",
+       {"(fraction)", Range::closed(0, 1)},
+       &O::reported_position_drift,
+       "pose covariance per distance"},
+      {"reported_heading_drift",
+       {"(fraction)", Range::closed(0, 1)},
+       &O::reported_heading_drift,
+       "pose covariance per angle turned"},
+  };
+  return t;
+}
+
+const std::vector<FieldSpec<HitchSensorParams>>& hitchSensorFields() {
+  using H = HitchSensorParams;
+  static const std::vector<FieldSpec<H>> t = {
+      {"period", {"s", Range::leftOpen(0, 1)}, &H::period, "hitch angle period"},
+      {"front_arm", {"m", Range::leftOpen(0, 2)}, &H::front_arm, "wire anchor ahead of the hitch"},
+      {"rear_arm", {"m", Range::leftOpen(0, 2)}, &H::rear_arm, "wire end behind the hitch"},
+      {"lateral", {"m", Range::leftOpen(0, 2)}, &H::lateral, "wire offset to the left"},
+      {"length_noise_std",
+       {"m", Range::closed(0, 0.01)},
+       &H::length_noise_std,
+       "wire length noise"},
+      {"resolution", {"m", Range::closed(0, 0.01)}, &H::resolution, "wire length quantisation"},
+  };
+  return t;
+}
+
+void readCamera(YamlSection& top, const std::string& k, CameraParams& c) {
+  YamlSection s = top.section(k);
   c.enabled = s.flag("enabled", c.enabled);
-  c.x = s.number("x", c.x, -50, 50, "m");
-  c.y = s.number("y", c.y, -50, 50, "m");
-  c.z = s.number("z", c.z, 0, 20, "m");
-  c.yaw = s.number("yaw", c.yaw / kDeg, -360, 360, "deg", false, false, kDeg);
-  c.pan = s.number("pan", c.pan / kDeg, -360, 360, "deg", false, false, kDeg);
-  c.tilt = s.number("tilt", c.tilt / kDeg, -90, 90, "deg", false, false, kDeg);
-  c.zoom = s.number("zoom", c.zoom, 1, 100, "(focal-length factor)");
-  c.hfov = s.number("hfov", c.hfov / kDeg, 1, 170, "deg", false, false, kDeg);
-  c.pan_limit = s.number("pan_limit", c.pan_limit / kDeg, 0, 360, "deg", false, false, kDeg);
-  c.tilt_min = s.number("tilt_min", c.tilt_min / kDeg, -90, 90, "deg", false, false, kDeg);
-  c.tilt_max = s.number("tilt_max", c.tilt_max / kDeg, -90, 90, "deg", false, false, kDeg);
-  c.zoom_max = s.number("zoom_max", c.zoom_max, 1, 100, "(focal-length factor)");
+  c.x = s.number("x", c.x, {"m", Range::closed(-50, 50)});
+  c.y = s.number("y", c.y, {"m", Range::closed(-50, 50)});
+  c.z = s.number("z", c.z, {"m", Range::closed(0, 20)});
+  c.yaw = s.number("yaw", c.yaw, degrees(-360, 360));
+  c.pan = s.number("pan", c.pan, degrees(-360, 360));
+  c.tilt = s.number("tilt", c.tilt, degrees(-90, 90));
+  c.zoom = s.number("zoom", c.zoom, {"(focal-length factor)", Range::closed(1, 100)});
+  c.hfov = s.number("hfov", c.hfov, degrees(1, 170));
+  c.pan_limit = s.number("pan_limit", c.pan_limit, degrees(0, 360));
+  c.tilt_min = s.number("tilt_min", c.tilt_min, degrees(-90, 90));
+  c.tilt_max = s.number("tilt_max", c.tilt_max, degrees(-90, 90));
+  c.zoom_max = s.number("zoom_max", c.zoom_max, {"(focal-length factor)", Range::closed(1, 100)});
   c.width = static_cast<int>(s.integer("width", c.width, 16, 4096));
   c.height = static_cast<int>(s.integer("height", c.height, 16, 4096));
-  c.rate = s.number("rate", c.rate, 0, 60, "Hz", false, true);
+  c.rate = s.number("rate", c.rate, {"Hz", Range::leftOpen(0, 60)});
   s.rejectUnknown();
 }
 
 }  // namespace
 
 std::size_t LaserParams::beams() const {
-  return static_cast<std::size_t>(std::lround(M_PI / resolution)) + 1;
+  return static_cast<std::size_t>(std::lround(kPi / resolution)) + 1;
+}
+
+std::vector<std::string> activeFaults(const FaultParams& f, double t) {
+  std::vector<std::string> out;
+  if (f.noise_scale != 1.0) out.push_back("noise x" + fmt(f.noise_scale));
+  const std::pair<const char*, double> drops[] = {{"odom", f.dropout_odom},
+                                                  {"hitch_angles", f.dropout_hitch},
+                                                  {"scan", f.dropout_scan},
+                                                  {"cameras", f.dropout_camera}};
+  for (const auto& d : drops)
+    if (d.second > 0)
+      out.push_back(std::string("dropout ") + d.first + " " + fmt(100 * d.second) + " %");
+  for (const auto& h : f.hitch) {
+    if (t < h.start) continue;
+    const char* mode = h.mode == HitchFaultMode::kStuck ? "stuck"
+                       : h.mode == HitchFaultMode::kNan ? "nan"
+                                                        : "out of range";
+    out.push_back("hitch " + std::to_string(h.hitch) + " " + mode + " since " + fmt(h.start) +
+                  " s");
+  }
+  for (const auto& o : f.outages) {
+    if (!o.covers(t)) continue;
+    const char* name = o.sensor == SensorOutage::Sensor::kOdom    ? "odom"
+                       : o.sensor == SensorOutage::Sensor::kHitch ? "hitch_angles"
+                       : o.sensor == SensorOutage::Sensor::kScan  ? "scan"
+                                                                  : "cameras";
+    out.push_back(std::string(name) + " outage " + fmt(o.start) + "-" + fmt(o.start + o.duration) +
+                  " s");
+  }
+  return out;
 }
 
 std::size_t stepsIn(double period, double step) {
@@ -60,7 +137,7 @@ void defaultCameraMounts(const VehicleConfig& v, SimParams& p) {
   r.x = 0.5 * last.body.front;
   r.y = 0.0;
   r.z = last.body.height + 0.9;
-  r.yaw = M_PI;
+  r.yaw = kPi;
   r.tilt = 40 * kDeg;
   r.hfov = 70 * kDeg;
 }
@@ -127,11 +204,11 @@ void validateSimParams(const SimParams& p, const VehicleConfig& v, const std::st
     const double phi = std::atan2(m, k);
     for (std::size_t i = 0; i < v.numTrailers(); ++i) {
       const double lim = v.trailers[i].hitch_limit + 2 * kDeg;
-      if (!(-phi < -lim && M_PI - phi > lim))
+      if (!(-phi < -lim && kPi - phi > lim))
         fail("hitch_sensors.lateral", h.lateral,
              "the draw wire is not invertible over hitch " + std::to_string(i + 1) + "'s +-" +
                  fmt(v.trailers[i].hitch_limit / kDeg) + " deg (range [" + fmt(-phi / kDeg) + ", " +
-                 fmt((M_PI - phi) / kDeg) + "] deg); make lateral^2 close to front*rear");
+                 fmt((kPi - phi) / kDeg) + "] deg); make lateral^2 close to front*rear");
     }
   }
 
@@ -201,148 +278,100 @@ void validateSimParams(const SimParams& p, const VehicleConfig& v, const std::st
 
 SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
                          const std::string& source) {
-  const YAML::Node root = sim_detail::parseYamlText(text, source, "simulator parameter");
   SimParams p;
   defaultCameraMounts(v, p);
-  YamlReader top(root, "", source);
-
-  top.markSeen("simulation");
+  YamlSection top(auriga_common::parseYamlText(text, source, "simulator parameter"), "", source);
   {
-    YamlReader s(top.child("simulation"), "simulation", source);
+    YamlSection s = top.section("simulation");
     auto& q = p.simulation;
-    q.step = s.number("step", q.step, 0, 0.01, "s", false, true);
-    q.real_time_factor = s.number("real_time_factor", q.real_time_factor, 0, 1000, "(0 = fastest)");
-    q.clock_period = s.number("clock_period", q.clock_period, 0, 0.1, "s", false, true);
-    q.seed = static_cast<std::uint64_t>(s.integer("seed", 1, 0, 4294967295L));
-    q.cmd_timeout = s.number("cmd_timeout", q.cmd_timeout, 0, 10, "s", false, true);
+    q.step = s.number("step", q.step, {"s", Range::leftOpen(0, 0.01)});
+    q.real_time_factor =
+        s.number("real_time_factor", q.real_time_factor, {"(0 = fastest)", Range::closed(0, 1000)});
+    q.clock_period = s.number("clock_period", q.clock_period, {"s", Range::leftOpen(0, 0.1)});
+    q.seed =
+        static_cast<std::uint64_t>(s.integer("seed", static_cast<long>(q.seed), 0, 4294967295L));
+    q.cmd_timeout = s.number("cmd_timeout", q.cmd_timeout, {"s", Range::leftOpen(0, 10)});
     q.ground_truth_period =
-        s.number("ground_truth_period", q.ground_truth_period, 0, 1, "s", false, true);
-    q.duration = s.number("duration", q.duration, 0, 1e7, "s");
-    s.markSeen("initial_hitch_angles");
-    const YAML::Node ih = s.child("initial_hitch_angles");
-    if (s.has("initial_hitch_angles")) {
-      if (!ih.IsSequence()) s.fail("simulation.initial_hitch_angles", "must be a list in deg");
-      for (std::size_t i = 0; i < ih.size(); ++i)
-        q.initial_hitch_angles.push_back(
-            s.checked(ih[i], "simulation.initial_hitch_angles[" + std::to_string(i) + "]", -90, 90,
-                      "deg") *
-            kDeg);
-    }
+        s.number("ground_truth_period", q.ground_truth_period, {"s", Range::leftOpen(0, 1)});
+    q.duration = s.number("duration", q.duration, {"s", Range::closed(0, 1e7)});
+    q.initial_hitch_angles =
+        s.list("initial_hitch_angles", "a list in deg").numbers(degrees(-90, 90));
     s.rejectUnknown();
   }
-  top.markSeen("odometry");
   {
-    YamlReader s(top.child("odometry"), "odometry", source);
-    auto& o = p.odometry;
-    o.period = s.number("period", o.period, 0, 1, "s", false, true);
-    o.tick_distance = s.number("tick_distance", o.tick_distance, 0, 0.05, "m", false, true);
-    o.scale_error_std = s.number("scale_error_std", o.scale_error_std, 0, 0.1, "");
-    o.track_width_error_std =
-        s.number("track_width_error_std", o.track_width_error_std, 0, 0.2, "");
-    o.speed_noise_std = s.number("speed_noise_std", o.speed_noise_std, 0, 1, "m/s");
-    o.reported_v_std = s.number("reported_v_std", o.reported_v_std, 0, 10, "m/s", false, true);
-    o.reported_w_std = s.number("reported_w_std", o.reported_w_std, 0, 10, "rad/s", false, true);
-    o.reported_position_drift =
-        s.number("reported_position_drift", o.reported_position_drift, 0, 1, "(fraction)");
-    o.reported_heading_drift =
-        s.number("reported_heading_drift", o.reported_heading_drift, 0, 1, "(fraction)");
+    YamlSection s = top.section("odometry");
+    auriga_common::readFields(s, p.odometry, odometryFields());
     s.rejectUnknown();
   }
-  top.markSeen("hitch_sensors");
   {
-    YamlReader s(top.child("hitch_sensors"), "hitch_sensors", source);
-    auto& h = p.hitch_sensors;
-    h.period = s.number("period", h.period, 0, 1, "s", false, true);
-    h.front_arm = s.number("front_arm", h.front_arm, 0, 2, "m", false, true);
-    h.rear_arm = s.number("rear_arm", h.rear_arm, 0, 2, "m", false, true);
-    h.lateral = s.number("lateral", h.lateral, 0, 2, "m", false, true);
-    h.length_noise_std = s.number("length_noise_std", h.length_noise_std, 0, 0.01, "m");
-    h.resolution = s.number("resolution", h.resolution, 0, 0.01, "m");
+    YamlSection s = top.section("hitch_sensors");
+    auriga_common::readFields(s, p.hitch_sensors, hitchSensorFields());
     s.rejectUnknown();
   }
-  top.markSeen("laser");
   {
-    YamlReader s(top.child("laser"), "laser", source);
+    YamlSection s = top.section("laser");
     auto& l = p.laser;
-    l.mount_forward = s.number("mount_forward", l.mount_forward, -2, 2, "m");
-    l.mount_height = s.number("mount_height", l.mount_height, 0, 5, "m", false, true);
-    l.resolution = s.number("resolution", 0.5, 0.5, 1.0, "deg (0.5 or 1)", false, false, kDeg);
-    l.rate = s.number("rate", l.rate, 0, 75, "Hz", false, true);
-    l.range_min = s.number("range_min", l.range_min, 0, 80, "m");
-    l.range_max = s.number("range_max", l.range_max, 0, 80, "m", false, true);
-    l.range_noise_std = s.number("range_noise_std", l.range_noise_std, 0, 1, "m");
-    l.range_resolution = s.number("range_resolution", l.range_resolution, 0, 0.1, "m");
-    l.invalid_probability = s.number("invalid_probability", l.invalid_probability, 0, 1, "");
+    l.mount_forward = s.number("mount_forward", l.mount_forward, {"m", Range::closed(-2, 2)});
+    l.mount_height = s.number("mount_height", l.mount_height, {"m", Range::leftOpen(0, 5)});
+    l.resolution =
+        s.number("resolution", l.resolution, {"deg (0.5 or 1)", Range::closed(0.5, 1.0), kDeg});
+    l.rate = s.number("rate", l.rate, {"Hz", Range::leftOpen(0, 75)});
+    l.range_min = s.number("range_min", l.range_min, {"m", Range::closed(0, 80)});
+    l.range_max = s.number("range_max", l.range_max, {"m", Range::leftOpen(0, 80)});
+    l.range_noise_std = s.number("range_noise_std", l.range_noise_std, {"m", Range::closed(0, 1)});
+    l.range_resolution =
+        s.number("range_resolution", l.range_resolution, {"m", Range::closed(0, 0.1)});
+    l.invalid_probability =
+        s.number("invalid_probability", l.invalid_probability, {"", Range::closed(0, 1)});
     l.see_vehicle = s.flag("see_vehicle", l.see_vehicle);
     s.rejectUnknown();
   }
   readCamera(top, "front_camera", p.front_camera);
   readCamera(top, "rear_camera", p.rear_camera);
-  top.markSeen("faults");
   {
-    YamlReader s(top.child("faults"), "faults", source);
+    YamlSection s = top.section("faults");
     auto& f = p.faults;
-    f.noise_scale = s.number("noise_scale", f.noise_scale, 0, 100, "");
-    s.markSeen("dropout");
+    f.noise_scale = s.number("noise_scale", f.noise_scale, {"", Range::closed(0, 100)});
     {
-      YamlReader d(s.child("dropout"), "faults.dropout", source);
-      f.dropout_odom = d.number("odom", 0, 0, 1, "(probability)");
-      f.dropout_hitch = d.number("hitch_angles", 0, 0, 1, "(probability)");
-      f.dropout_scan = d.number("scan", 0, 0, 1, "(probability)");
-      f.dropout_camera = d.number("cameras", 0, 0, 1, "(probability)");
+      YamlSection d = s.section("dropout");
+      const NumberSpec probability{"(probability)", Range::closed(0, 1)};
+      f.dropout_odom = d.number("odom", f.dropout_odom, probability);
+      f.dropout_hitch = d.number("hitch_angles", f.dropout_hitch, probability);
+      f.dropout_scan = d.number("scan", f.dropout_scan, probability);
+      f.dropout_camera = d.number("cameras", f.dropout_camera, probability);
       d.rejectUnknown();
     }
-    s.markSeen("hitch_sensors");
-    const YAML::Node hs = s.child("hitch_sensors");
-    if (s.has("hitch_sensors") && !hs.IsSequence())
-      s.fail("faults.hitch_sensors", "must be a list of {hitch, mode: stuck|nan, start}");
-    for (std::size_t i = 0; hs.IsSequence() && i < hs.size(); ++i) {
-      const std::string k = "faults.hitch_sensors[" + std::to_string(i) + "]";
-      YamlReader h(hs[i], k, source);
+    const auriga_common::YamlList hs =
+        s.list("hitch_sensors", "a list of {hitch, mode: stuck|nan|out_of_range, start}");
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+      YamlSection h = hs.section(i);
       HitchFault hf;
-      hf.hitch = static_cast<std::size_t>(h.integer("hitch", 1, 1, 100, true));
-      const std::string mode = h.text("mode", "", true);
-      if (mode == "stuck") {
-        hf.mode = HitchFaultMode::kStuck;
-      } else if (mode == "nan") {
-        hf.mode = HitchFaultMode::kNan;
-      } else if (mode == "out_of_range") {
-        hf.mode = HitchFaultMode::kOutOfRange;
-      } else {
-        h.fail(k + ".mode", "= '" + mode + "' is not one of: stuck, nan, out_of_range");
-      }
-      hf.start = h.number("start", 0, 0, 1e7, "s");
-      hf.value = h.number("value_deg", hf.mode == HitchFaultMode::kOutOfRange ? 120.0 : 0.0, -1e3,
-                          1e3, "deg", false, false, kDeg);
+      hf.hitch = static_cast<std::size_t>(h.requiredInteger("hitch", 1, 100));
+      const std::string mode = h.requiredChoice("mode", {"stuck", "nan", "out_of_range"});
+      hf.mode = mode == "stuck" ? HitchFaultMode::kStuck
+                : mode == "nan" ? HitchFaultMode::kNan
+                                : HitchFaultMode::kOutOfRange;
+      hf.start = h.number("start", 0.0, {"s", Range::closed(0, 1e7)});
+      hf.value = h.number("value_deg", hf.mode == HitchFaultMode::kOutOfRange ? 120.0 * kDeg : 0.0,
+                          degrees(-1e3, 1e3));
       if (hf.mode != HitchFaultMode::kOutOfRange && h.has("value_deg"))
-        h.fail(k + ".value_deg", "is only for mode: out_of_range");
+        h.fail(h.key("value_deg"), "is only for mode: out_of_range");
       h.rejectUnknown();
       f.hitch.push_back(hf);
     }
-    s.markSeen("outages");
-    const YAML::Node os = s.child("outages");
-    if (s.has("outages") && !os.IsSequence())
-      s.fail("faults.outages",
-             "must be a list of {sensor: odom|hitch_angles|scan|cameras, start, duration}");
-    for (std::size_t i = 0; os.IsSequence() && i < os.size(); ++i) {
-      const std::string k = "faults.outages[" + std::to_string(i) + "]";
-      YamlReader o(os[i], k, source);
+    const auriga_common::YamlList os =
+        s.list("outages", "a list of {sensor: odom|hitch_angles|scan|cameras, start, duration}");
+    for (std::size_t i = 0; i < os.size(); ++i) {
+      YamlSection o = os.section(i);
       SensorOutage so;
-      const std::string sensor = o.text("sensor", "", true);
-      if (sensor == "odom") {
-        so.sensor = SensorOutage::Sensor::kOdom;
-      } else if (sensor == "hitch_angles") {
-        so.sensor = SensorOutage::Sensor::kHitch;
-      } else if (sensor == "scan") {
-        so.sensor = SensorOutage::Sensor::kScan;
-      } else if (sensor == "cameras") {
-        so.sensor = SensorOutage::Sensor::kCameras;
-      } else {
-        o.fail(k + ".sensor",
-               "= '" + sensor + "' is not one of: odom, hitch_angles, scan, cameras");
-      }
-      so.start = o.number("start", 0, 0, 1e7, "s", true);
-      so.duration = o.number("duration", 0, 0, 1e7, "s", true);
+      const std::string sensor =
+          o.requiredChoice("sensor", {"odom", "hitch_angles", "scan", "cameras"});
+      so.sensor = sensor == "odom"           ? SensorOutage::Sensor::kOdom
+                  : sensor == "hitch_angles" ? SensorOutage::Sensor::kHitch
+                  : sensor == "scan"         ? SensorOutage::Sensor::kScan
+                                             : SensorOutage::Sensor::kCameras;
+      so.start = o.required("start", {"s", Range::closed(0, 1e7)});
+      so.duration = o.required("duration", {"s", Range::closed(0, 1e7)});
       o.rejectUnknown();
       f.outages.push_back(so);
     }
@@ -354,7 +383,7 @@ SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
 }
 
 SimParams loadSimParams(const std::string& path, const VehicleConfig& v) {
-  return parseSimParams(sim_detail::readTextFile(path, "simulator parameter"), v, path);
+  return parseSimParams(auriga_common::readTextFile(path, "simulator parameter"), v, path);
 }
 
 }  // namespace sim

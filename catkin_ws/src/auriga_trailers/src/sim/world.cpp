@@ -1,67 +1,57 @@
 #include "auriga_trailers/sim/world.h"
 
-#include <cmath>
+#include <auriga_common/units.h>
+#include <auriga_common/yaml_reader.h>
 
-#include "yaml_reader.h"
+#include <algorithm>
+#include <cmath>
 
 namespace auriga_trailers {
 namespace sim {
 namespace {
 
-using sim_detail::fmt;
-using sim_detail::YamlReader;
-constexpr double kDeg = M_PI / 180.0;
+using auriga_common::kDeg;
+using auriga_common::NumberSpec;
+using auriga_common::Range;
+using auriga_common::YamlList;
+using auriga_common::YamlSection;
+const auto fmt = auriga_common::formatNumber;
 constexpr double kBig = 1e4;       // [m] world coordinates allowed in [-kBig, kBig]
 constexpr double kMaxLanes = 1e4;  // [m] total length of a world's lanes (bounds their samples)
+const NumberSpec kCoordinate{"m", Range::closed(-kBig, kBig)};
 
-Vec2 readPoint(const YamlReader& r, const YAML::Node& n, const std::string& key) {
-  if (!n.IsSequence() || n.size() != 2) r.fail(key, "must be a point [x, y] in m");
-  return {r.checked(n[0], key + "[0]", -kBig, kBig, "m"),
-          r.checked(n[1], key + "[1]", -kBig, kBig, "m")};
+Vec2 readPoint(const YamlList& point) {
+  return {point.number(0, kCoordinate), point.number(1, kCoordinate)};
 }
 
-Pose2D readPose(YamlReader& parent, const std::string& k, bool required) {
-  parent.markSeen(k);
-  if (!parent.has(k)) {
-    if (required) parent.fail(parent.key(k), "is required ({x [m], y [m], yaw [deg]})");
-    return {};
-  }
-  YamlReader s(parent.child(k), parent.key(k), parent.source());
+const char* const kPoint = "a point [x, y] in m";
+
+Pose2D readPose(YamlSection& parent, const std::string& k) {
+  YamlSection s = parent.requiredSection(k, "{x [m], y [m], yaw [deg]}");
   Pose2D p;
-  p.x = s.number("x", 0, -kBig, kBig, "m", true);
-  p.y = s.number("y", 0, -kBig, kBig, "m", true);
-  p.theta = s.number("yaw", 0, -360, 360, "deg", true, false, kDeg);
+  p.x = s.required("x", kCoordinate);
+  p.y = s.required("y", kCoordinate);
+  p.theta = s.required("yaw", {"deg", Range::closed(-360, 360), kDeg});
   s.rejectUnknown();
   return p;
 }
 
-YAML::Node listOf(YamlReader& top, const std::string& k) {
-  top.markSeen(k);
-  if (!top.has(k)) return YAML::Node();
-  const YAML::Node n = top.child(k);
-  if (!n.IsSequence()) top.fail(top.key(k), "must be a list");
-  return n;
-}
-
 /// Generates the centre line of a lane and its two rows of cones.
-void buildLane(YamlReader& s, const std::string& key, World& w) {
+void buildLane(YamlSection& s, World& w) {
   Lane lane;
   lane.name = s.text("name", "lane");
-  lane.width = s.number("width", 3.0, 0.5, 50, "m", true, true);
-  lane.cone_spacing = s.number("cone_spacing", 2.0, 0.2, 100, "m", true, true);
+  lane.width = s.required("width", {"m", Range::leftOpen(0.5, 50)});
+  lane.cone_spacing = s.required("cone_spacing", {"m", Range::leftOpen(0.2, 100)});
   Cone proto;
-  s.markSeen("cone");
-  if (s.has("cone")) {
-    YamlReader c(s.child("cone"), s.key("cone"), s.source());
-    proto.radius = c.number("radius", proto.radius, 0, 5, "m", false, true);
-    proto.height = c.number("height", proto.height, 0, 5, "m", false, true);
+  {
+    YamlSection c = s.section("cone");
+    proto.radius = c.number("radius", proto.radius, {"m", Range::leftOpen(0, 5)});
+    proto.height = c.number("height", proto.height, {"m", Range::leftOpen(0, 5)});
     c.rejectUnknown();
   }
-  Pose2D p = readPose(s, "start", true);
-  s.markSeen("path");
-  const YAML::Node path = s.child("path");
-  if (!path || !path.IsSequence() || path.size() == 0)
-    s.fail(s.key("path"), "is required: a list of {straight: m} and {arc: radius m, angle: deg}");
+  Pose2D p = readPose(s, "start");
+  const YamlList path =
+      s.list("path", "a list of {straight: m} and {arc: radius m, angle: deg}", 1);
 
   const double ds = 0.25;  // [m] sampling of the centre line
   lane.centre_line.push_back({p.x, p.y});
@@ -79,15 +69,15 @@ void buildLane(YamlReader& s, const std::string& key, World& w) {
   };
   emit(p);
   for (std::size_t i = 0; i < path.size(); ++i) {
-    const std::string k = key + ".path[" + std::to_string(i) + "]";
-    YamlReader e(path[i], k, s.source());
+    YamlSection e = path.section(i);
     double length = 0.0, curvature = 0.0;
     if (e.has("straight")) {
-      length = e.number("straight", 0, 0, kBig, "m", true, true);
+      length = e.required("straight", {"m", Range::leftOpen(0, kBig)});
     } else if (e.has("arc")) {
-      const double r = e.number("arc", 0, 0, kBig, "m (radius)", true, true);
-      const double a = e.number("angle", 0, -360, 360, "deg (positive = left)", true, false, kDeg);
-      if (a == 0.0) e.fail(k + ".angle", "= 0 deg: an arc must turn");
+      const double r = e.required("arc", {"m (radius)", Range::leftOpen(0, kBig)});
+      const double a =
+          e.required("angle", {"deg (positive = left)", Range::closed(-360, 360), kDeg});
+      if (a == 0.0) e.fail(e.key("angle"), "= 0 deg: an arc must turn");
       length = r * std::abs(a);
       curvature = (a > 0 ? 1.0 : -1.0) / r;
     } else {
@@ -98,8 +88,8 @@ void buildLane(YamlReader& s, const std::string& key, World& w) {
     double total = lane.length + length;
     for (const auto& other : w.lanes) total += other.length;
     if (total > kMaxLanes)
-      e.fail(k, "makes the lanes " + fmt(total) + " m long in all: allowed <= " + fmt(kMaxLanes) +
-                    " m");
+      e.fail(path.key(i), "makes the lanes " + fmt(total) +
+                              " m long in all: allowed <= " + fmt(kMaxLanes) + " m");
     const int n = std::max(1, static_cast<int>(std::ceil(length / ds)));
     const double h = length / n;
     for (int j = 0; j < n; ++j) {
@@ -120,20 +110,19 @@ void buildLane(YamlReader& s, const std::string& key, World& w) {
   w.lanes.push_back(lane);
 }
 
-TerrainType readTerrain(const YAML::Node& n, const std::string& name, const std::string& key,
-                        const std::string& source) {
-  YamlReader s(n, key, source);
+TerrainType readTerrain(YamlSection& s, const std::string& name) {
   TerrainType t;
   t.name = name;
-  t.longitudinal_slip = s.number("longitudinal_slip", 0.0, -0.5, 0.9, "(fraction)");
-  t.yaw_slip = s.number("yaw_slip", 0.0, -0.5, 0.9, "(fraction)");
-  t.slip_noise = s.number("slip_noise", 0.0, 0, 0.5, "(fraction, std)");
+  t.longitudinal_slip =
+      s.number("longitudinal_slip", t.longitudinal_slip, {"(fraction)", Range::closed(-0.5, 0.9)});
+  t.yaw_slip = s.number("yaw_slip", t.yaw_slip, {"(fraction)", Range::closed(-0.5, 0.9)});
+  t.slip_noise = s.number("slip_noise", t.slip_noise, {"(fraction, std)", Range::closed(0, 0.5)});
   t.slip_correlation_time =
-      s.number("slip_correlation_time", t.slip_correlation_time, 0, 100, "s", false, true);
-  t.hitch_disturbance =
-      s.number("hitch_disturbance", 0.0, 0, 90, "deg/s per m/s (std)", false, false, kDeg);
+      s.number("slip_correlation_time", t.slip_correlation_time, {"s", Range::leftOpen(0, 100)});
+  t.hitch_disturbance = s.number("hitch_disturbance", t.hitch_disturbance,
+                                 {"deg/s per m/s (std)", Range::closed(0, 90), kDeg});
   t.hitch_correlation_time =
-      s.number("hitch_correlation_time", t.hitch_correlation_time, 0, 100, "s", false, true);
+      s.number("hitch_correlation_time", t.hitch_correlation_time, {"s", Range::leftOpen(0, 100)});
   s.rejectUnknown();
   return t;
 }
@@ -156,21 +145,20 @@ const TerrainType& World::terrainAt(double x, double y) const {
 }
 
 World parseWorld(const std::string& text, const std::string& source) {
-  const YAML::Node root = sim_detail::parseYamlText(text, source, "world");
   World w;
-  YamlReader top(root, "", source);
+  YamlSection top(auriga_common::parseYamlText(text, source, "world"), "", source);
   w.name = top.text("name", "");
   w.description = top.text("description", "");
-  w.start = readPose(top, "start", true);
+  w.start = readPose(top, "start");
 
   // Terrains: a mapping name -> properties; zones refer to them by name.
-  top.markSeen("terrains");
-  if (!top.has("terrains") || !top.child("terrains").IsMap() || top.child("terrains").size() == 0)
-    top.fail("terrains", "is required: a mapping of terrain names to their properties");
-  for (const auto& kv : top.child("terrains")) {
-    const std::string name = sim_detail::keyName(kv.first, "terrains", source);
-    w.terrains.push_back(readTerrain(kv.second, name, "terrains." + name, source));
+  const std::string terrains_what = "a mapping of terrain names to their properties";
+  YamlSection terrains = top.requiredSection("terrains", terrains_what);
+  for (const auto& name : terrains.keys()) {
+    YamlSection t = terrains.section(name);
+    w.terrains.push_back(readTerrain(t, name));
   }
+  if (w.terrains.empty()) top.fail("terrains", "must be " + terrains_what + " (at least one)");
   auto terrainIndex = [&](const std::string& name, const std::string& key) {
     std::string known;
     for (std::size_t i = 0; i < w.terrains.size(); ++i) {
@@ -179,74 +167,62 @@ World parseWorld(const std::string& text, const std::string& source) {
     }
     top.fail(key, "= '" + name + "' is not a terrain of this world (known: " + known + ")");
   };
-  w.default_terrain = terrainIndex(top.text("default_terrain", "", true), "default_terrain");
+  w.default_terrain = terrainIndex(top.requiredText("default_terrain"), "default_terrain");
 
-  const YAML::Node zones = listOf(top, "zones");
-  for (std::size_t i = 0; zones && i < zones.size(); ++i) {
-    const std::string k = "zones[" + std::to_string(i) + "]";
-    YamlReader s(zones[i], k, source);
+  const YamlList zones = top.list("zones", "a list of zones");
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    YamlSection s = zones.section(i);
     Zone z;
-    z.name = s.text("name", k);
-    z.terrain = terrainIndex(s.text("terrain", "", true), k + ".terrain");
-    s.markSeen("polygon");
-    const YAML::Node poly = s.child("polygon");
-    if (!poly || !poly.IsSequence() || poly.size() < 3)
-      s.fail(k + ".polygon", "is required: a list of at least 3 points [x, y] in m");
+    z.name = s.text("name", zones.key(i));
+    z.terrain = terrainIndex(s.requiredText("terrain"), s.key("terrain"));
+    const YamlList poly = s.list("polygon", "a list of at least 3 points [x, y] in m", 3);
     for (std::size_t j = 0; j < poly.size(); ++j)
-      z.polygon.push_back(readPoint(s, poly[j], k + ".polygon[" + std::to_string(j) + "]"));
+      z.polygon.push_back(readPoint(poly.list(j, kPoint, 2, 2)));
     s.rejectUnknown();
     w.zones.push_back(z);
   }
 
-  const YAML::Node lanes = listOf(top, "lanes");
-  for (std::size_t i = 0; lanes && i < lanes.size(); ++i) {
-    const std::string k = "lanes[" + std::to_string(i) + "]";
-    YamlReader s(lanes[i], k, source);
-    buildLane(s, k, w);
+  const YamlList lanes = top.list("lanes", "a list of lanes");
+  for (std::size_t i = 0; i < lanes.size(); ++i) {
+    YamlSection s = lanes.section(i);
+    buildLane(s, w);
   }
 
-  const YAML::Node cones = listOf(top, "cones");
-  for (std::size_t i = 0; cones && i < cones.size(); ++i) {
-    const std::string k = "cones[" + std::to_string(i) + "]";
-    YamlReader s(cones[i], k, source);
+  const YamlList cones = top.list("cones", "a list of cones");
+  for (std::size_t i = 0; i < cones.size(); ++i) {
+    YamlSection s = cones.section(i);
     Cone c;
-    c.p.x = s.number("x", 0, -kBig, kBig, "m", true);
-    c.p.y = s.number("y", 0, -kBig, kBig, "m", true);
-    c.radius = s.number("radius", c.radius, 0, 5, "m", false, true);
-    c.height = s.number("height", c.height, 0, 5, "m", false, true);
+    c.p.x = s.required("x", kCoordinate);
+    c.p.y = s.required("y", kCoordinate);
+    c.radius = s.number("radius", c.radius, {"m", Range::leftOpen(0, 5)});
+    c.height = s.number("height", c.height, {"m", Range::leftOpen(0, 5)});
     s.rejectUnknown();
     w.cones.push_back(c);
   }
 
-  const YAML::Node trees = listOf(top, "trees");
-  for (std::size_t i = 0; trees && i < trees.size(); ++i) {
-    const std::string k = "trees[" + std::to_string(i) + "]";
-    YamlReader s(trees[i], k, source);
+  const YamlList trees = top.list("trees", "a list of trees");
+  for (std::size_t i = 0; i < trees.size(); ++i) {
+    YamlSection s = trees.section(i);
     Tree t;
-    t.p.x = s.number("x", 0, -kBig, kBig, "m", true);
-    t.p.y = s.number("y", 0, -kBig, kBig, "m", true);
-    t.radius = s.number("radius", t.radius, 0, 5, "m", false, true);
-    t.height = s.number("height", t.height, 0, 100, "m", false, true);
-    t.crown_radius = s.number("crown_radius", t.crown_radius, 0, 20, "m");
+    t.p.x = s.required("x", kCoordinate);
+    t.p.y = s.required("y", kCoordinate);
+    t.radius = s.number("radius", t.radius, {"m", Range::leftOpen(0, 5)});
+    t.height = s.number("height", t.height, {"m", Range::leftOpen(0, 100)});
+    t.crown_radius = s.number("crown_radius", t.crown_radius, {"m", Range::closed(0, 20)});
     s.rejectUnknown();
     w.trees.push_back(t);
   }
 
-  const YAML::Node walls = listOf(top, "walls");
-  for (std::size_t i = 0; walls && i < walls.size(); ++i) {
-    const std::string k = "walls[" + std::to_string(i) + "]";
-    YamlReader s(walls[i], k, source);
+  const YamlList walls = top.list("walls", "a list of walls");
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    YamlSection s = walls.section(i);
     Wall wall;
-    s.markSeen("from");
-    s.markSeen("to");
-    for (const char* end : {"from", "to"})
-      if (!s.has(end)) s.fail(s.key(end), "is required: a point [x, y] in m");
-    wall.a = readPoint(s, s.child("from"), k + ".from");
-    wall.b = readPoint(s, s.child("to"), k + ".to");
+    wall.a = readPoint(s.list("from", kPoint, 2, 2));
+    wall.b = readPoint(s.list("to", kPoint, 2, 2));
     if (std::hypot(wall.b.x - wall.a.x, wall.b.y - wall.a.y) < 1e-6)
       s.fail(s.key("to"), "equals '" + s.key("from") + "' (a wall of zero length)");
-    wall.height = s.number("height", wall.height, 0, 100, "m", false, true);
-    wall.thickness = s.number("thickness", wall.thickness, 0, 10, "m", false, true);
+    wall.height = s.number("height", wall.height, {"m", Range::leftOpen(0, 100)});
+    wall.thickness = s.number("thickness", wall.thickness, {"m", Range::leftOpen(0, 10)});
     s.rejectUnknown();
     w.walls.push_back(wall);
   }
@@ -255,7 +231,7 @@ World parseWorld(const std::string& text, const std::string& source) {
 }
 
 World loadWorld(const std::string& path) {
-  World w = parseWorld(sim_detail::readTextFile(path, "world"), path);
+  World w = parseWorld(auriga_common::readTextFile(path, "world"), path);
   if (w.name.empty()) {
     std::string stem = path.substr(path.find_last_of('/') + 1);
     w.name = stem.substr(0, stem.find_last_of('.'));
@@ -283,6 +259,21 @@ Pose2D laneEndStart(const World& world, const VehicleConfig& vehicle, std::size_
   for (std::size_t i = 1; i <= vehicle.trailers.size(); ++i)
     total += vehicle.hitchOffset(i - 1) + vehicle.length(i);
   return {end.x - dx * total, end.y - dy * total, std::atan2(-dy, -dx)};
+}
+
+Pose2D toMap(const World& world, const Pose2D& p) { return auriga_common::between(world.start, p); }
+
+Vec2 toMap(const World& world, const Vec2& p) {
+  return auriga_common::pointInFrame(world.start, p);
+}
+
+std::vector<Vec2> centreLineInMap(const World& world, std::size_t lane) {
+  if (lane >= world.lanes.size())
+    throw ConfigError("world '" + world.name + "': no lane " + std::to_string(lane) + " (it has " +
+                      std::to_string(world.lanes.size()) + ")");
+  std::vector<Vec2> out;
+  for (const auto& q : world.lanes[lane].centre_line) out.push_back(toMap(world, q));
+  return out;
 }
 
 Pose2D namedStart(const World& world, const VehicleConfig& vehicle, const std::string& which) {

@@ -1,17 +1,16 @@
 #include "auriga_trailers/sim_ros/conversions.h"
 
+#include <auriga_common/ros_geometry.h>
+
+#include <boost/make_shared.hpp>
 #include <cmath>
+#include <cstring>
 
 namespace auriga_trailers {
 namespace sim_ros {
 namespace {
 
-void setYaw(geometry_msgs::Quaternion& q, double yaw) {
-  q.x = 0.0;
-  q.y = 0.0;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-}
+void setYaw(geometry_msgs::Quaternion& q, double yaw) { q = auriga_common::yawToQuaternion(yaw); }
 
 std_msgs::ColorRGBA rgba(float r, float g, float b, float a = 1.0f) {
   std_msgs::ColorRGBA c;
@@ -26,11 +25,6 @@ std_msgs::ColorRGBA rgba(float r, float g, float b, float a = 1.0f) {
 
 std::string unitFrame(std::size_t unit) {
   return unit == 0 ? std::string("base_link") : "trailer_" + std::to_string(unit);
-}
-
-Pose2D worldToMap(const Pose2D& m, const Pose2D& p) {
-  const double dx = p.x - m.x, dy = p.y - m.y, c = std::cos(m.theta), s = std::sin(m.theta);
-  return {c * dx + s * dy, -s * dx + c * dy, std::remainder(p.theta - m.theta, 2.0 * M_PI)};
 }
 
 nav_msgs::Odometry toOdometry(const sim::OdometrySensor::Reading& r, const sim::OdometryParams& p,
@@ -128,6 +122,38 @@ geometry_msgs::TransformStamped jointTransform(double angle, bool about_z,
   t.transform.rotation.w = c;
   (about_z ? t.transform.rotation.z : t.transform.rotation.y) = s;
   return t;
+}
+
+sensor_msgs::ImagePtr toImage(const cv::Mat& bgr, const ros::Time& stamp,
+                              const std::string& frame) {
+  auto img = boost::make_shared<sensor_msgs::Image>();
+  img->header.stamp = stamp;
+  img->header.frame_id = frame;
+  img->height = static_cast<std::uint32_t>(bgr.rows);
+  img->width = static_cast<std::uint32_t>(bgr.cols);
+  img->encoding = "bgr8";
+  img->is_bigendian = 0;
+  img->step = static_cast<std::uint32_t>(bgr.cols * 3);
+  img->data.resize(static_cast<std::size_t>(img->step) * img->height);
+  for (int r = 0; r < bgr.rows; ++r)
+    std::memcpy(&img->data[static_cast<std::size_t>(r) * img->step], bgr.ptr(r), img->step);
+  return img;
+}
+
+sensor_msgs::CameraInfoPtr toCameraInfo(const camera::Intrinsics& k,
+                                        const std_msgs::Header& header) {
+  auto info = boost::make_shared<sensor_msgs::CameraInfo>();
+  info->header = header;
+  info->width = static_cast<std::uint32_t>(k.width);
+  info->height = static_cast<std::uint32_t>(k.height);
+  info->distortion_model = "plumb_bob";
+  info->D.assign(5, 0.0);
+  const auto K = k.K();
+  const auto P = k.P();
+  for (int i = 0; i < 9; ++i) info->K[i] = K[i];
+  for (int i = 0; i < 12; ++i) info->P[i] = P[i];
+  info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  return info;
 }
 
 visualization_msgs::MarkerArray worldMarkers(const sim::World& w) {

@@ -59,17 +59,17 @@ struct HitchSensorParams {
 
 /// SICK LMS 200 at the tractor's front (section `laser`).
 struct LaserParams {
-  double mount_forward = 0.0;  ///< [m] ahead of the tractor body's front face
-  double mount_height = 0.35;  ///< [m] beam plane above the ground
-  double resolution = 0.5 * 3.14159265358979323846 / 180.0;  ///< [rad] 0.5 or 1 deg
-  double rate = 37.5;                                        ///< [Hz] <= 75 (1 deg), 37.5 (0.5)
-  double range_min = 0.05;                                   ///< [m] closer: -inf (REP-117)
-  double range_max = 80.0;                                   ///< [m] nothing hit: +inf
-  double range_noise_std = 0.01;                             ///< [m]
-  double range_resolution = 0.01;                            ///< [m] quantisation (cm mode)
-  double invalid_probability = 5e-4;  ///< per beam: an erroneous return, reported NaN
-  bool see_vehicle = true;            ///< the trailers' bodies are obstacles too
-  std::size_t beams() const;          ///< 181 or 361 (180 deg field of view)
+  double mount_forward = 0.0;                     ///< [m] ahead of the tractor body's front face
+  double mount_height = 0.35;                     ///< [m] beam plane above the ground
+  double resolution = 0.5 * auriga_common::kDeg;  ///< [rad] 0.5 or 1 deg
+  double rate = 37.5;                             ///< [Hz] <= 75 (1 deg), 37.5 (0.5)
+  double range_min = 0.05;                        ///< [m] closer: -inf (REP-117)
+  double range_max = 80.0;                        ///< [m] nothing hit: +inf
+  double range_noise_std = 0.01;                  ///< [m]
+  double range_resolution = 0.01;                 ///< [m] quantisation (cm mode)
+  double invalid_probability = 5e-4;              ///< per beam: an erroneous return, reported NaN
+  bool see_vehicle = true;                        ///< the trailers' bodies are obstacles too
+  std::size_t beams() const;                      ///< 181 or 361 (180 deg field of view)
 };
 
 /// A PTZ camera (sections `front_camera`, `rear_camera`). Mount pose of the PTZ base in the
@@ -125,6 +125,11 @@ struct FaultParams {
     return false;
   }
 };
+
+/// The faults injected at simulated time `t` [s], one short text each: "noise x2", "dropout scan
+/// 10 %", "hitch 2 stuck since 10 s", "scan outage 6-8 s". Empty when none is (noise_scale 1 is
+/// the nominal noise, not a fault).
+std::vector<std::string> activeFaults(const FaultParams& faults, double t);
 
 struct SimParams {
   SimulationParams simulation;

@@ -13,10 +13,7 @@
 namespace auriga_trailers {
 namespace sim {
 
-struct Vec2 {
-  double x = 0.0;  ///< [m]
-  double y = 0.0;  ///< [m]
-};
+using Vec2 = auriga_common::Vec2;  ///< [m]
 
 /// Traffic cone: a right circular cone standing on the ground.
 struct Cone {
@@ -103,6 +100,15 @@ World loadWorld(const std::string& path);
 /// vehicle straight on the lane's last stretch, its last trailer's axle at the lane's end and the
 /// tractor facing back along the lane. Throws ConfigError if the world has no such lane.
 Pose2D laneEndStart(const World& world, const VehicleConfig& vehicle, std::size_t lane = 0);
+
+/// A world pose seen from `map`, whose origin is the world's start pose (world -> map is the
+/// static transform world.start).
+Pose2D toMap(const World& world, const Pose2D& pose_in_world);
+/// A world point seen from `map`.
+Vec2 toMap(const World& world, const Vec2& point_in_world);
+/// The centre line of lane `lane` in `map`. Throws ConfigError naming the world when there is no
+/// such lane.
+std::vector<Vec2> centreLineInMap(const World& world, std::size_t lane);
 
 /// The start pose named by `which`: "world" (the file's `start`) or "lane_end" (laneEndStart).
 /// Throws ConfigError naming `which` otherwise.

@@ -5,13 +5,17 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
+#include "auriga_trailers/camera/camera_model.h"
 #include "auriga_trailers/sim/sensors.h"
 #include "auriga_trailers/sim/sim_params.h"
 #include "auriga_trailers/sim/world.h"
@@ -21,9 +25,6 @@ namespace sim_ros {
 
 /// Unit frame names: base_link, trailer_1, ... (index 0 = tractor).
 std::string unitFrame(std::size_t unit);
-
-/// Pose of `p` (world frame) expressed in the map frame, whose origin is `map_in_world`.
-Pose2D worldToMap(const Pose2D& map_in_world, const Pose2D& p);
 
 /// /odom: pose in `odom`, twist in `base_link`, covariances from the odometry parameters.
 nav_msgs::Odometry toOdometry(const sim::OdometrySensor::Reading& r, const sim::OdometryParams& p,
@@ -53,6 +54,13 @@ geometry_msgs::TransformStamped planarTransform(const Pose2D& p, const std::stri
 geometry_msgs::TransformStamped jointTransform(double angle, bool about_z,
                                                const std::string& parent, const std::string& child,
                                                const ros::Time& stamp);
+
+/// A BGR CV_8UC3 image as a `bgr8` sensor_msgs/Image (rows copied, no padding).
+sensor_msgs::ImagePtr toImage(const cv::Mat& bgr, const ros::Time& stamp, const std::string& frame);
+
+/// camera_info of a pinhole camera without distortion (plumb_bob, D = 0, R = I) for `header`.
+sensor_msgs::CameraInfoPtr toCameraInfo(const camera::Intrinsics& k,
+                                        const std_msgs::Header& header);
 
 /// World markers in frame `world`: cones, trees, walls, zone outlines, lane centre lines.
 visualization_msgs::MarkerArray worldMarkers(const sim::World& world);
