@@ -125,6 +125,21 @@ TEST(Conversions, ImageAndCameraInfo) {
   EXPECT_EQ(info->R[4], 1.0);
 }
 
+TEST(Conversions, PathTrailKeepsAPoseEveryTenthOfASecondAndPublishesEverySecond) {
+  sr::PathTrail trail;
+  int published = 0;
+  for (int i = 0; i <= 20000; ++i) {  // 20 s at 1 kHz
+    const double t = i * 0.001;
+    if (trail.add({t, 0.0, 0.0}, ros::Time(t))) ++published;
+  }
+  EXPECT_EQ(trail.path().header.frame_id, "map");
+  EXPECT_EQ(trail.path().poses.size(), 201u);  // 0, 0.1, ..., 20.0 s
+  EXPECT_EQ(published, 21);                    // at 0, 1, ..., 20 s
+  EXPECT_NEAR(trail.path().poses[10].pose.position.x, 1.0, 1e-9);
+  for (int i = 0; i < 7000; ++i) trail.add({0, 0, 0}, ros::Time(100.0 + 0.1 * i));
+  EXPECT_EQ(trail.path().poses.size(), 6000u);  // the last 10 min
+}
+
 TEST(RosGraph, OneNodeMustSubscribeToEveryTopicWaitedFor) {
   const std::map<std::string, std::set<std::string>> nodes = {
       {"/scan", {"/record", "/laser_odom"}},

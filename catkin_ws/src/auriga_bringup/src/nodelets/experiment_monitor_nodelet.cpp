@@ -68,12 +68,10 @@ class ExperimentMonitorNodelet : public nodelet::Nodelet {
       if (lane < 0 || lane >= static_cast<int>(world.lanes.size()))
         throw auriga_trailers::ConfigError(world_file + ": no lane " + std::to_string(lane));
       p.lane_half_width = 0.5 * world.lanes[lane].width;
-      adas_haptics::LanePath path;
-      const auto& s = world.start;
-      const double c = std::cos(s.theta), sn = std::sin(s.theta);
-      for (const auto& q : world.lanes[lane].centre_line) {
-        path.x.push_back(c * (q.x - s.x) + sn * (q.y - s.y));
-        path.y.push_back(-sn * (q.x - s.x) + c * (q.y - s.y));
+      adas_haptics::LanePath path;  // the centre line in `map`, where the ground truth is
+      for (const auto& q : auriga_trailers::sim::centreLineInMap(world, lane)) {
+        path.x.push_back(q.x);
+        path.y.push_back(q.y);
       }
       (void)reversed;  // distance to the centre line does not depend on the direction of travel
       monitor_ = std::make_unique<ExperimentMonitor>(vehicle, path, p);

@@ -156,6 +156,21 @@ sensor_msgs::CameraInfoPtr toCameraInfo(const camera::Intrinsics& k,
   return info;
 }
 
+PathTrail::PathTrail() { path_.header.frame_id = "map"; }
+
+bool PathTrail::add(const Pose2D& p, const ros::Time& stamp) {
+  if (!path_.poses.empty() && (stamp - path_.poses.back().header.stamp).toSec() < 0.1) return false;
+  geometry_msgs::PoseStamped ps;
+  ps.header.stamp = stamp;
+  ps.header.frame_id = "map";
+  ps.pose = auriga_common::toPoseMsg(p);
+  path_.poses.push_back(ps);
+  if (path_.poses.size() > 6000) path_.poses.erase(path_.poses.begin());
+  if (path_.poses.size() % 10 != 1) return false;
+  path_.header.stamp = stamp;
+  return true;
+}
+
 visualization_msgs::MarkerArray worldMarkers(const sim::World& w) {
   visualization_msgs::MarkerArray a;
   int id = 0;

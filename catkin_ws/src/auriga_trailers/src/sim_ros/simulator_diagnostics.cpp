@@ -1,9 +1,9 @@
 #include "auriga_trailers/sim_ros/simulator_diagnostics.h"
 
-#include <auriga_common/range.h>
-
 #include <cmath>
 #include <cstdio>
+
+#include "auriga_trailers/sim/pacing.h"
 
 namespace auriga_trailers {
 namespace sim_ros {
@@ -74,6 +74,38 @@ void fillStatus(const SimulatorHealth& h, diagnostic_updater::DiagnosticStatusWr
   std::string faults;
   for (const auto& f : h.faults) faults += (faults.empty() ? "" : "; ") + f;
   st.add("fault injection", faults.empty() ? "none" : faults);
+}
+
+SimulatorDiagnostics::SimulatorDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& pnh,
+                                           const std::string& name, const std::string& hardware_id,
+                                           std::function<void(SimulatorHealth&)> now)
+    : updater_(nh, pnh, name), now_(std::move(now)) {
+  updater_.setHardwareID(hardware_id);
+  updater_.add("simulator", this, &SimulatorDiagnostics::diagnose);
+  timer_ = nh.createWallTimer(ros::WallDuration(updater_.getPeriod()),
+                              [this](const ros::WallTimerEvent&) { updater_.force_update(); });
+}
+
+SimulatorDiagnostics::~SimulatorDiagnostics() { timer_.stop(); }
+
+void SimulatorDiagnostics::update(const std::function<void(SimulatorHealth&)>& change) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  change(health_);
+}
+
+void SimulatorDiagnostics::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  SimulatorHealth h;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    h = health_;
+  }
+  const double wall = sim::SharedLockstep::wallNow();
+  if (last_wall_)
+    h.achieved_rtf = sim::achievedRealTimeFactor(last_sim_, *last_wall_, h.sim_time, wall);
+  last_sim_ = h.sim_time;
+  last_wall_ = wall;
+  if (now_) now_(h);
+  fillStatus(h, status);
 }
 
 }  // namespace sim_ros

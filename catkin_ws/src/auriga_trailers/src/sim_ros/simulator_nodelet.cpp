@@ -47,13 +47,11 @@
 //   second of wall time).
 // Threads: the simulation thread owns the Simulation and the publishers of its outputs; ROS
 //   callbacks only record arrivals (SharedLockstep), the latest command (mutex_) and PTZ
-//   requests (CameraRig); the diagnostics timer reads the health snapshot (health_mutex_).
-#include <auriga_common/ros_geometry.h>
-#include <diagnostic_updater/diagnostic_updater.h>
+//   requests (CameraRig); the diagnostics timer reads the health snapshot (SimulatorDiagnostics)
+//   and the publishers' subscriber counts.
 #include <geometry_msgs/Twist.h>
 #include <geometry_msgs/Vector3.h>
 #include <image_transport/image_transport.h>
-#include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -67,7 +65,6 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <pluginlib/class_list_macros.hpp>
 #include <set>
 #include <sstream>
@@ -98,7 +95,6 @@ std::chrono::steady_clock::time_point steadyAt(double seconds) {
 class SimulatorNodelet : public nodelet::Nodelet {
  public:
   ~SimulatorNodelet() override {
-    diag_timer_.stop();
     running_ = false;
     if (lockstep_) lockstep_->stop();
     if (thread_.joinable()) thread_.join();
@@ -134,12 +130,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
         sim_ros::planarTransform(sim_->world().start, "world", "map", ros::Time(0)));
     stats_.add(nh.resolveName("/tf_static"));
 
-    diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
-    diagnostics_->setHardwareID(sim_->vehicle().name);
-    diagnostics_->add("simulator", this, &SimulatorNodelet::diagnose);
-    diag_timer_ =
-        nh.createWallTimer(ros::WallDuration(diagnostics_->getPeriod()),
-                           [this](const ros::WallTimerEvent&) { diagnostics_->force_update(); });
+    diagnostics_ = std::make_unique<sim_ros::SimulatorDiagnostics>(
+        nh, pnh, getName(), sim_->vehicle().name,
+        [this](sim_ros::SimulatorHealth& h) { countSubscribers(h); });
     running_ = true;
     thread_ = std::thread(&SimulatorNodelet::run, this);
   }
@@ -157,7 +150,6 @@ class SimulatorNodelet : public nodelet::Nodelet {
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("ground_truth/path", 1, true);
     tf_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 200);  // as tf2_ros::TransformBroadcaster
-    path_.header.frame_id = "map";
     for (std::size_t u = 0; u <= sim_->vehicle().numTrailers(); ++u)
       gt_pubs_.push_back(
           nh.advertise<nav_msgs::Odometry>("ground_truth/" + sim_ros::unitFrame(u), 200));
@@ -315,7 +307,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
       for (std::size_t u = 0; u < poses.size(); ++u) {
         const Pose2D pm = sim::toMap(sim_->world(), poses[u]);
         publish(gt_pubs_[u], sim_ros::toGroundTruth(pm, twists[u], u, stamp));
-        if (u == 0) appendPath(pm, stamp);
+        if (u == 0 && path_.add(pm, stamp)) publish(path_pub_, path_.path());
       }
     }
     if (e.front_camera) publishCamera(sim::CameraRig::kFront, stamp);
@@ -397,22 +389,6 @@ class SimulatorNodelet : public nodelet::Nodelet {
 
   // --- outputs -----------------------------------------------------------------------------------
 
-  /// Trail of the tractor's true axle midpoint in `map` (RViz), a pose every 0.1 s, published
-  /// every second, the last 6000 poses (10 min).
-  void appendPath(const Pose2D& p, const ros::Time& stamp) {
-    if (!path_.poses.empty() && (stamp - path_.poses.back().header.stamp).toSec() < 0.1) return;
-    geometry_msgs::PoseStamped ps;
-    ps.header.stamp = stamp;
-    ps.header.frame_id = "map";
-    ps.pose = auriga_common::toPoseMsg(p);
-    path_.poses.push_back(ps);
-    if (path_.poses.size() > 6000) path_.poses.erase(path_.poses.begin());
-    if (path_.poses.size() % 10 == 1) {
-      path_.header.stamp = stamp;
-      publish(path_pub_, path_);
-    }
-  }
-
   void publishPtzTf(const ros::Time& stamp) {
     std::vector<geometry_msgs::TransformStamped> ts;
     for (int c = 0; c < sim::CameraRig::kCount; ++c) {
@@ -468,45 +444,34 @@ class SimulatorNodelet : public nodelet::Nodelet {
   // --- diagnostics -------------------------------------------------------------------------------
 
   void setPhase(const std::string& phase) {
-    std::lock_guard<std::mutex> lock(health_mutex_);
-    health_.phase = phase;
+    diagnostics_->update([&](sim_ros::SimulatorHealth& h) { h.phase = phase; });
   }
 
-  /// Copies what the stepping thread knows into the snapshot the diagnostics timer reads.
+  /// Copies what the stepping thread knows into the snapshot of /diagnostics.
   void updateHealth(const sim::Pacer* pacer) {
     const double t = sim_->time();
-    std::lock_guard<std::mutex> lock(health_mutex_);
-    health_.sim_time = t;
-    health_.target_rtf = sim_->params().simulation.real_time_factor;
-    health_.steps = sim_->stepCount();
-    if (pacer) health_.pacing_resets = pacer->lagResets();
-    health_.lockstep_on = lockstep_ != nullptr;
-    if (lockstep_) health_.lockstep = lockstep_->snapshot();
-    health_.published = stats_.counts();
-    health_.frames_rendered = frames_rendered_;
-    health_.frames_unwatched = frames_unwatched_;
-    health_.faults = sim::activeFaults(sim_->params().faults, t);
+    const auto lockstep = lockstep_ ? lockstep_->snapshot() : sim::Lockstep(0.0, 0.0);
+    auto faults = sim::activeFaults(sim_->params().faults, t);
+    diagnostics_->update([&](sim_ros::SimulatorHealth& h) {
+      h.sim_time = t;
+      h.target_rtf = sim_->params().simulation.real_time_factor;
+      h.steps = sim_->stepCount();
+      if (pacer) h.pacing_resets = pacer->lagResets();
+      h.lockstep_on = lockstep_ != nullptr;
+      h.lockstep = lockstep;
+      h.published = stats_.counts();
+      h.frames_rendered = frames_rendered_;
+      h.frames_unwatched = frames_unwatched_;
+      h.faults = std::move(faults);
+    });
   }
 
-  /// /diagnostics (timer thread): the snapshot, the achieved real-time factor since the last
-  /// call and the subscriber counts of now.
-  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
-    sim_ros::SimulatorHealth h;
-    {
-      std::lock_guard<std::mutex> lock(health_mutex_);
-      h = health_;
-    }
-    const double wall = sim::SharedLockstep::wallNow();
-    if (last_diag_wall_)
-      h.achieved_rtf =
-          sim::achievedRealTimeFactor(last_diag_sim_, *last_diag_wall_, h.sim_time, wall);
-    last_diag_sim_ = h.sim_time;
-    last_diag_wall_ = wall;
+  /// Subscribers of the outputs now (the diagnostics timer's thread).
+  void countSubscribers(sim_ros::SimulatorHealth& h) const {
     for (const auto* pub : {&clock_pub_, &odom_pub_, &hitch_pub_, &scan_pub_, &tf_pub_})
       h.subscribers[pub->getTopic()] = pub->getNumSubscribers();
     for (const auto& pub : gt_pubs_) h.subscribers[pub.getTopic()] = pub.getNumSubscribers();
     for (const auto& pub : camera_pubs_) h.subscribers[pub.getTopic()] = pub.getNumSubscribers();
-    sim_ros::fillStatus(h, status);
   }
 
   sim_ros::SimulatorRosParams params_;
@@ -518,7 +483,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::vector<ros::Publisher> gt_pubs_;
   image_transport::CameraPublisher camera_pubs_[sim::CameraRig::kCount];
   tf2_ros::StaticTransformBroadcaster static_tf_;
-  nav_msgs::Path path_;
+  sim_ros::PathTrail path_;
   ros::Subscriber cmd_sub_, ptz_subs_[sim::CameraRig::kCount];
   std::vector<ros::Subscriber> sync_subs_;  // lockstep channels in order ([0] = cmd_sub_)
   std::vector<std::string> sync_topics_;    // their topics (fixed after onInit)
@@ -534,13 +499,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   sim::Schedule health_schedule_{0.1};  // [s] of simulated time between health snapshots
   bool stopped_ = false;
   std::thread thread_;
-  // diagnostics
-  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
-  ros::WallTimer diag_timer_;
-  std::mutex health_mutex_;
-  sim_ros::SimulatorHealth health_;
-  double last_diag_sim_ = 0.0;  // timer thread
-  std::optional<double> last_diag_wall_;
+  std::unique_ptr<sim_ros::SimulatorDiagnostics> diagnostics_;
 };
 
 }  // namespace auriga_trailers

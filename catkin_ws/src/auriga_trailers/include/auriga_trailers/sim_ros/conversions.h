@@ -4,6 +4,7 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/time.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -61,6 +62,20 @@ sensor_msgs::ImagePtr toImage(const cv::Mat& bgr, const ros::Time& stamp, const 
 /// camera_info of a pinhole camera without distortion (plumb_bob, D = 0, R = I) for `header`.
 sensor_msgs::CameraInfoPtr toCameraInfo(const camera::Intrinsics& k,
                                         const std_msgs::Header& header);
+
+/// /ground_truth/path: the trail of the tractor's true axle midpoint in `map`, a pose every
+/// 0.1 s of simulated time, the last 6000 (10 min).
+class PathTrail {
+ public:
+  PathTrail();
+  /// Adds the pose of `stamp` when 0.1 s have passed since the last one kept. Returns true when
+  /// the path is due for publishing (every 10th pose kept: once a second).
+  bool add(const Pose2D& pose_in_map, const ros::Time& stamp);
+  const nav_msgs::Path& path() const { return path_; }
+
+ private:
+  nav_msgs::Path path_;
+};
 
 /// World markers in frame `world`: cones, trees, walls, zone outlines, lane centre lines.
 visualization_msgs::MarkerArray worldMarkers(const sim::World& world);

@@ -4,10 +4,16 @@
 #pragma once
 
 #include <diagnostic_updater/DiagnosticStatusWrapper.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/node_handle.h>
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +43,29 @@ struct SimulatorHealth {
 /// 90 % of its target, or when the lockstep let a topic go; key/values for every figure.
 /// Roscpp does not report publishers' dropped or queued messages: the status says so.
 void fillStatus(const SimulatorHealth& h, diagnostic_updater::DiagnosticStatusWrapper& status);
+
+/// The status "<name>: simulator" on /diagnostics, published every ~diagnostic_period (1 s) of
+/// wall time by a timer, also while the simulation waits to start. The stepping thread updates
+/// the snapshot; `now` completes a copy of it when the status is written (subscriber counts).
+class SimulatorDiagnostics {
+ public:
+  SimulatorDiagnostics(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& name,
+                       const std::string& hardware_id, std::function<void(SimulatorHealth&)> now);
+  ~SimulatorDiagnostics();
+
+  /// Changes the snapshot under its lock (any thread).
+  void update(const std::function<void(SimulatorHealth&)>& change);
+
+ private:
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  diagnostic_updater::Updater updater_;
+  std::function<void(SimulatorHealth&)> now_;
+  std::mutex mutex_;
+  SimulatorHealth health_;
+  double last_sim_ = 0.0;  // timer thread
+  std::optional<double> last_wall_;
+  ros::WallTimer timer_;
+};
 
 }  // namespace sim_ros
 }  // namespace auriga_trailers
