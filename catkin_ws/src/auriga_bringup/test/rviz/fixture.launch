@@ -1,9 +1,9 @@
 <!-- Static fixture for checking config/rviz/simulation.rviz without the simulator:
-       roslaunch catkin_ws/src/auriga_trailers/test/rviz/fixture.launch
+       roslaunch catkin_ws/src/auriga_bringup/test/rviz/fixture.launch
          front_png:=/tmp/front.png rear_png:=/tmp/rear.png
      robot_description from make_urdf, robot_state_publisher on the fixture's joint states,
-     static map to odom to base_link at the pose used by render_scene (5 m into the lane, facing
-     its start), and fixture_publisher.py for the scan, markers, path and camera images. -->
+     static map to odom to base_link 5 m into the fixture's lane, facing its start, and
+     fixture_publisher.py for the scan, markers, path and camera images. -->
 <launch>
   <arg name="vehicle" default="$(find auriga_bringup)/config/vehicles/auriga_off_on.yaml"/>
   <arg name="front_png" default=""/>
