@@ -163,8 +163,8 @@ TEST_F(SimulatorRos, TopicsRatesTfTreeAndTrailerPosesFromHitchAngles) {
   EXPECT_NEAR(rate("hitch"), 100.0, 2.0);
   EXPECT_NEAR(rate("scan"), 37.5, 1.5);
   EXPECT_NEAR(rate("gt"), 100.0, 2.0);
-  // 1 kHz /clock: a subscriber on a loaded machine drops some from its queue (seen here: 650 Hz
-  // received with three builds running), never receives more; 300 still rules out a 100 Hz clock.
+  // 1 kHz /clock: a subscriber on a loaded machine drops some from its queue, never receives
+  // more; 300 Hz still rules out a 100 Hz clock.
   EXPECT_GT(rate("clock"), 300.0);
   EXPECT_LT(rate("clock"), 1001.0);
   EXPECT_GT(count("odom"), 0.9 * observe_ / 0.03);
