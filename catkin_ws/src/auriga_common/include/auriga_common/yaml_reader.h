@@ -167,7 +167,7 @@ template <class T>
 struct FieldSpec {
   const char* key;
   NumberSpec spec;                             ///< unit and range in the file's unit, scale to SI
-  std::variant<double T::*, int T::*> member;  ///< int members: integers in spec.range
+  std::variant<double T::*, int T::*> member;  ///< int: an integer in [range.lo, range.hi]
   const char* doc;
 };
 
