@@ -1,12 +1,15 @@
 #include "auriga_trailers/sim_ros/ros_graph.h"
 
+#include <ros/console.h>
 #include <ros/network.h>
 #include <ros/this_node.h>
 #include <ros/xmlrpc_manager.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 
 #include <algorithm>
+#include <chrono>
 #include <iterator>
+#include <thread>
 
 namespace auriga_trailers {
 namespace sim_ros {
@@ -62,6 +65,57 @@ std::string subscriberCounts(const std::set<std::string>& topics,
            std::to_string(it == nodes.end() ? 0 : it->second.size()) + " subscribers)";
   }
   return out;
+}
+
+void waitForOneSubscriber(const std::set<std::string>& topics,
+                          const std::function<bool()>& keep_going) {
+  using Clock = std::chrono::steady_clock;
+  auto last_log = Clock::now();
+  while (!topics.empty() && keep_going()) {
+    const auto nodes = subscriberNodes();
+    const auto common = commonSubscribers(topics, nodes);
+    if (!common.empty()) {
+      ROS_INFO_STREAM("simulator: " << *common.begin() << " subscribes to the " << topics.size()
+                                    << " topics waited for, starting");
+      return;
+    }
+    if (Clock::now() - last_log > std::chrono::seconds(5)) {
+      ROS_INFO_STREAM("simulator: waiting for one node to subscribe to "
+                      << subscriberCounts(topics, nodes));
+      last_log = Clock::now();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+void waitForPublishers(sim::Lockstep lockstep, const std::vector<ros::Subscriber>& subs,
+                       const std::function<bool()>& keep_going) {
+  using Clock = std::chrono::steady_clock;
+  auto last_log = Clock::now();
+  while (keep_going()) {
+    std::vector<bool> has(subs.size());
+    for (std::size_t i = 0; i < subs.size(); ++i) has[i] = subs[i].getNumPublishers() > 0;
+    const sim::Lockstep::Start s = lockstep.start(has, sim::SharedLockstep::wallNow());
+    std::string missing;
+    for (std::size_t i : s.missing)
+      missing += (missing.empty() ? "" : ", ") + lockstep.channels()[i].topic;
+    if (s.timed_out) {
+      ROS_WARN(
+          "simulator: no publisher of %s after %.0f s of wall time: starting without them (the "
+          "lockstep waits for each once it has arrived)",
+          missing.c_str(), lockstep.startTimeout());
+      return;
+    }
+    if (s.go) {
+      ROS_INFO("simulator: every topic of the lockstep has a publisher, starting");
+      return;
+    }
+    if (Clock::now() - last_log > std::chrono::seconds(5)) {
+      ROS_INFO("simulator: waiting for a publisher of %s (lockstep)", missing.c_str());
+      last_log = Clock::now();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 }  // namespace sim_ros

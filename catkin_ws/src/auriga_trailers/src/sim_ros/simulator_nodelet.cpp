@@ -101,8 +101,6 @@ class SimulatorNodelet : public nodelet::Nodelet {
   }
 
  private:
-  using Clock = std::chrono::steady_clock;
-
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
@@ -245,10 +243,13 @@ class SimulatorNodelet : public nodelet::Nodelet {
 
   void run() {
     const auto& p = sim_->params();
+    auto keep_going = [this] { return running_ && ros::ok(); };
     setPhase("waiting for subscribers");
-    waitForSubscribers();
-    setPhase("waiting for publishers");
-    waitForPublishers();
+    sim_ros::waitForOneSubscriber(wait_for_, keep_going);
+    if (lockstep_) {
+      setPhase("waiting for publishers");
+      sim_ros::waitForPublishers(lockstep_->snapshot(), sync_subs_, keep_going);
+    }
     setPhase("running");
     sim::Pacer pacer(p.simulation.real_time_factor);
     pacer.start(sim_->time(), sim::SharedLockstep::wallNow());
@@ -330,61 +331,6 @@ class SimulatorNodelet : public nodelet::Nodelet {
     stopped_ = true;
     setPhase("stopped");
     if (standalone) ros::requestShutdown();
-  }
-
-  /// ~wait_for_subscribers: blocks until one node subscribes to every listed topic (a recorder:
-  /// another subscriber of some of them, e.g. robot_state_publisher of /hitch_angles, does not
-  /// count), or ROS shuts down.
-  void waitForSubscribers() {
-    auto last_log = Clock::now();
-    while (!wait_for_.empty() && running_ && ros::ok()) {
-      const auto nodes = sim_ros::subscriberNodes();
-      const auto common = sim_ros::commonSubscribers(wait_for_, nodes);
-      if (!common.empty()) {
-        NODELET_INFO_STREAM("simulator: " << *common.begin() << " subscribes to the "
-                                          << wait_for_.size() << " topics waited for, starting");
-        return;
-      }
-      if (Clock::now() - last_log > std::chrono::seconds(5)) {
-        NODELET_INFO_STREAM("simulator: waiting for one node to subscribe to "
-                            << sim_ros::subscriberCounts(wait_for_, nodes));
-        last_log = Clock::now();
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  }
-
-  /// Lockstep: before the first step, every topic of it has a publisher (its node is loaded), or
-  /// ~start_timeout has passed (then it says which are missing and starts all the same).
-  void waitForPublishers() {
-    if (!lockstep_) return;
-    sim::Lockstep start = lockstep_->snapshot();  // the start wait's own state machine
-    auto last_log = Clock::now();
-    while (running_ && ros::ok()) {
-      std::vector<bool> has(sync_subs_.size());
-      for (std::size_t i = 0; i < sync_subs_.size(); ++i)
-        has[i] = sync_subs_[i].getNumPublishers() > 0;
-      const sim::Lockstep::Start s = start.start(has, sim::SharedLockstep::wallNow());
-      std::string missing;
-      for (std::size_t i : s.missing)
-        missing += (missing.empty() ? "" : ", ") + start.channels()[i].topic;
-      if (s.go && !s.timed_out) {
-        NODELET_INFO("simulator: every topic of the lockstep has a publisher, starting");
-        return;
-      }
-      if (s.timed_out) {
-        NODELET_WARN(
-            "simulator: no publisher of %s after %.0f s of wall time: starting without them "
-            "(the lockstep waits for each once it has arrived)",
-            missing.c_str(), params_.start_timeout);
-        return;
-      }
-      if (Clock::now() - last_log > std::chrono::seconds(5)) {
-        NODELET_INFO("simulator: waiting for a publisher of %s (lockstep)", missing.c_str());
-        last_log = Clock::now();
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
   }
 
   // --- outputs -----------------------------------------------------------------------------------
