@@ -57,6 +57,21 @@ odom_prior_weight: 0.1                # [-] weight of the odometry prior in the 
 odom_sigma_trans_min: 0.0005          # [m] floor per increment               (1e-6..1) [0.0005]
 odom_sigma_rot_min: 0.02              # [deg] floor per increment             (1e-6..10) [0.02]
 
+# --- the vehicle's physical bounds on the motion priors ------------------------------------------------
+# A prior taken from time (odometry silent: a constant velocity of the last poses times the time since
+# the previous scan) never moves the pose further than the vehicle can: its speed, yaw rate and change
+# of speed are bounded. The defaults are the Auriga tractor's, derived from config/vehicles/*.yaml
+# (test_laser_odom_core checks that they agree): max_speed = tractor.max_track_speed, max_yaw_rate =
+# 2 max_track_speed / track_width, max_acceleration = max_track_speed / motor_time_constant.
+# vehicle_file, when set, derives the three from that file instead (laser_odom reads the file itself,
+# without a build dependency on auriga_trailers); laser_odom.launch's vehicle_file argument sets it.
+vehicle_file: ""                      # path of a vehicle YAML, "" = the three values below   [""]
+max_speed: 1.0                        # [m/s] top speed                         (0.01..50) [1.0]
+max_yaw_rate: 208.35                  # [deg/s] top yaw rate                  (1..3600) [208.35]
+max_acceleration: 10.0                # [m/s^2] top acceleration               (0.01..100) [10]
+min_prior_dt: 0.1                     # [s] a velocity only from poses this far apart (0.001..10) [0.1]
+                                      #     (stamps of a burst, 1 ms apart, say nothing about the speed)
+
 # --- the paper's pose record ------------------------------------------------------------------------
 record_period: 0.27                   # [s] /recorded_pose period           (0.001..3600) [0.27]
 
@@ -72,5 +87,9 @@ max_scan_wait: 0.5                    # [s] a scan waits this long for odometry 
 # ODOM_ONLY, a pose per odometry message (dead reckoning on the last matched pose, map->odom held);
 # no odometry for longer than odom_timeout (once a scan has waited max_scan_wait) -> ICP_ONLY, scans
 # matched with a constant-velocity prior. See catkin_ws/src/laser_odom/README.md, "Sensor faults".
+# Each sensor is judged against its own rate: its timeout is max(X_timeout, outage_periods x its typical
+# interval), the typical interval being the 90th percentile of its last 50 intervals (bursts and one
+# long gap do not move it; a laser at 5 Hz with gaps up to 0.9 s gets a timeout above 0.9 s).
 scan_timeout: 0.5                     # [s] no scan for longer: odometry only (0.02..10) [0.5]
 odom_timeout: 0.5                     # [s] no odometry for longer: scan matching alone (0.02..10) [0.5]
+outage_periods: 3.0                   # [-] timeout in the sensor's typical intervals, at least (1..100) [3]

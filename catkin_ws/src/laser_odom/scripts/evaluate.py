@@ -1,14 +1,18 @@
 #!/usr/bin/python3
-"""Absolute pose error (APE) of a TUM trajectory against ground truth.
+"""Absolute and relative pose errors (APE, RPE) of a TUM trajectory against a reference.
 
-  evaluate.py EST.txt --gt GT.txt                   ground truth as a TUM file
+  evaluate.py EST.txt --gt GT.txt                   reference as a TUM file
   evaluate.py EST.txt --gt-bag IN.bag [--gt-topic /ground_truth/base_link]
   options: --max-dt 0.02 (association [s]), --align (SE(2) Umeyama fit; off by default because
-           map is the start pose for both), --name label, --json
+           map is the start pose for both), --rpe 1,5 (RPE over these distances [m]),
+           --name label, --json
 
-Each estimated pose is paired with the ground truth interpolated at its time (linear in position,
-shortest arc in heading) when a ground-truth sample lies within --max-dt of it. Prints the RMSE,
-mean and max of the translation error [m] and of the heading error [deg].
+Each estimated pose is paired with the reference interpolated at its time (linear in position,
+shortest arc in heading) when a reference sample lies within --max-dt of it. Prints the RMSE,
+mean and max of the translation error [m] and of the heading error [deg]; with --rpe, for each
+distance d the RMSE of the relative pose error over every pair of associated poses (i, j), j the
+first pose at least d [m] after i along the reference path (as evo_rpe --delta d --delta_unit m);
+and the largest step between consecutive estimated poses (with its time and time step).
 """
 import argparse
 import json
@@ -62,8 +66,8 @@ def associate(est, gt, max_dt):
     tg, xg, yg, ag = gt
     order = np.argsort(tg)
     tg, xg, yg, ag = tg[order], xg[order], yg[order], np.unwrap(ag[order])
-    idx = np.searchsorted(tg, te)
-    ok = (idx > 0) & (idx < len(tg))
+    idx = np.searchsorted(tg, te, side='right')
+    ok = (te >= tg[0]) & (te <= tg[-1])
     i1 = np.clip(idx, 1, len(tg) - 1)
     i0 = i1 - 1
     gap = np.minimum(np.abs(te - tg[i0]), np.abs(tg[i1] - te))
@@ -91,6 +95,44 @@ def align_se2(e, g):
     return out
 
 
+def rpe(e, g, delta):
+    """RMSE of the relative translation [m] and heading [deg] errors over `delta` [m] of path."""
+    seg = np.hypot(np.diff(g[:, 0]), np.diff(g[:, 1]))
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    et, ea = [], []
+    for i in range(len(g)):
+        j = int(np.searchsorted(s, s[i] + delta))
+        if j >= len(g):
+            break
+
+        def rel(p, a, b):
+            c, sn = math.cos(p[a, 2]), math.sin(p[a, 2])
+            dx, dy = p[b, 0] - p[a, 0], p[b, 1] - p[a, 1]
+            return np.array([c * dx + sn * dy, -sn * dx + c * dy, p[b, 2] - p[a, 2]])
+        re_, rg = rel(e, i, j), rel(g, i, j)
+        # error = rg^-1 * re_ (translation in the reference's frame at j)
+        c, sn = math.cos(rg[2]), math.sin(rg[2])
+        dx, dy = re_[0] - rg[0], re_[1] - rg[1]
+        et.append(math.hypot(c * dx + sn * dy, -sn * dx + c * dy))
+        ea.append(abs(math.degrees(wrap(re_[2] - rg[2]))))
+    if not et:
+        return None
+    et, ea = np.array(et), np.array(ea)
+    return {'pairs': int(len(et)), 'trans_rmse_m': float(np.sqrt(np.mean(et ** 2))),
+            'trans_max_m': float(et.max()), 'yaw_rmse_deg': float(np.sqrt(np.mean(ea ** 2))),
+            'yaw_max_deg': float(ea.max())}
+
+
+def largest_step(est):
+    t, x, y, _ = est
+    if len(t) < 2:
+        return {'max_step_m': 0.0, 'max_step_t': float(t[0]), 'max_step_dt': 0.0}
+    d = np.hypot(np.diff(x), np.diff(y))
+    k = int(np.argmax(d))
+    return {'max_step_m': float(d[k]), 'max_step_t': float(t[k + 1]),
+            'max_step_dt': float(t[k + 1] - t[k])}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument('estimate')
@@ -99,6 +141,7 @@ def main():
     ap.add_argument('--gt-topic', default='/ground_truth/base_link')
     ap.add_argument('--max-dt', type=float, default=0.02)
     ap.add_argument('--align', action='store_true')
+    ap.add_argument('--rpe', default='', help='comma-separated distances [m], e.g. 1,5')
     ap.add_argument('--name', default=None)
     ap.add_argument('--json', action='store_true')
     a = ap.parse_args()
@@ -123,6 +166,11 @@ def main():
         'yaw_rmse_deg': float(np.sqrt(np.mean(da ** 2))),
         'yaw_max_deg': float(da.max()),
     }
+    res.update(largest_step(est))
+    for d in [float(v) for v in a.rpe.split(',') if v.strip()]:
+        r = rpe(e, g, d)
+        if r:
+            res['rpe_%gm' % d] = r
     if a.json:
         print(json.dumps(res))
     else:
@@ -130,6 +178,13 @@ def main():
               'heading RMSE %.3f deg (max %.3f)'
               % (res['name'], res['poses'], res['trans_rmse_m'], res['trans_mean_m'],
                  res['trans_max_m'], res['yaw_rmse_deg'], res['yaw_max_deg']))
+        for k in sorted(k for k in res if k.startswith('rpe_')):
+            r = res[k]
+            print('%-28s RPE over %s: translation RMSE %.4f m (max %.4f), heading RMSE %.3f deg '
+                  '(max %.3f), %d pairs' % ('', k[4:], r['trans_rmse_m'], r['trans_max_m'],
+                                           r['yaw_rmse_deg'], r['yaw_max_deg'], r['pairs']))
+        print('%-28s largest step between consecutive poses %.4f m (at t=%.3f s, %.4f s after '
+              'the previous pose)' % ('', res['max_step_m'], res['max_step_t'], res['max_step_dt']))
 
 
 if __name__ == '__main__':

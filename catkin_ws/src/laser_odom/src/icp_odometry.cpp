@@ -27,6 +27,86 @@ const char* toString(MatchStatus s) {
   return "UNKNOWN";
 }
 
+bool boundMotion(const IcpOdometryParams& p, double dt, Pose2D& d) {
+  const double t = std::max(dt, 0.0);
+  const double max_trans = p.max_speed * t, max_rot = p.max_yaw_rate * t;
+  bool bounded = false;
+  const double n = d.norm();
+  if (n > max_trans) {
+    const double k = n > 0.0 ? max_trans / n : 0.0;
+    d.x *= k;
+    d.y *= k;
+    bounded = true;
+  }
+  if (std::abs(d.yaw) > max_rot) {
+    d.yaw = std::copysign(max_rot, d.yaw);
+    bounded = true;
+  }
+  return bounded;
+}
+
+void VelocityEstimator::add(double t, const Pose2D& pose) {
+  if (!std::isfinite(t) || (!poses_.empty() && t <= poses_.back().first)) return;
+  poses_.emplace_back(t, pose);
+  // keep the poses of the window and, before them, the newest one older than the window
+  const double keep = std::max(window_, p_.min_prior_dt);
+  while (poses_.size() > 2 && poses_[1].first <= t - keep) poses_.pop_front();
+  // the reference: the oldest pose of the window, or the newest one at least min_prior_dt older
+  const std::pair<double, Pose2D>* ref = nullptr;
+  for (const auto& q : poses_)
+    if (q.first >= t - window_) {
+      ref = &q;
+      break;
+    }
+  if (!ref || t - ref->first < p_.min_prior_dt) {
+    ref = nullptr;
+    for (auto it = poses_.rbegin(); it != poses_.rend(); ++it)
+      if (it->first <= t - p_.min_prior_dt) {
+        ref = &*it;
+        break;
+      }
+  }
+  if (!ref) return;  // no pair far enough apart: the previous estimate stands
+  const double span = t - ref->first;
+  const Pose2D d = between(ref->second, pose);
+  Velocity v;
+  v.vx = d.x / span;
+  v.vy = d.y / span;
+  v.w = d.yaw / span;
+  v.stamp = t;
+  v.valid = true;
+  if (v_.valid && t > v_.stamp) {  // the change since the previous estimate: max_acceleration
+    const double max_dv = p_.max_acceleration * (t - v_.stamp);
+    const double dvx = v.vx - v_.vx, dvy = v.vy - v_.vy, dv = std::hypot(dvx, dvy);
+    if (dv > max_dv) {
+      v.vx = v_.vx + dvx * max_dv / dv;
+      v.vy = v_.vy + dvy * max_dv / dv;
+      v.bounded = true;
+    }
+  }
+  const double speed = std::hypot(v.vx, v.vy);
+  if (speed > p_.max_speed) {
+    v.vx *= p_.max_speed / speed;
+    v.vy *= p_.max_speed / speed;
+    v.bounded = true;
+  }
+  if (std::abs(v.w) > p_.max_yaw_rate) {
+    v.w = std::copysign(p_.max_yaw_rate, v.w);
+    v.bounded = true;
+  }
+  v_ = v;
+}
+
+Pose2D VelocityEstimator::increment(double dt) const {
+  if (!v_.valid || !(dt > 0.0)) return Pose2D();
+  return Pose2D(v_.vx * dt, v_.vy * dt, v_.w * dt);
+}
+
+void VelocityEstimator::clear() {
+  poses_.clear();
+  v_ = Velocity();
+}
+
 void scanToPoints(const mrpt::obs::CObservation2DRangeScan& scan, int decimation,
                   double min_point_distance, ScanPoints& out) {
   out.spacing.clear();
@@ -247,7 +327,19 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
   }
 
   // the motion since the previous scan: odometry's, or the caller's prior when odometry is silent
-  const Pose2D d_odom = prior ? prior->increment : between(last_odom_, odom);
+  // (bounded by what the vehicle can do in the time since the previous scan)
+  Pose2D d_odom = prior ? prior->increment : between(last_odom_, odom);
+  std::string bound_note;
+  if (prior && !prior->measured) {
+    const Pose2D asked = d_odom;
+    if (boundMotion(params_, stamp - last_.stamp, d_odom)) {
+      std::ostringstream os;
+      os << "motion prior of " << asked.norm() << " m / " << asked.yaw * 180.0 / M_PI << " deg in "
+         << stamp - last_.stamp << " s bounded to max_speed " << params_.max_speed
+         << " m/s, max_yaw_rate " << params_.max_yaw_rate * 180.0 / M_PI << " deg/s";
+      bound_note = os.str();
+    }
+  }
   const Eigen::Matrix3d q = odomIncrementCovariance(d_odom) * (prior ? prior->cov_inflation : 1.0);
   e.odometry_prior = !prior;
   const Pose2D x_pred = rel_ * d_odom;
@@ -337,6 +429,7 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
     e.status = MatchStatus::kFallback;
     e.detail = reason;
   }
+  if (!bound_note.empty()) e.detail += (e.detail.empty() ? "" : "; ") + bound_note;
   rel_ = x;
   rel_cov_ = cov;
   last_odom_ = odom;

@@ -1,8 +1,9 @@
 // offline: runs the laser odometry core over a bag or a CARMEN log as fast as it can.
 //   offline --bag IN.bag [--scan /scan --odom /odom] --out-tum OUT.txt [--out-bag OUT.bag]
 //           [--params config/laser_odom.yaml]
-//   offline --carmen FILE.log [--no-return-range 81.0] --out-tum OUT.txt [--out-bag OUT.bag]
-//           [--odom-tum ODOM.txt]
+//   offline --carmen FILE.log [--no-return-range 81.0] [--carmen-fov DEG] --out-tum OUT.txt
+//           [--out-bag OUT.bag] [--odom-tum ODOM.txt]
+//   both: [--vehicle config/vehicles/X.yaml] (max_speed, max_yaw_rate, max_acceleration from it)
 // TUM lines: "t x y z qx qy qz qw" of base_link in map. Progress bar on stderr.
 #include <ros/time.h>
 #include <rosbag/bag.h>
@@ -13,6 +14,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -28,10 +30,17 @@ namespace {
 using laser_odom::Pose2D;
 
 void usage() {
-  std::cerr << "usage: offline --bag IN.bag [--scan /scan] [--odom /odom] --out-tum OUT.txt\n"
-               "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n"
-               "       offline --carmen FILE.log [--no-return-range 81.0] --out-tum OUT.txt\n"
-               "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n";
+  std::cerr
+      << "usage: offline --bag IN.bag [--scan /scan] [--odom /odom] --out-tum OUT.txt\n"
+         "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n"
+         "       offline --carmen FILE.log [--no-return-range 81.0] [--carmen-fov DEG]\n"
+         "               --out-tum OUT.txt [--out-bag OUT.bag] [--params FILE.yaml]\n"
+         "               [--odom-tum ODOM.txt]\n"
+         "  --carmen-fov DEG: the field of view of the FLASER readings when the log's PARAM\n"
+         "               lines do not give it and the beam count is not CARMEN's 180/181/360/361\n"
+         "  --vehicle FILE: the vehicle file (config/vehicles/*.yaml) that gives max_speed,\n"
+         "               max_yaw_rate and max_acceleration (instead of the parameters)\n"
+         "  --diag FILE:  one line of match diagnostics per scan\n";
 }
 
 class Progress {
@@ -146,16 +155,19 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
   for (const auto& o : lo.flush()) out.write(o);
   progress.finish();
   std::cerr << "offline: " << out.scans << " scans processed, " << lo.dropped()
-            << " dropped (no odometry), " << refused << " messages refused, "
-            << lo.core().keyframes() << " keyframes\n";
+            << " dropped (no odometry), " << refused << " messages refused, " << lo.stamp_glitches()
+            << " dropped as clock glitches, " << lo.core().keyframes() << " keyframes\n";
   return 0;
 }
 
-int runCarmen(const std::string& in, double no_return, const laser_odom::IcpOdometryParams& params,
-              Outputs& out) {
-  const auto log = laser_odom::readCarmenLog(in);
+int runCarmen(const std::string& in, double no_return, const laser_odom::CarmenOptions& options,
+              const laser_odom::IcpOdometryParams& params, Outputs& out) {
+  const auto log = laser_odom::readCarmenLog(in, options);
   std::cerr << "offline: " << log.scans.size() << " FLASER scans (" << log.out_of_order
-            << " out of time order, sorted; " << log.duplicates << " duplicate stamps dropped)\n";
+            << " out of time order, by up to " << log.max_backstep << " s: sorted; "
+            << log.duplicates << " duplicate stamps dropped); " << log.geometry.beams
+            << " readings over " << log.geometry.aperture() * 180.0 / M_PI << " deg from "
+            << log.geometry.start_angle * 180.0 / M_PI << " deg (" << log.geometry.source << ")\n";
   laser_odom::AdapterParams ap;
   laser_odom::LaserOdomRos lo(params, ap);  // for the messages and the 270 ms record
   laser_odom::IcpOdometry core(params);
@@ -164,7 +176,7 @@ int runCarmen(const std::string& in, double no_return, const laser_odom::IcpOdom
   size_t done = 0;
   for (const auto& s : log.scans) {
     progress.update(++done);
-    laser_odom::toObservation(s, no_return, obs);
+    laser_odom::toObservation(s, log.geometry, log.laser_pose, no_return, obs);
     out.write(lo.makeOutputs(core.process(s.stamp, obs, s.odom)));
   }
   progress.finish();
@@ -183,9 +195,10 @@ int main(int argc, char** argv) {
       usage();
       return 0;
     }
-    static const std::set<std::string> keys{
-        "--bag",      "--carmen",          "--scan", "--odom", "--out-tum", "--out-bag", "--params",
-        "--odom-tum", "--no-return-range", "--diag"};
+    static const std::set<std::string> keys{"--bag",    "--carmen",     "--scan",
+                                            "--odom",   "--out-tum",    "--out-bag",
+                                            "--params", "--odom-tum",   "--no-return-range",
+                                            "--diag",   "--carmen-fov", "--vehicle"};
     if (!keys.count(k) || i + 1 >= argc) {
       std::cerr << "offline: unknown option or missing value: " << k << "\n";
       usage();
@@ -207,6 +220,18 @@ int main(int argc, char** argv) {
       laser_odom::AdapterParams file_adapter;
       laser_odom::loadParamsYaml(a["--params"], params, file_adapter);
     }
+    if (a.count("--vehicle")) {
+      params.vehicle_file = a["--vehicle"];
+      params.vehicle_bounds = laser_odom::applyVehicleFile(params.vehicle_file, params);
+      laser_odom::validateOrThrow(params);
+    }
+    if (!params.vehicle_bounds.empty())
+      std::cerr << "offline: from " << params.vehicle_file << ": " << params.vehicle_bounds << "\n";
+    laser_odom::CarmenOptions carmen;
+    if (a.count("--carmen-fov")) {
+      if (!a.count("--carmen")) throw std::runtime_error("--carmen-fov needs --carmen");
+      carmen.fov = std::stod(a["--carmen-fov"]) * M_PI / 180.0;
+    }
     Outputs out;
     out.tum.open(a["--out-tum"]);
     if (!out.tum) throw std::runtime_error("cannot write " + a["--out-tum"]);
@@ -219,7 +244,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     int rc = a.count("--bag")
                  ? runBag(a["--bag"], a["--scan"], a["--odom"], params, out)
-                 : runCarmen(a["--carmen"], std::stod(a["--no-return-range"]), params, out);
+                 : runCarmen(a["--carmen"], std::stod(a["--no-return-range"]), carmen, params, out);
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "offline: " << secs << " s wall (" << (out.scans ? 1e3 * secs / out.scans : 0.0)

@@ -86,6 +86,14 @@ const std::vector<ParamSpec>& paramSpecs() {
        "odometry translation noise floor per increment"},
       {"odom_sigma_rot_min", "deg", kDeg, 1e-6, 10.0, &P::odom_sigma_rot_min,
        "odometry rotation noise floor per increment"},
+      {"max_speed", "m/s", 1, 0.01, 50.0, &P::max_speed,
+       "the vehicle's top speed (bounds the motion priors)"},
+      {"max_yaw_rate", "deg/s", kDeg, 1.0, 3600.0, &P::max_yaw_rate,
+       "the vehicle's top yaw rate (bounds the motion priors)"},
+      {"max_acceleration", "m/s^2", 1, 0.01, 100.0, &P::max_acceleration,
+       "the vehicle's top acceleration (bounds the change of the motion priors)"},
+      {"min_prior_dt", "s", 1, 0.001, 10.0, &P::min_prior_dt,
+       "a velocity only from poses at least this far apart in time"},
       {"record_period", "s", 1, 0.001, 3600.0, &P::record_period, "period of /recorded_pose"},
   };
   return specs;
@@ -93,9 +101,9 @@ const std::vector<ParamSpec>& paramSpecs() {
 
 const std::vector<std::string>& adapterKeys() {
   static const std::vector<std::string> keys{
-      "map_frame",     "odom_frame",          "base_frame",
-      "publish_tf",    "transform_tolerance", "odom_buffer_duration",
-      "max_scan_wait", "scan_timeout",        "odom_timeout"};
+      "map_frame",           "odom_frame",           "base_frame",    "publish_tf",
+      "transform_tolerance", "odom_buffer_duration", "max_scan_wait", "scan_timeout",
+      "odom_timeout",        "outage_periods"};
   return keys;
 }
 
@@ -133,7 +141,7 @@ void validateOrThrow(const IcpOdometryParams& p) {
 
 IcpOdometryParams loadParams(const ParamSource& src) {
   IcpOdometryParams p;
-  std::set<std::string> known{"icp_algorithm"};
+  std::set<std::string> known{"icp_algorithm", "vehicle_file"};
   for (const auto& k : adapterKeys()) known.insert(k);
   for (const auto& s : paramSpecs()) {
     known.insert(s.key);
@@ -155,13 +163,68 @@ IcpOdometryParams loadParams(const ParamSource& src) {
   }
   std::string text;
   if (src.text("icp_algorithm", text)) p.icp_algorithm = text;
+  if (src.text("vehicle_file", text)) p.vehicle_file = text;
   if (src.keys)
     for (const auto& k : src.keys())
       if (!known.count(k))
         throw ParamError("laser_odom parameter '" + k +
                          "' is unknown (misspelt?); see config/laser_odom.yaml for the keys");
   validateOrThrow(p);
+  if (!p.vehicle_file.empty()) {
+    p.vehicle_bounds = applyVehicleFile(p.vehicle_file, p);
+    validateOrThrow(p);
+  }
   return p;
+}
+
+std::string applyVehicleFile(const std::string& path, IcpOdometryParams& p) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const std::exception& e) {
+    throw ParamError("laser_odom parameter 'vehicle_file' = '" + path +
+                     "': cannot read it: " + e.what());
+  }
+  const YAML::Node tr = root.IsMap() ? root["tractor"] : YAML::Node();
+  if (!tr || !tr.IsMap())
+    throw ParamError("laser_odom parameter 'vehicle_file' = '" + path +
+                     "' has no 'tractor' section (a vehicle file of config/vehicles)");
+  auto number = [&](const char* key, double& v) {
+    if (!tr[key]) return false;
+    try {
+      v = tr[key].as<double>();
+    } catch (const std::exception&) {
+      throw ParamError(path + ": tractor." + key + " = '" + tr[key].Scalar() + "' is not a number");
+    }
+    return true;
+  };
+  double speed = 0.0, width = 0.0, tau = 0.0, curvature = 0.0;
+  if (!number("max_track_speed", speed) || !(speed > 0.0) || !std::isfinite(speed))
+    throw ParamError(path +
+                     ": tractor.max_track_speed is missing or not > 0 m/s: laser_odom "
+                     "needs the vehicle's top speed");
+  std::ostringstream os;
+  p.max_speed = speed;
+  os << "max_speed " << speed << " m/s (tractor.max_track_speed)";
+  std::string type;
+  if (tr["type"] && tr["type"].IsScalar()) type = tr["type"].Scalar();
+  if (type == "ackermann") {
+    if (number("max_curvature", curvature) && curvature > 0.0 && std::isfinite(curvature)) {
+      p.max_yaw_rate = speed * curvature;
+      os << "; max_yaw_rate " << p.max_yaw_rate / kDeg
+         << " deg/s (max_track_speed x tractor.max_curvature)";
+    }
+  } else if (number("track_width", width) && width > 0.0 && std::isfinite(width)) {
+    p.max_yaw_rate = 2.0 * speed / width;
+    os << "; max_yaw_rate " << p.max_yaw_rate / kDeg
+       << " deg/s (2 max_track_speed / tractor.track_width)";
+  }
+  if (number("motor_time_constant", tau) && tau > 0.0 && std::isfinite(tau)) {
+    p.max_acceleration = speed / tau;
+    os << "; max_acceleration " << p.max_acceleration
+       << " m/s^2 (max_track_speed / tractor.motor_time_constant)";
+  }
+  return os.str();
 }
 
 IcpOdometryParams loadParamsYaml(const std::string& path) {
@@ -210,6 +273,8 @@ IcpOdometryParams loadParamsYaml(const std::string& path) {
 std::string describe(const IcpOdometryParams& p) {
   std::ostringstream os;
   os << "icp_algorithm: " << p.icp_algorithm << "\n";
+  if (!p.vehicle_file.empty())
+    os << "vehicle_file: " << p.vehicle_file << " (" << p.vehicle_bounds << ")\n";
   for (const auto& s : paramSpecs())
     os << s.key << ": " << yamlValue(p, s) << " " << s.unit << "\n";
   return os.str();

@@ -30,8 +30,8 @@ bool OdomBuffer::at(double t, Pose2D& out, double* gap) const {
     else
       hi = mid;
   }
-  if (lo == 0) {
-    out = buf_.front().second;
+  if (lo == 0 || buf_[lo].first == t) {  // a pose's own time: nothing interpolated
+    out = buf_[lo].second;
     return true;
   }
   const auto& a = buf_[lo - 1];
@@ -39,6 +39,40 @@ bool OdomBuffer::at(double t, Pose2D& out, double* gap) const {
   out = interpolate(a.second, b.second, (t - a.first) / (b.first - a.first));
   if (gap) *gap = b.first - a.first;
   return true;
+}
+
+void OdomBuffer::dropNewerThan(double t) {
+  while (!buf_.empty() && buf_.back().first > t) buf_.pop_back();
+}
+
+void SensorPeriod::add(double t) {
+  if (!std::isfinite(t) || (!stamps_.empty() && !(t > stamps_.back()))) return;
+  stamps_.push_back(t);
+  while (stamps_.size() > window_ + 1) stamps_.pop_front();
+  update();
+}
+
+void SensorPeriod::dropNewerThan(double t) {
+  while (!stamps_.empty() && stamps_.back() > t) stamps_.pop_back();
+  update();
+}
+
+void SensorPeriod::update() {
+  if (stamps_.size() < 2) {
+    typical_ = 0.0;
+    return;
+  }
+  std::vector<double> v;
+  v.reserve(stamps_.size() - 1);
+  for (size_t i = 1; i < stamps_.size(); ++i) v.push_back(stamps_[i] - stamps_[i - 1]);
+  const auto k = static_cast<size_t>(0.9 * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  typical_ = v[k];
+}
+
+void SensorPeriod::clear() {
+  stamps_.clear();
+  typical_ = 0.0;
 }
 
 bool OdomBuffer::before(double t, Pose2D& out) const {

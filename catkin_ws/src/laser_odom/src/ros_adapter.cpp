@@ -8,6 +8,7 @@
 #include <tf2/utils.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <set>
@@ -17,6 +18,8 @@ namespace laser_odom {
 namespace {
 /// [s] the constant-velocity prior (ICP_ONLY) is the mean motion of the outputs of this window
 constexpr double kVelocityWindow = 0.25;
+/// accepted scan stamps kept for the laser's silence (ODOM_ONLY)
+constexpr size_t kScanStampsKept = 256;
 
 std::string seconds(double s) {
   std::ostringstream os;
@@ -48,6 +51,12 @@ std::vector<std::string> validate(const AdapterParams& p) {
   range("max_scan_wait", p.max_scan_wait, 0.0, 10.0);
   range("scan_timeout", p.scan_timeout, 0.02, 10.0);
   range("odom_timeout", p.odom_timeout, 0.02, 10.0);
+  if (!std::isfinite(p.outage_periods) || p.outage_periods < 1.0 || p.outage_periods > 100.0) {
+    std::ostringstream os;
+    os << "laser_odom parameter 'outage_periods' = " << p.outage_periods
+       << " is out of the allowed range [1, 100] (a sensor's timeout in its typical intervals)";
+    e.push_back(os.str());
+  }
   if (p.map_frame == p.odom_frame || p.odom_frame == p.base_frame || p.map_frame == p.base_frame)
     e.push_back("laser_odom parameters 'map_frame', 'odom_frame', 'base_frame' must differ");
   return e;
@@ -69,6 +78,7 @@ AdapterParams loadAdapterParams(const ParamSource& src) {
   get_double("max_scan_wait", adapter.max_scan_wait);
   get_double("scan_timeout", adapter.scan_timeout);
   get_double("odom_timeout", adapter.odom_timeout);
+  get_double("outage_periods", adapter.outage_periods);
   const auto errors = validate(adapter);
   if (!errors.empty()) {
     std::string msg;
@@ -226,7 +236,8 @@ LaserOdomRos::LaserOdomRos(const IcpOdometryParams& core, const AdapterParams& a
       params_(adapter),
       core_(core),
       odom_(adapter.odom_buffer_duration),
-      recorder_(core.record_period) {
+      recorder_(core.record_period),
+      velocity_(core, kVelocityWindow) {
   const auto errors = validate(adapter);
   if (!errors.empty()) throw ParamError(errors.front());
 }
@@ -237,27 +248,95 @@ std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg) {
   const double qn = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "odometry has a non-unit orientation";
   const Pose2D p = toPose2D(msg.pose.pose);
+  if (!std::isfinite(t) || !p.vec().allFinite()) return "odometry has a non-finite stamp or pose";
   const bool had = !odom_.empty();
   const double newest = odom_.newest();
-  if (!odom_.add(t, p))
+  const double timeout = odomTimeout();
+  if (had && !(t > newest)) {
+    // older than the newest: late (refused), or the newest was a clock's glitch, which
+    // kGlitchVotes messages stamped more than a timeout before it reveal
+    if (newest - t > timeout && ++odom_contradicted_ >= kGlitchVotes) {
+      odom_.dropNewerThan(t);
+      odom_period_.dropNewerThan(t);
+      ++stamp_glitches_;
+      odom_contradicted_ = 0;
+      const double before = odom_.newest();
+      if (odom_.add(t, p)) {
+        odom_period_.add(t);
+        return "";
+      }
+      return "odometry at t=" + std::to_string(t) +
+             " s is not newer than t=" + std::to_string(before) + " s";
+    }
     return "odometry at t=" + std::to_string(t) +
-           " s is not finite or not newer than t=" + std::to_string(newest) + " s";
-  if (had && t - newest > params_.odom_timeout) odom_gap_ = t - newest;
+           " s is not newer than t=" + std::to_string(newest) + " s";
+  }
+  if (!odom_.add(t, p)) return "odometry at t=" + std::to_string(t) + " s refused";
+  odom_contradicted_ = 0;
+  odom_period_.add(t);
+  if (had && t - newest > timeout) odom_gap_ = t - newest;
   return "";
+}
+
+double LaserOdomRos::scanTimeout() const {
+  return scan_period_.timeout(params_.scan_timeout, params_.outage_periods);
+}
+
+double LaserOdomRos::odomTimeout() const {
+  return odom_period_.timeout(params_.odom_timeout, params_.outage_periods);
+}
+
+double LaserOdomRos::newestQueued() const {
+  for (auto it = scans_.rbegin(); it != scans_.rend(); ++it)
+    if (it->contradicted == 0) return it->stamp;
+  return scans_.empty() ? -1e300 : scans_.front().stamp;
+}
+
+double LaserOdomRos::newestScanAtOrBefore(double t) const {
+  const auto it = std::upper_bound(scan_stamps_.begin(), scan_stamps_.end(), t);
+  return it == scan_stamps_.begin() ? -1e300 : *std::prev(it);
 }
 
 std::string LaserOdomRos::addScan(const sensor_msgs::LaserScan& msg,
                                   const mrpt::poses::CPose3D& laser_in_base) {
   Pending p;
   p.stamp = msg.header.stamp.toSec();
-  if (!scans_.empty() && p.stamp <= scans_.back().stamp)
-    return "scan is not newer than the last one";
+  if (!std::isfinite(p.stamp)) return "scan has a non-finite stamp";
   if (core_.initialised() && p.stamp <= core_.last().stamp)
-    return "scan is not newer than the last processed one";
+    return "scan at t=" + std::to_string(p.stamp) +
+           " s is not newer than the last processed one (t=" + std::to_string(core_.last().stamp) +
+           " s)";
+  for (const auto& q : scans_)
+    if (q.stamp == p.stamp)
+      return "scan at t=" + std::to_string(p.stamp) + " s repeats a waiting scan's stamp";
   const std::string err = convertScan(msg, laser_in_base, p.obs);
   if (!err.empty()) return err;
-  newest_scan_ = std::max(newest_scan_, p.stamp);
-  scans_.push_back(std::move(p));
+  // queued scans stamped more than a timeout after this later one: a clock's glitch, once
+  // kGlitchVotes later scans say so
+  const double timeout = scanTimeout();
+  bool dropped_glitch = false;
+  for (auto it = scans_.begin(); it != scans_.end();) {
+    if (it->stamp > p.stamp + timeout && ++it->contradicted >= kGlitchVotes) {
+      it = scans_.erase(it);
+      ++stamp_glitches_;
+      dropped_glitch = true;
+    } else {
+      ++it;
+    }
+  }
+  if (dropped_glitch) {
+    const double keep = scans_.empty() ? p.stamp : std::max(p.stamp, newestQueued());
+    while (!scan_stamps_.empty() && scan_stamps_.back() > keep) scan_stamps_.pop_back();
+    scan_period_.dropNewerThan(keep);
+  }
+  // in time order: a late scan takes its place before the newer waiting ones
+  const auto pos = std::upper_bound(scans_.begin(), scans_.end(), p.stamp,
+                                    [](double t, const Pending& q) { return t < q.stamp; });
+  const double stamp = p.stamp;
+  scans_.insert(pos, std::move(p));
+  scan_stamps_.insert(std::upper_bound(scan_stamps_.begin(), scan_stamps_.end(), stamp), stamp);
+  while (scan_stamps_.size() > kScanStampsKept) scan_stamps_.pop_front();
+  scan_period_.add(stamp);  // (a late scan, older than the newest, adds no interval)
   return "";
 }
 
@@ -267,22 +346,25 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   Pose2D odom;
   double gap = 0.0;
   const bool covered = odom_.at(s.stamp, odom, &gap);
-  // Matched without odometry (ICP_ONLY): a scan inside a gap of odometry longer than
-  // odom_timeout (interpolating across it would be a guess), or newer than odometry silent for
-  // longer than odom_timeout once it has waited max_scan_wait for it (late odometry, e.g. a
-  // recorder's burst, is still waited for as before) or once ICP_ONLY has begun.
-  const bool waited_out = scans_.back().stamp - s.stamp > params_.max_scan_wait;
-  const double silence = covered ? gap : scans_.back().stamp - odom_.newest();
+  // Matched without odometry (ICP_ONLY): a scan inside a gap of odometry longer than its
+  // timeout (interpolating across it would be a guess; a scan at an odometry pose's own time is
+  // in no gap), or newer than odometry silent for longer than its timeout once it has waited
+  // max_scan_wait for it (late odometry, e.g. a recorder's burst, is still waited for as before)
+  // or once ICP_ONLY has begun. Scans that later ones contradict (a clock's glitch) do not count.
+  const double newest = newestQueued();
+  const bool waited_out = newest - s.stamp > params_.max_scan_wait;
+  const double silence = covered ? gap : newest - odom_.newest();
+  const double timeout = odomTimeout();
   const bool silent =
-      core_.initialised() && !odom_.empty() && silence > params_.odom_timeout &&
+      core_.initialised() && !odom_.empty() && silence > timeout &&
       (covered || (s.stamp > odom_.newest() && (waited_out || mode_ == SensorMode::kIcpOnly)));
   if (covered && !silent) {
     const double since = core_.initialised() ? s.stamp - core_.last().stamp : 0.0;
     std::optional<MotionPrior> prior;
     if (reanchor_ && odom_ref_)  // scans stopped as odometry came back: odometry from there
-      prior = MotionPrior{between(*odom_ref_, odom), 1.0};
+      prior = MotionPrior{between(*odom_ref_, odom), 1.0, true};
     else if (reanchor_)  // the core's odometry reference is from before the silence
-      prior = MotionPrior{constantVelocity(since), core_params_.fallback_cov_inflation};
+      prior = MotionPrior{velocity_.increment(since), core_params_.fallback_cov_inflation, false};
     const Estimate e = core_.process(s.stamp, s.obs, odom, prior);
     if (mode_ == SensorMode::kOdomOnly)
       notice_ = "scans back after " + seconds(since) + " s" +
@@ -299,13 +381,13 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   if (silent) {
     Pose2D last_odom;  // the odometry reference: the last pose before the silence
     if (!odom_.before(s.stamp, last_odom)) last_odom = core_.last().odom;
-    const MotionPrior prior{constantVelocity(s.stamp - core_.last().stamp),
-                            core_params_.fallback_cov_inflation};
+    const MotionPrior prior{velocity_.increment(s.stamp - core_.last().stamp),
+                            core_params_.fallback_cov_inflation, false};
     const Estimate e = core_.process(s.stamp, s.obs, last_odom, prior);
     if (mode_ != SensorMode::kIcpOnly) {
       mode_ = SensorMode::kIcpOnly;
-      mode_detail_ = "no odometry for " + seconds(silence) +
-                     " s: scan matching alone (constant-velocity prior)";
+      mode_detail_ = "no odometry for " + seconds(silence) + " s (timeout " + seconds(timeout) +
+                     " s): scan matching alone (constant-velocity prior)";
     }
     reanchor_ = true;
     odom_ref_.reset();
@@ -334,10 +416,14 @@ std::vector<ScanOutputs> LaserOdomRos::processReady() {
 void LaserOdomRos::deadReckon(std::vector<ScanOutputs>& out) {
   if (!core_.initialised() || odom_.empty()) return;
   if (mode_ != SensorMode::kOdomOnly) {
-    const double silence = odom_.newest() - newest_scan_;
-    if (!(silence > params_.scan_timeout)) return;
+    // the laser's silence up to the newest odometry (a scan stamped ahead of all odometry is no
+    // sign of the laser at that time: it may be a clock's glitch)
+    const double silence = odom_.newest() - newestScanAtOrBefore(odom_.newest());
+    const double timeout = scanTimeout();
+    if (!(silence > timeout)) return;
     mode_ = SensorMode::kOdomOnly;
-    mode_detail_ = "no scan for " + seconds(silence) + " s: odometry only";
+    mode_detail_ = "no scan for " + seconds(std::min(silence, 1e9)) + " s (timeout " +
+                   seconds(timeout) + " s): odometry only";
   }
   const Estimate& anchor = core_.last();
   if (reanchor_ && !odom_ref_) {
@@ -362,15 +448,6 @@ void LaserOdomRos::deadReckon(std::vector<ScanOutputs>& out) {
   }
 }
 
-Pose2D LaserOdomRos::constantVelocity(double dt) const {
-  if (recent_.size() < 2 || !(dt > 0.0)) return Pose2D();
-  const double span = recent_.back().first - recent_.front().first;
-  if (!(span > 1e-6)) return Pose2D();
-  const Pose2D d = between(recent_.front().second, recent_.back().second);
-  const double k = dt / span;
-  return Pose2D(d.x * k, d.y * k, d.yaw * k);
-}
-
 void LaserOdomRos::emit(const Estimate& e, std::vector<ScanOutputs>& out) {
   // a scan that arrived after outputs made from odometry alone with later stamps (ODOM_ONLY)
   // updates the core only: the outputs stay in time order
@@ -388,6 +465,7 @@ std::vector<ScanOutputs> LaserOdomRos::flush() {
 ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
   ScanOutputs o;
   o.estimate = e;
+  velocity_.add(e.stamp, e.pose);
   const ros::Time stamp(e.stamp);
   o.odom.header.stamp = stamp;
   o.odom.header.frame_id = params_.map_frame;
@@ -401,12 +479,13 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
   if (prev_ && e.stamp > prev_->stamp) {
     // twist of base_link from the odometry increment: the laser corrects the pose, and
     // differentiating its sub-millimetre corrections at 75 Hz would only add noise; without
-    // odometry (ICP_ONLY), the mean of the poses' motion over kVelocityWindow
+    // odometry (ICP_ONLY), the bounded velocity of the poses (VelocityEstimator)
     Pose2D d = between(prev_->odom, e.odom);  // in the previous base frame
     double dt = e.stamp - prev_->stamp;
     if (!e.odometry_prior || !prev_->odometry_prior) {
-      d = between(recent_.front().second, e.pose);
-      dt = e.stamp - recent_.front().first;
+      const Velocity& v = velocity_.velocity();
+      dt = std::max(dt, core_params_.min_prior_dt);
+      d = Pose2D(v.vx * dt, v.vy * dt, v.w * dt);
     }
     o.odom.twist.twist.linear.x = d.x / dt;
     o.odom.twist.twist.linear.y = d.y / dt;
@@ -441,6 +520,10 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
   if (!e.detail.empty()) o.status += ": " + e.detail;
   if (!e.odometry_prior && mode_ == SensorMode::kIcpOnly) {
     o.status = "ICP_ONLY: " + mode_detail_ + (e.status == MatchStatus::kOk ? "" : "; " + o.status);
+    if (velocity_.velocity().bounded)
+      o.status +=
+          "; the poses moved faster than max_speed/max_yaw_rate/max_acceleration allow: "
+          "the prior is bounded";
     state = e.status == MatchStatus::kOk ? "ICP_ONLY" : "ICP_ONLY+" + state;
   } else if (!notice_.empty()) {  // the first output after a sensor came back
     o.status = state + ": " + notice_ + (e.detail.empty() ? "" : "; " + e.detail);
@@ -451,9 +534,6 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
   o.status_changed = state != last_status_;
   last_status_ = state;
   prev_ = e;
-  recent_.emplace_back(e.stamp, e.pose);
-  while (recent_.size() > 2 && recent_.front().first < e.stamp - kVelocityWindow)
-    recent_.pop_front();
   return o;
 }
 }  // namespace laser_odom

@@ -23,7 +23,7 @@ size_t occupiedCells(const laser_odom::CarmenLog& log, const std::vector<laser_o
   std::set<std::pair<long, long>> cells;
   mrpt::obs::CObservation2DRangeScan obs;
   for (size_t k = 0; k < log.scans.size(); ++k) {
-    laser_odom::toObservation(log.scans[k], 81.0, obs);
+    laser_odom::toObservation(log.scans[k], log.geometry, log.laser_pose, 81.0, obs);
     laser_odom::ScanPoints pts;
     laser_odom::scanToPoints(obs, 1, 0.0, pts);
     const auto& xs = pts.map.getPointsBufferRef_x();
@@ -49,13 +49,15 @@ TEST(Carmen, MalformedLinesAreReportedWithTheirLineNumber) {
   }
   std::ofstream(f) << "FLASER 3 1.0 2.0 81.83 0 0 0 1 2 0.5 5.0 host 7.0\n"
                       "FLASER 3 1.0 2.0 3.0 0 0 0 1 2 0.4 4.0 host 6.0\n";
-  const auto log = laser_odom::readCarmenLog(f);
+  laser_odom::CarmenOptions three_beams;  // 3 readings: CARMEN has no convention, say it
+  three_beams.fov = M_PI / 2;
+  const auto log = laser_odom::readCarmenLog(f, three_beams);
   ASSERT_EQ(log.scans.size(), 2u);
   EXPECT_EQ(log.out_of_order, 1);
   EXPECT_DOUBLE_EQ(log.scans[0].stamp, 6.0);  // sorted by the logger's time
   EXPECT_DOUBLE_EQ(log.scans[1].odom.x, 1.0);
   mrpt::obs::CObservation2DRangeScan obs;
-  laser_odom::toObservation(log.scans[1], 81.0, obs);
+  laser_odom::toObservation(log.scans[1], log.geometry, log.laser_pose, 81.0, obs);
   EXPECT_FALSE(obs.getScanRangeValidity(2));  // at the maximum: no return
   EXPECT_TRUE(obs.getScanRangeValidity(0));
   EXPECT_THROW(laser_odom::readCarmenLog("/nonexistent.log"), laser_odom::CarmenError);
@@ -73,7 +75,7 @@ TEST(Carmen, RealIntelLabSliceGivesAConsistentMap) {
   int ok = 0;
   const laser_odom::Pose2D odom0 = log.scans.front().odom;
   for (const auto& s : log.scans) {
-    laser_odom::toObservation(s, 81.0, obs);
+    laser_odom::toObservation(s, log.geometry, log.laser_pose, 81.0, obs);
     const auto e = lo.process(s.stamp, obs, s.odom);
     ok += e.status == laser_odom::MatchStatus::kOk ||
           e.status == laser_odom::MatchStatus::kDegenerate;

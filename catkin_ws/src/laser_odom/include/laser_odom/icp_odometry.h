@@ -9,6 +9,7 @@
 #include <mrpt/slam/CICP.h>
 
 #include <Eigen/Core>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,47 @@ struct Estimate {
 struct MotionPrior {
   Pose2D increment;            ///< T_prev_base: base_link now in base_link at the previous scan
   double cov_inflation{10.0};  ///< [-] factor on odomIncrementCovariance(increment)
+  /// true: a measured odometry increment (the odometry reference was re-anchored), which says
+  /// how far the vehicle moved whatever the stamps say; false: taken from time (a velocity times
+  /// the time since the previous scan), bounded by the vehicle's max_speed and max_yaw_rate
+  bool measured{false};
+};
+
+/// Scales `d`, a motion over `dt` [s], down to what the vehicle can do in that time: its
+/// translation to max_speed x dt, its rotation to max_yaw_rate x dt (each keeping its direction).
+/// Returns true when it had to (d was not physical).
+bool boundMotion(const IcpOdometryParams& p, double dt, Pose2D& d);
+
+/// A velocity (vx, vy [m/s] in the robot frame, w [rad/s]) estimated from poses, bounded by the
+/// vehicle: see VelocityEstimator.
+struct Velocity {
+  double vx{0.0}, vy{0.0}, w{0.0};
+  double stamp{0.0};    ///< [s] of the newest pose it comes from
+  bool valid{false};    ///< false until two poses at least min_prior_dt apart were seen
+  bool bounded{false};  ///< the poses' own motion exceeded max_speed/max_yaw_rate/acceleration
+};
+
+/// The constant-velocity model of the motion priors: the mean motion of the poses of the last
+/// `window` seconds, taken only from two poses at least min_prior_dt apart (the newest pose and the
+/// oldest one in the window, or the newest one at least min_prior_dt older when the window holds
+/// none that old: a burst of stamps 1 ms apart says nothing about the speed), its change since the
+/// previous estimate bounded by max_acceleration, its speed by max_speed, its yaw rate by
+/// max_yaw_rate. Without such a pair the previous estimate is kept.
+class VelocityEstimator {
+ public:
+  VelocityEstimator(const IcpOdometryParams& p, double window) : p_(p), window_(window) {}
+  /// A pose at `t` [s] (in time order; older or equal stamps are ignored).
+  void add(double t, const Pose2D& pose);
+  const Velocity& velocity() const { return v_; }
+  /// The motion over `dt` [s] at the current velocity (zero while it is not valid).
+  Pose2D increment(double dt) const;
+  void clear();
+
+ private:
+  IcpOdometryParams p_;
+  double window_;
+  std::deque<std::pair<double, Pose2D>> poses_;
+  Velocity v_;
 };
 
 /// Points of a scan in the robot frame, in beam order, with unit normals where available.

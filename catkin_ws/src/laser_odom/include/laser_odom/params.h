@@ -21,8 +21,12 @@ class ParamError : public std::runtime_error {
 struct IcpOdometryParams {
   // --- MRPT CICP (mrpt::slam::CICP::TConfigParams) -------------------------------------------
   std::string icp_algorithm{"classic"};  ///< "classic" (icpClassic) or "lm" (Levenberg-Marquardt)
-  int icp_max_iterations{40};            ///< [-] per alignment
-  double icp_threshold_dist{0.5};        ///< [m] initial correspondence distance
+  /// a vehicle file (config/vehicles/*.yaml) that sets max_speed, max_yaw_rate and
+  /// max_acceleration (applyVehicleFile); empty: the values of the parameters
+  std::string vehicle_file;
+  std::string vehicle_bounds;  ///< what the vehicle file set (filled by loadParams, for the log)
+  int icp_max_iterations{40};  ///< [-] per alignment
+  double icp_threshold_dist{0.5};  ///< [m] initial correspondence distance
   double icp_threshold_ang{0.15 * M_PI /
                            180.0};           ///< [rad] growth of the distance threshold with range
   double icp_alfa{0.5};                      ///< [-] threshold shrink factor at each convergence
@@ -68,10 +72,33 @@ struct IcpOdometryParams {
   double odom_prior_weight{0.1};  ///< [-] weight of the odometry prior in the refinement (0..1)
   double odom_sigma_trans_min{0.0005};             ///< [m] floor per increment
   double odom_sigma_rot_min{0.02 * M_PI / 180.0};  ///< [rad] floor per increment
+  // --- the vehicle's physical bounds on the motion priors ---------------------------------------
+  // A prior taken from time (a constant velocity times the time since the previous scan, when
+  // odometry is silent) never moves the pose further than the vehicle can move. The defaults are
+  // the Auriga tractor's (config/vehicles/*.yaml; `vehicle_file` derives them from such a file).
+  double max_speed{1.0};  ///< [m/s] top speed (tractor.max_track_speed)
+  double max_yaw_rate{2.0 * 1.0 /
+                      0.55};  ///< [rad/s] top yaw rate (2 max_track_speed / track_width)
+  double max_acceleration{
+      10.0};  ///< [m/s^2] top acceleration (max_track_speed / motor_time_constant)
+  /// [s] a velocity is taken only from two poses at least this far apart in time (the stamps of a
+  /// burst, 1 ms apart, say nothing about the speed); the shortest time over which a step is
+  /// judged against the bounds (stamp jitter)
+  double min_prior_dt{0.1};
   // --- pose record
   // --------------------------------------------------------------------------------
   double record_period{0.27};  ///< [s] period of /recorded_pose (the paper's 270 ms)
 };
+
+/// The physical bounds of a vehicle file (config/vehicles/*.yaml, read with yaml-cpp; laser_odom
+/// does not depend on the package that owns the format): max_speed = tractor.max_track_speed,
+/// max_yaw_rate = 2 max_track_speed / track_width (differential: the tracks at full speed in
+/// opposite directions) or max_track_speed x max_curvature (ackermann), max_acceleration =
+/// max_track_speed / motor_time_constant (a first-order speed response: its steepest slope, at
+/// the start of a full step). Keys that are absent or zero leave the value of `p` as it is.
+/// Returns what was set, one line per value ("max_speed 1 m/s (tractor.max_track_speed)").
+/// Throws ParamError naming the file and the key when the file is unreadable or a value invalid.
+std::string applyVehicleFile(const std::string& path, IcpOdometryParams& p);
 
 /// One row of the parameter table. `scale` converts the YAML value to SI (deg -> rad).
 struct ParamSpec {
@@ -83,7 +110,8 @@ struct ParamSpec {
   const char* doc;
 };
 
-/// The table (every numeric parameter). The string parameter is `icp_algorithm`.
+/// The table (every numeric parameter). The string parameters are `icp_algorithm` and
+/// `vehicle_file`.
 const std::vector<ParamSpec>& paramSpecs();
 
 /// Problems of `p` as messages naming parameter, value and range; empty when valid.

@@ -2,6 +2,7 @@
 // and the fixed-period pose record (the paper's pose every 270 ms). Time in double seconds.
 #pragma once
 
+#include <algorithm>
 #include <deque>
 #include <utility>
 #include <vector>
@@ -20,7 +21,7 @@ class OdomBuffer {
   bool add(double t, const Pose2D& pose);
 
   /// T_odom_base at `t` [s]; false when `t` is outside [oldest, newest]. `gap` [s], when given,
-  /// receives the time between the two poses interpolated (0 at the oldest pose).
+  /// receives the time between the two poses interpolated (0 when `t` is a pose's own time).
   bool at(double t, Pose2D& out, double* gap = nullptr) const;
 
   /// The newest pose at or before `t` [s]; false when there is none.
@@ -28,6 +29,9 @@ class OdomBuffer {
 
   /// The poses newer than `t` [s], oldest first.
   std::vector<std::pair<double, Pose2D>> after(double t) const;
+
+  /// Drops the poses newer than `t` [s] (stamps found to be a clock's glitch).
+  void dropNewerThan(double t);
 
   bool empty() const { return buf_.empty(); }
   double newest() const { return buf_.empty() ? -1e300 : buf_.back().first; }
@@ -37,6 +41,30 @@ class OdomBuffer {
  private:
   double duration_;
   std::deque<std::pair<double, Pose2D>> buf_;
+};
+
+/// The intervals between the stamps of a sensor's last messages: outage detection relative to the
+/// sensor's own rate. The typical interval is the 90th percentile of the last `window` intervals:
+/// bursts (intervals near 0) and a single long gap do not move it, a sensor whose messages come
+/// irregularly gets a timeout above its usual longest silences.
+class SensorPeriod {
+ public:
+  explicit SensorPeriod(size_t window = 50) : window_(window) {}
+  /// A message stamped `t` [s] (in time order; older or equal stamps are ignored).
+  void add(double t);
+  /// Forgets the stamps newer than `t` [s] (found to be a clock's glitch).
+  void dropNewerThan(double t);
+  /// [s] the 90th percentile of the last intervals; 0 before the second message.
+  double typical() const { return typical_; }
+  /// [s] max(`floor`, `factor` x typical()): the silence after which the sensor counts as out.
+  double timeout(double floor, double factor) const { return std::max(floor, factor * typical_); }
+  void clear();
+
+ private:
+  void update();
+  size_t window_;
+  std::deque<double> stamps_;  ///< the last window + 1 stamps
+  double typical_{0.0};
 };
 
 /// A pose of the record.

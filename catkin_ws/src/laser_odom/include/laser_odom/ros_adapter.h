@@ -35,6 +35,9 @@ struct AdapterParams {
                              ///< odometry composed on the last scan's pose
   double odom_timeout{0.5};  ///< [s] no odometry for longer (the scans' time): ICP_ONLY, scans
                              ///< matched with a constant-velocity prior
+  /// [-] each sensor's timeout is at least this many of its own typical intervals (the 90th
+  /// percentile of its last 50): a sensor that comes irregularly or slowly is not taken for out
+  double outage_periods{3.0};
 };
 
 std::vector<std::string> validate(const AdapterParams& p);
@@ -92,22 +95,39 @@ class LaserOdomRos {
   /// back in time; "" when accepted.
   std::string addOdom(const nav_msgs::Odometry& msg);
   /// Queues a scan with the laser's mounting in base_link. Returns "" or why it was refused.
+  /// A scan older than a queued one (but newer than the last processed) takes its place in time
+  /// order; a repeated stamp is refused. Clock glitches: a queued scan stamped more than the
+  /// scan timeout after kGlitchVotes scans that came after it is dropped (counted in
+  /// stamp_glitches()); odometry the same way (addOdom).
   std::string addScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CPose3D& laser_in_base);
   /// Processes the queued scans that odometry covers; scans older than the odometry history or
   /// waiting longer than max_scan_wait are dropped (counted in dropped()).
-  /// Sensor faults, judged on the messages' stamps (simulated time or a bag's time alike):
-  /// - the newest odometry more than scan_timeout newer than the newest scan: ODOM_ONLY, one
-  ///   output per odometry pose from the last output on (dead reckoning on the last scan's pose;
-  ///   map -> odom held), until a scan is matched again ("OK: scans back after ...");
-  /// - the newest scan more than odom_timeout newer than the newest odometry, once the oldest
-  ///   waiting scan has waited max_scan_wait (or a scan inside a gap of odometry longer than
-  ///   odom_timeout): ICP_ONLY, scans matched with a constant-velocity prior as they come, until
-  ///   odometry covers a scan again ("OK: odometry back after ...").
+  /// Sensor faults, judged on the messages' stamps (simulated time or a bag's time alike), each
+  /// sensor against its own timeout (scanTimeout(), odomTimeout()):
+  /// - the newest odometry more than the scan timeout newer than the newest scan stamped before
+  ///   it: ODOM_ONLY, one output per odometry pose from the last output on (dead reckoning on the
+  ///   last scan's pose; map -> odom held), until a scan is matched again ("OK: scans back after
+  ///   ...");
+  /// - the newest scan more than the odometry timeout newer than the newest odometry, once the
+  ///   oldest waiting scan has waited max_scan_wait (or a scan inside a gap of odometry longer
+  ///   than that timeout; a scan at an odometry pose's own time is inside no gap): ICP_ONLY,
+  ///   scans matched with a constant-velocity prior (VelocityEstimator: bounded by the vehicle)
+  ///   as they come, until odometry covers a scan again ("OK: odometry back after ...").
   std::vector<ScanOutputs> processReady();
   /// Processes what is left (end of a bag); scans odometry does not cover are dropped.
   std::vector<ScanOutputs> flush();
 
   int dropped() const { return dropped_; }
+  /// Messages dropped as clock glitches (stamps far ahead of the messages that followed them).
+  int stamp_glitches() const { return stamp_glitches_; }
+  /// [s] the silence after which the laser counts as out: max(scan_timeout, outage_periods x
+  /// its typical interval).
+  double scanTimeout() const;
+  /// [s] the same for odometry: max(odom_timeout, outage_periods x its typical interval).
+  double odomTimeout() const;
+  /// Messages that must contradict a stamp (come after it, stamped more than the sensor's
+  /// timeout before it) before it is taken for a clock glitch.
+  static constexpr int kGlitchVotes = 3;
   SensorMode mode() const { return mode_; }
   const IcpOdometry& core() const { return core_; }
   const AdapterParams& params() const { return params_; }
@@ -119,9 +139,11 @@ class LaserOdomRos {
   bool processOne(bool final_flush, std::vector<ScanOutputs>& out);
   /// ODOM_ONLY: outputs for the odometry poses newer than the last output.
   void deadReckon(std::vector<ScanOutputs>& out);
-  /// Constant-velocity increment of base_link over `dt` [s], from the recent outputs.
-  Pose2D constantVelocity(double dt) const;
   void emit(const Estimate& e, std::vector<ScanOutputs>& out);
+  /// The newest queued scan's stamp, leaving out scans that later ones contradict.
+  double newestQueued() const;
+  /// [s] the stamp of the newest scan accepted at or before `t` (-1e300 if none).
+  double newestScanAtOrBefore(double t) const;
 
   IcpOdometryParams core_params_;
   AdapterParams params_;
@@ -131,6 +153,7 @@ class LaserOdomRos {
   struct Pending {
     double stamp;
     mrpt::obs::CObservation2DRangeScan obs;
+    int contradicted{0};  ///< scans that came after it stamped more than a timeout before it
   };
   std::deque<Pending> scans_;
   int dropped_{0};
@@ -139,10 +162,13 @@ class LaserOdomRos {
   SensorMode mode_{SensorMode::kNormal};
   std::string mode_detail_;         ///< why the mode ("no scan for 0.52 s: odometry only")
   std::string notice_;              ///< said with the next output ("scans back after 3.10 s: ...")
-  double newest_scan_{-1e300};      ///< [s] stamp of the newest accepted scan
-  double odom_gap_{0.0};            ///< [s] the last silence of odometry longer than odom_timeout
+  std::deque<double> scan_stamps_;  ///< [s] the stamps of the last accepted scans, in order
+  double odom_gap_{0.0};            ///< [s] the last silence of odometry longer than its timeout
   bool reanchor_{false};            ///< the core's odometry reference is stale (after ICP_ONLY)
   std::optional<Pose2D> odom_ref_;  ///< T_odom_base standing in for the last scan's, if reanchor_
-  std::deque<std::pair<double, Pose2D>> recent_;  ///< outputs of the last kVelocityWindow s
+  SensorPeriod scan_period_, odom_period_;
+  int odom_contradicted_{0};  ///< odometry messages stamped a timeout before the newest one
+  int stamp_glitches_{0};
+  VelocityEstimator velocity_;  ///< of the outputs: the constant-velocity prior, ICP_ONLY's twist
 };
 }  // namespace laser_odom
