@@ -46,7 +46,12 @@ target_link_libraries(laser_odom_node ${catkin_LIBRARIES})
 add_executable(offline src/offline_main.cpp)
 target_link_libraries(offline laser_odom_ros ${catkin_LIBRARIES})
 
+# CARMEN log -> bag (/scan, /odom, /tf, /tf_static), for rosbag play, RViz and the nodelet
+add_executable(carmen_to_bag src/carmen_to_bag.cpp)
+target_link_libraries(carmen_to_bag laser_odom_ros ${catkin_LIBRARIES})
+
 install(TARGETS laser_odom_core laser_odom_ros laser_odom_nodelet laser_odom_node offline
+  carmen_to_bag
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -82,7 +87,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_laser_odom_core test/test_core.cpp test/test_params.cpp
     test/test_recorder.cpp test/test_carmen.cpp test/test_ros_adapter.cpp
-    test/test_sensor_faults.cpp)
+    test/test_sensor_faults.cpp test/test_sensor_stamps.cpp)
   target_include_directories(test_laser_odom_core PRIVATE test)
   target_link_libraries(test_laser_odom_core laser_odom_ros)
   target_compile_definitions(test_laser_odom_core PRIVATE

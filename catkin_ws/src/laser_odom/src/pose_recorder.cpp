@@ -41,19 +41,10 @@ bool OdomBuffer::at(double t, Pose2D& out, double* gap) const {
   return true;
 }
 
-void OdomBuffer::dropNewerThan(double t) {
-  while (!buf_.empty() && buf_.back().first > t) buf_.pop_back();
-}
-
 void SensorPeriod::add(double t) {
   if (!std::isfinite(t) || (!stamps_.empty() && !(t > stamps_.back()))) return;
   stamps_.push_back(t);
   while (stamps_.size() > window_ + 1) stamps_.pop_front();
-  update();
-}
-
-void SensorPeriod::dropNewerThan(double t) {
-  while (!stamps_.empty() && stamps_.back() > t) stamps_.pop_back();
   update();
 }
 

@@ -249,33 +249,68 @@ std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg) {
   if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "odometry has a non-unit orientation";
   const Pose2D p = toPose2D(msg.pose.pose);
   if (!std::isfinite(t) || !p.vec().allFinite()) return "odometry has a non-finite stamp or pose";
+  if (odom_held_) {
+    if (t > odom_held_->first) {
+      confirmHeldOdom();  // the stream goes on after it
+    } else if (t > odom_.newest()) {
+      // stamped between the held pose and the one before it: the held stamp was a glitch
+      ++stamp_glitches_;
+      glitch_note_ = "odometry stamped t=" + seconds(odom_held_->first) +
+                     " s dropped: later odometry is stamped before it (a clock's glitch)";
+      odom_held_.reset();
+    } else {
+      return "odometry at t=" + std::to_string(t) +
+             " s is not newer than t=" + std::to_string(odom_.newest()) + " s";
+    }
+  }
+  if (!odom_.empty() && !(t > odom_.newest()))
+    return "odometry at t=" + std::to_string(t) +
+           " s is not newer than t=" + std::to_string(odom_.newest()) + " s";
+  if (aheadOfBoth(t, odom_.empty() ? std::nullopt : std::optional<double>(odom_.newest()),
+                  newestScanStamp(), odomTimeout())) {
+    odom_held_ = std::make_pair(t, p);  // until a later message confirms or contradicts it
+    return "";
+  }
+  addConfirmedOdom(t, p);
+  return "";
+}
+
+void LaserOdomRos::addConfirmedOdom(double t, const Pose2D& p) {
   const bool had = !odom_.empty();
   const double newest = odom_.newest();
   const double timeout = odomTimeout();
-  if (had && !(t > newest)) {
-    // older than the newest: late (refused), or the newest was a clock's glitch, which
-    // kGlitchVotes messages stamped more than a timeout before it reveal
-    if (newest - t > timeout && ++odom_contradicted_ >= kGlitchVotes) {
-      odom_.dropNewerThan(t);
-      odom_period_.dropNewerThan(t);
-      ++stamp_glitches_;
-      odom_contradicted_ = 0;
-      const double before = odom_.newest();
-      if (odom_.add(t, p)) {
-        odom_period_.add(t);
-        return "";
-      }
-      return "odometry at t=" + std::to_string(t) +
-             " s is not newer than t=" + std::to_string(before) + " s";
-    }
-    return "odometry at t=" + std::to_string(t) +
-           " s is not newer than t=" + std::to_string(newest) + " s";
-  }
-  if (!odom_.add(t, p)) return "odometry at t=" + std::to_string(t) + " s refused";
-  odom_contradicted_ = 0;
+  if (!odom_.add(t, p)) return;
   odom_period_.add(t);
   if (had && t - newest > timeout) odom_gap_ = t - newest;
-  return "";
+  // waiting scans stamped far ahead are confirmed by odometry of their time
+  const double scan_timeout = scanTimeout();
+  for (auto& s : scans_)
+    if (!s.confirmed && s.stamp <= t + scan_timeout) confirmScan(s);
+}
+
+void LaserOdomRos::confirmHeldOdom() {
+  if (!odom_held_) return;
+  const auto held = *odom_held_;
+  odom_held_.reset();
+  addConfirmedOdom(held.first, held.second);
+}
+
+void LaserOdomRos::confirmScan(Pending& s) {
+  s.confirmed = true;
+  scan_stamps_.insert(std::upper_bound(scan_stamps_.begin(), scan_stamps_.end(), s.stamp), s.stamp);
+  while (scan_stamps_.size() > kScanStampsKept) scan_stamps_.pop_front();
+  scan_period_.add(s.stamp);  // (a late scan, older than the newest, adds no interval)
+}
+
+bool LaserOdomRos::aheadOfBoth(double t, std::optional<double> own_previous,
+                               std::optional<double> other_newest, double timeout) const {
+  return own_previous && t - *own_previous > timeout &&
+         (!other_newest || t - *other_newest > timeout);
+}
+
+std::optional<double> LaserOdomRos::newestScanStamp() const {
+  if (scan_stamps_.empty()) return std::nullopt;
+  return scan_stamps_.back();
 }
 
 double LaserOdomRos::scanTimeout() const {
@@ -288,7 +323,7 @@ double LaserOdomRos::odomTimeout() const {
 
 double LaserOdomRos::newestQueued() const {
   for (auto it = scans_.rbegin(); it != scans_.rend(); ++it)
-    if (it->contradicted == 0) return it->stamp;
+    if (it->confirmed) return it->stamp;
   return scans_.empty() ? -1e300 : scans_.front().stamp;
 }
 
@@ -311,38 +346,39 @@ std::string LaserOdomRos::addScan(const sensor_msgs::LaserScan& msg,
       return "scan at t=" + std::to_string(p.stamp) + " s repeats a waiting scan's stamp";
   const std::string err = convertScan(msg, laser_in_base, p.obs);
   if (!err.empty()) return err;
-  // queued scans stamped more than a timeout after this later one: a clock's glitch, once
-  // kGlitchVotes later scans say so
-  const double timeout = scanTimeout();
-  bool dropped_glitch = false;
+  // a held odometry pose is confirmed by a scan of its time
+  if (odom_held_ && p.stamp >= odom_held_->first - odomTimeout()) confirmHeldOdom();
+  // waiting scans stamped far ahead: confirmed by a later scan stamped after them, dropped as a
+  // clock's glitch when a later scan is stamped before them
   for (auto it = scans_.begin(); it != scans_.end();) {
-    if (it->stamp > p.stamp + timeout && ++it->contradicted >= kGlitchVotes) {
-      it = scans_.erase(it);
-      ++stamp_glitches_;
-      dropped_glitch = true;
-    } else {
+    if (it->confirmed) {
       ++it;
+    } else if (p.stamp > it->stamp) {
+      confirmScan(*it);
+      ++it;
+    } else {
+      ++stamp_glitches_;
+      glitch_note_ = "scan stamped t=" + seconds(it->stamp) +
+                     " s dropped: a later scan is stamped before it (a clock's glitch)";
+      it = scans_.erase(it);
     }
   }
-  if (dropped_glitch) {
-    const double keep = scans_.empty() ? p.stamp : std::max(p.stamp, newestQueued());
-    while (!scan_stamps_.empty() && scan_stamps_.back() > keep) scan_stamps_.pop_back();
-    scan_period_.dropNewerThan(keep);
-  }
+  const std::optional<double> odom_newest =
+      odom_.empty() ? std::nullopt : std::optional<double>(odom_.newest());
+  const bool confirmed = !aheadOfBoth(p.stamp, newestScanStamp(), odom_newest, scanTimeout());
   // in time order: a late scan takes its place before the newer waiting ones
   const auto pos = std::upper_bound(scans_.begin(), scans_.end(), p.stamp,
                                     [](double t, const Pending& q) { return t < q.stamp; });
-  const double stamp = p.stamp;
-  scans_.insert(pos, std::move(p));
-  scan_stamps_.insert(std::upper_bound(scan_stamps_.begin(), scan_stamps_.end(), stamp), stamp);
-  while (scan_stamps_.size() > kScanStampsKept) scan_stamps_.pop_front();
-  scan_period_.add(stamp);  // (a late scan, older than the newest, adds no interval)
+  p.confirmed = false;
+  const auto it = scans_.insert(pos, std::move(p));
+  if (confirmed) confirmScan(*it);
   return "";
 }
 
 bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   if (scans_.empty()) return false;
   Pending& s = scans_.front();
+  if (!s.confirmed && !final_flush) return false;  // far ahead of both sensors: a glitch?
   Pose2D odom;
   double gap = 0.0;
   const bool covered = odom_.at(s.stamp, odom, &gap);

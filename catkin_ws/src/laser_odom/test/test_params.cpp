@@ -95,3 +95,69 @@ TEST(Params, YamlRefusesUnknownKeysNonIntegersAndNonNumbers) {
   EXPECT_EQ(p.icp_algorithm, "lm");
   std::remove(f.c_str());
 }
+
+TEST(VehicleBounds, TheDefaultsAreTheAurigaTractorsOfConfigVehicles) {
+  // max_speed, max_yaw_rate and max_acceleration come from the vehicle files without a build
+  // dependency on the package that owns them: the defaults (params.h and config/laser_odom.yaml)
+  // must be what those files give
+  const auto shipped = laser_odom::loadParamsYaml(std::string(CONFIG_DIR) + "/laser_odom.yaml");
+  for (const char* v : {"auriga_off_on", "auriga_off_off"}) {
+    IcpOdometryParams p;
+    const std::string file = std::string(CONFIG_DIR) + "/vehicles/" + v + ".yaml";
+    const std::string said = laser_odom::applyVehicleFile(file, p);
+    EXPECT_NE(said.find("tractor.max_track_speed"), std::string::npos) << said;
+    EXPECT_NE(said.find("tractor.track_width"), std::string::npos) << said;
+    EXPECT_NE(said.find("tractor.motor_time_constant"), std::string::npos) << said;
+    EXPECT_DOUBLE_EQ(p.max_speed, 1.0) << v;                   // max_track_speed 1.0 m/s
+    EXPECT_NEAR(p.max_yaw_rate, 2.0 * 1.0 / 0.55, 1e-9) << v;  // track_width 0.55 m
+    EXPECT_NEAR(p.max_acceleration, 1.0 / 0.10, 1e-9) << v;    // motor_time_constant 0.1 s
+    const IcpOdometryParams d;
+    EXPECT_DOUBLE_EQ(d.max_speed, p.max_speed) << v;
+    EXPECT_NEAR(d.max_yaw_rate, p.max_yaw_rate, 1e-9) << v;
+    EXPECT_DOUBLE_EQ(d.max_acceleration, p.max_acceleration) << v;
+    EXPECT_DOUBLE_EQ(shipped.max_speed, p.max_speed) << v;
+    EXPECT_NEAR(shipped.max_yaw_rate * 180.0 / M_PI, p.max_yaw_rate * 180.0 / M_PI, 0.01) << v;
+    EXPECT_DOUBLE_EQ(shipped.max_acceleration, p.max_acceleration) << v;
+  }
+}
+
+TEST(VehicleBounds, AVehicleFileSetsThemAndABadOneIsRefusedByName) {
+  const std::string fast = writeTemp(
+      "tractor:\n  type: differential\n  track_width: 0.5\n  max_track_speed: 2.0\n"
+      "  motor_time_constant: 0.5\n");
+  const std::string yaml = writeTemp("vehicle_file: " + fast + "\nmax_speed: 0.3\n");
+  const auto p = laser_odom::loadParamsYaml(yaml);
+  EXPECT_EQ(p.vehicle_file, fast);
+  EXPECT_DOUBLE_EQ(p.max_speed, 2.0);  // the vehicle file's, not the key's
+  EXPECT_NEAR(p.max_yaw_rate, 8.0, 1e-12);
+  EXPECT_NEAR(p.max_acceleration, 4.0, 1e-12);
+  EXPECT_NE(laser_odom::describe(p).find("vehicle_file: " + fast), std::string::npos);
+  const std::string car =
+      writeTemp("tractor:\n  type: ackermann\n  max_curvature: 0.25\n  max_track_speed: 4.0\n");
+  IcpOdometryParams q;
+  laser_odom::applyVehicleFile(car, q);
+  EXPECT_NEAR(q.max_yaw_rate, 1.0, 1e-12);     // 4 m/s x 0.25 1/m
+  EXPECT_DOUBLE_EQ(q.max_acceleration, 10.0);  // no motor_time_constant: the parameter's
+  auto refused = [](const std::string& text, const std::string& needle) {
+    const std::string f = writeTemp(text);
+    IcpOdometryParams r;
+    try {
+      laser_odom::applyVehicleFile(f, r);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ParamError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+    }
+    std::remove(f.c_str());
+  };
+  refused("name: x\n", "no 'tractor' section");
+  refused("tractor:\n  track_width: 0.5\n", "tractor.max_track_speed");
+  refused("tractor:\n  max_track_speed: fast\n", "tractor.max_track_speed");
+  refused("tractor:\n  max_track_speed: -1\n", "tractor.max_track_speed");
+  EXPECT_THROW(laser_odom::loadParamsYaml(writeTemp("vehicle_file: /nonexistent.yaml\n")),
+               ParamError);
+  // a vehicle faster than the allowed range of max_speed is refused by the range check
+  const std::string rocket = writeTemp("tractor:\n  max_track_speed: 80\n");
+  EXPECT_THROW(laser_odom::loadParamsYaml(writeTemp("vehicle_file: " + rocket + "\n")), ParamError);
+  for (const auto& f : {fast, yaml, car, rocket}) std::remove(f.c_str());
+}

@@ -30,9 +30,6 @@ class OdomBuffer {
   /// The poses newer than `t` [s], oldest first.
   std::vector<std::pair<double, Pose2D>> after(double t) const;
 
-  /// Drops the poses newer than `t` [s] (stamps found to be a clock's glitch).
-  void dropNewerThan(double t);
-
   bool empty() const { return buf_.empty(); }
   double newest() const { return buf_.empty() ? -1e300 : buf_.back().first; }
   double oldest() const { return buf_.empty() ? 1e300 : buf_.front().first; }
@@ -52,8 +49,6 @@ class SensorPeriod {
   explicit SensorPeriod(size_t window = 50) : window_(window) {}
   /// A message stamped `t` [s] (in time order; older or equal stamps are ignored).
   void add(double t);
-  /// Forgets the stamps newer than `t` [s] (found to be a clock's glitch).
-  void dropNewerThan(double t);
   /// [s] the 90th percentile of the last intervals; 0 before the second message.
   double typical() const { return typical_; }
   /// [s] max(`floor`, `factor` x typical()): the silence after which the sensor counts as out.

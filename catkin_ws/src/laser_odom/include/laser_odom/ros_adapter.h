@@ -96,9 +96,12 @@ class LaserOdomRos {
   std::string addOdom(const nav_msgs::Odometry& msg);
   /// Queues a scan with the laser's mounting in base_link. Returns "" or why it was refused.
   /// A scan older than a queued one (but newer than the last processed) takes its place in time
-  /// order; a repeated stamp is refused. Clock glitches: a queued scan stamped more than the
-  /// scan timeout after kGlitchVotes scans that came after it is dropped (counted in
-  /// stamp_glitches()); odometry the same way (addOdom).
+  /// order; a repeated stamp is refused. Clock glitches: a message stamped more than its sensor's
+  /// timeout after both its sensor's previous message and the other sensor's newest waits for
+  /// confirmation (a later message of its sensor stamped after it, or one of the other sensor
+  /// stamped within that timeout of it: the end of an outage); a later message of its sensor
+  /// stamped before it shows that its stamp was a glitch: it is dropped (stamp_glitches()).
+  /// Odometry the same way (addOdom).
   std::string addScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CPose3D& laser_in_base);
   /// Processes the queued scans that odometry covers; scans older than the odometry history or
   /// waiting longer than max_scan_wait are dropped (counted in dropped()).
@@ -125,9 +128,8 @@ class LaserOdomRos {
   double scanTimeout() const;
   /// [s] the same for odometry: max(odom_timeout, outage_periods x its typical interval).
   double odomTimeout() const;
-  /// Messages that must contradict a stamp (come after it, stamped more than the sensor's
-  /// timeout before it) before it is taken for a clock glitch.
-  static constexpr int kGlitchVotes = 3;
+  /// What the last clock glitch was ("" if none).
+  const std::string& glitch_note() const { return glitch_note_; }
   SensorMode mode() const { return mode_; }
   const IcpOdometry& core() const { return core_; }
   const AdapterParams& params() const { return params_; }
@@ -140,8 +142,17 @@ class LaserOdomRos {
   /// ODOM_ONLY: outputs for the odometry poses newer than the last output.
   void deadReckon(std::vector<ScanOutputs>& out);
   void emit(const Estimate& e, std::vector<ScanOutputs>& out);
-  /// The newest queued scan's stamp, leaving out scans that later ones contradict.
+  /// The newest confirmed queued scan's stamp.
   double newestQueued() const;
+  void addConfirmedOdom(double t, const Pose2D& p);
+  void confirmHeldOdom();
+  struct Pending;
+  void confirmScan(Pending& s);
+  /// `t` more than `timeout` after its sensor's previous stamp and the other sensor's newest.
+  bool aheadOfBoth(double t, std::optional<double> own_previous, std::optional<double> other_newest,
+                   double timeout) const;
+  /// The newest confirmed scan stamp.
+  std::optional<double> newestScanStamp() const;
   /// [s] the stamp of the newest scan accepted at or before `t` (-1e300 if none).
   double newestScanAtOrBefore(double t) const;
 
@@ -153,7 +164,7 @@ class LaserOdomRos {
   struct Pending {
     double stamp;
     mrpt::obs::CObservation2DRangeScan obs;
-    int contradicted{0};  ///< scans that came after it stamped more than a timeout before it
+    bool confirmed{true};  ///< false: stamped far ahead of both sensors, waiting (a glitch?)
   };
   std::deque<Pending> scans_;
   int dropped_{0};
@@ -167,8 +178,9 @@ class LaserOdomRos {
   bool reanchor_{false};            ///< the core's odometry reference is stale (after ICP_ONLY)
   std::optional<Pose2D> odom_ref_;  ///< T_odom_base standing in for the last scan's, if reanchor_
   SensorPeriod scan_period_, odom_period_;
-  int odom_contradicted_{0};  ///< odometry messages stamped a timeout before the newest one
+  std::optional<std::pair<double, Pose2D>> odom_held_;  ///< odometry waiting for confirmation
   int stamp_glitches_{0};
+  std::string glitch_note_;
   VelocityEstimator velocity_;  ///< of the outputs: the constant-velocity prior, ICP_ONLY's twist
 };
 }  // namespace laser_odom
