@@ -59,6 +59,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/evaluate.py scripts/plot_map.py
+  scripts/compare_carmen_paths.py test/play_carmen.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 set(LO_CONFIG_DIR ${PROJECT_SOURCE_DIR}/../../../config)
@@ -104,9 +105,10 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 
   catkin_add_gtest(test_offline test/test_offline.cpp)
-  add_dependencies(test_offline offline)
+  add_dependencies(test_offline offline carmen_to_bag)
   target_compile_definitions(test_offline PRIVATE
-    OFFLINE="$<TARGET_FILE:offline>" CONFIG_DIR="${LO_CONFIG_DIR}"
+    OFFLINE="$<TARGET_FILE:offline>" CARMEN_TO_BAG="$<TARGET_FILE:carmen_to_bag>"
+    CONFIG_DIR="${LO_CONFIG_DIR}"
     SHARED_DATA_DIR="${LO_SHARED_DATA_DIR}" FIXTURE_DIR="${LO_FIXTURE_DIR}"
     SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
@@ -116,6 +118,12 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/node_bag.test DEPENDENCIES test_nodelet_bag)
   add_rostest(test/sim_bag.test DEPENDENCIES test_nodelet_bag)
   add_rostest(test/bad_params.test DEPENDENCIES laser_odom_node laser_odom_nodelet)
+  # the real Intel slice as a bag (made at test time) through the live nodelet, 1x and 4x
+  add_rostest_gtest(test_carmen_bag test/carmen_bag.test test/test_carmen_bag.cpp)
+  target_link_libraries(test_carmen_bag laser_odom_core ${catkin_LIBRARIES})
+  target_compile_definitions(test_carmen_bag PRIVATE OFFLINE="$<TARGET_FILE:offline>")
+  add_dependencies(test_carmen_bag laser_odom_nodelet offline carmen_to_bag)
+  add_rostest(test/carmen_bag_4x.test DEPENDENCIES test_carmen_bag)
   # laser and odometry outages in auriga_trailers' simulator (not a declared test_depend: catkin
   # would then build the simulator with laser_odom alone; it is in the same workspace)
   add_rostest_gtest(test_sensor_outages test/sensor_outages.test test/test_sensor_outages.cpp)

@@ -67,6 +67,9 @@ void writeTum(std::ostream& os, double t, const Pose2D& p) {
 }
 
 struct Outputs {
+  /// when the input was open (after rosbag's index and plugins): the time per scan is measured
+  /// from here, so that the two paths compare their reading and processing of the data
+  std::chrono::steady_clock::time_point opened;
   std::ofstream tum, odom_tum;
   std::unique_ptr<rosbag::Bag> bag;
   std::map<std::string, int> status_counts;
@@ -110,10 +113,12 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
   laser_odom::LaserOdomRos lo(params, ap);
   rosbag::Bag bag;
   bag.open(in, rosbag::bagmode::Read);
-  // The laser's mounting: static TF (or /tf) base_link -> laser, read up front.
+  out.opened = std::chrono::steady_clock::now();
+  // The laser's mounting: static TF base_link -> laser, read up front; /tf too when a scan's
+  // frame is not in /tf_static.
   tf2::BufferCore tf(ros::Duration(3600.0));
-  {
-    rosbag::View tfv(bag, rosbag::TopicQuery(std::vector<std::string>{"/tf_static", "/tf"}));
+  auto read_tf = [&](const std::string& topic) {
+    rosbag::View tfv(bag, rosbag::TopicQuery(std::vector<std::string>{topic}));
     for (const auto& m : tfv) {
       auto msg = m.instantiate<tf2_msgs::TFMessage>();
       if (!msg) continue;
@@ -121,7 +126,9 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
         if (t.child_frame_id != ap.base_frame && t.child_frame_id != ap.odom_frame)
           tf.setTransform(t, "bag", true);  // mounting transforms treated as static
     }
-  }
+  };
+  read_tf("/tf_static");
+  bool read_dynamic_tf = false;
   rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{scan_topic, odom_topic}));
   if (view.size() == 0) {
     std::cerr << "offline: no messages on " << scan_topic << " or " << odom_topic << " in " << in
@@ -138,6 +145,11 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
     } else if (auto scan = m.instantiate<sensor_msgs::LaserScan>()) {
       auto it = mounts.find(scan->header.frame_id);
       if (it == mounts.end()) {
+        if (!read_dynamic_tf &&
+            !tf.canTransform(ap.base_frame, scan->header.frame_id, ros::Time(0))) {
+          read_tf("/tf");
+          read_dynamic_tf = true;
+        }
         try {
           const auto t = tf.lookupTransform(ap.base_frame, scan->header.frame_id, ros::Time(0));
           it = mounts.emplace(scan->header.frame_id, laser_odom::toCPose3D(t.transform)).first;
@@ -162,6 +174,7 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
 
 int runCarmen(const std::string& in, double no_return, const laser_odom::CarmenOptions& options,
               const laser_odom::IcpOdometryParams& params, Outputs& out) {
+  out.opened = std::chrono::steady_clock::now();
   const auto log = laser_odom::readCarmenLog(in, options);
   std::cerr << "offline: " << log.scans.size() << " FLASER scans (" << log.out_of_order
             << " out of time order, by up to " << log.max_backstep << " s: sorted; "
@@ -242,13 +255,15 @@ int main(int argc, char** argv) {
       out.bag->open(a["--out-bag"], rosbag::bagmode::Write);
     }
     const auto t0 = std::chrono::steady_clock::now();
+    out.opened = t0;
     int rc = a.count("--bag")
                  ? runBag(a["--bag"], a["--scan"], a["--odom"], params, out)
                  : runCarmen(a["--carmen"], std::stod(a["--no-return-range"]), carmen, params, out);
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << "offline: " << secs << " s wall (" << (out.scans ? 1e3 * secs / out.scans : 0.0)
-              << " ms per scan); status counts:";
+    const auto t1 = std::chrono::steady_clock::now();
+    const double secs = std::chrono::duration<double>(t1 - out.opened).count();
+    const double opening = std::chrono::duration<double>(out.opened - t0).count();
+    std::cerr << "offline: " << secs << " s wall after " << opening << " s opening the input ("
+              << (out.scans ? 1e3 * secs / out.scans : 0.0) << " ms per scan); status counts:";
     for (const auto& kv : out.status_counts) std::cerr << " " << kv.first << "=" << kv.second;
     std::cerr << "\n";
     if (out.bag) out.bag->close();

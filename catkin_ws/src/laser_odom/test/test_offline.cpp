@@ -2,10 +2,14 @@
 // the CARMEN log through `offline`, then scripts/evaluate.py on its TUM output.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <string>
+#include <vector>
 
 namespace {
 std::string run(const std::string& cmd, int& rc) {
@@ -95,6 +99,74 @@ TEST(Offline, CarmenLogRunsAndBadInputIsRefused) {
   EXPECT_NE(rc, 0);
   run(std::string(OFFLINE) + " --bogus 1", rc);
   EXPECT_NE(rc, 0);
+}
+
+namespace {
+struct Tum {
+  double t, x, y, yaw;
+};
+std::vector<Tum> readTum(const std::string& f) {
+  std::vector<Tum> out;
+  std::ifstream in(f);
+  double t, x, y, z, qx, qy, qz, qw;
+  while (in >> t >> x >> y >> z >> qx >> qy >> qz >> qw)
+    out.push_back({t, x, y, 2.0 * std::atan2(qz, qw)});
+  return out;
+}
+}  // namespace
+
+TEST(Offline, CarmenLogAsABagGivesTheCarmenPathsTrajectory) {
+  // the real slice written into a bag by carmen_to_bag, then offline --bag (the adapter that the
+  // nodelet runs: synchronisation, outage detection) against offline --carmen (the core alone)
+  const std::string log_file = std::string(SHARED_DATA_DIR) + "/intel_lab_room_slice.log";
+  if (!exists(log_file)) GTEST_SKIP() << "real data not found at " << log_file;
+  const std::string bag = "/tmp/laser_odom_test_intel.bag", a = "/tmp/laser_odom_test_intel_a.txt",
+                    b = "/tmp/laser_odom_test_intel_b.txt";
+  int rc = 0;
+  const std::string conv = run(std::string(CARMEN_TO_BAG) + " " + log_file + " " + bag, rc);
+  ASSERT_EQ(rc, 0) << conv;
+  EXPECT_NE(conv.find("56 out of time order"), std::string::npos) << conv;
+  EXPECT_NE(conv.find("/scan 359, /odom 359, /tf 359, /tf_static 1"), std::string::npos) << conv;
+  const std::string lb = run(std::string(OFFLINE) + " --bag " + bag + " --out-tum " + a, rc);
+  ASSERT_EQ(rc, 0) << lb;
+  const std::string lc =
+      run(std::string(OFFLINE) + " --carmen " + log_file + " --out-tum " + b, rc);
+  ASSERT_EQ(rc, 0) << lc;
+  EXPECT_EQ(lb.find("ICP_ONLY"), std::string::npos) << lb;
+  EXPECT_EQ(lb.find("ODOM_ONLY"), std::string::npos) << lb;
+  const auto pa = readTum(a), pb = readTum(b);
+  ASSERT_EQ(pa.size(), 359u);
+  ASSERT_EQ(pb.size(), 359u);
+  double worst = 0.0, worst_yaw = 0.0, step_a = 0.0, step_b = 0.0;
+  for (size_t i = 0; i < pa.size(); ++i) {
+    ASSERT_NEAR(pa[i].t, pb[i].t, 2e-6) << i;
+    worst = std::max(worst, std::hypot(pa[i].x - pb[i].x, pa[i].y - pb[i].y));
+    worst_yaw = std::max(worst_yaw, std::abs(std::remainder(pa[i].yaw - pb[i].yaw, 2 * M_PI)));
+    if (i > 0) {
+      step_a = std::max(step_a, std::hypot(pa[i].x - pa[i - 1].x, pa[i].y - pa[i - 1].y));
+      step_b = std::max(step_b, std::hypot(pb[i].x - pb[i - 1].x, pb[i].y - pb[i - 1].y));
+    }
+  }
+  std::cout << "intel slice, bag path vs CARMEN path: largest difference " << worst << " m, "
+            << worst_yaw * 180.0 / M_PI << " deg; largest step " << step_a << " m (bag), " << step_b
+            << " m (CARMEN)\n";
+  EXPECT_LT(worst, 1e-4);  // the TUM files' 1 um resolution, and float angles of the messages
+  EXPECT_LT(worst_yaw, 1e-4);
+  // no jump: the largest step is the log's own (its odometry steps 0.35 m between two stamps of
+  // lines out of time order), not tens of metres
+  EXPECT_LT(step_a, 0.4);
+  EXPECT_NEAR(step_a, step_b, 1e-4);
+  for (const auto& f : {bag, a, b}) std::remove(f.c_str());
+  // bad command lines
+  run(std::string(CARMEN_TO_BAG) + " /nonexistent.log /tmp/x.bag", rc);
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  run(std::string(CARMEN_TO_BAG) + " " + log_file, rc);
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string fov =
+      run(std::string(CARMEN_TO_BAG) + " " + log_file + " /tmp/x.bag --fov 0", rc);
+  EXPECT_EQ(WEXITSTATUS(rc), 1) << fov;
+  EXPECT_NE(fov.find("field of view"), std::string::npos) << fov;
+  std::remove("/tmp/x.bag");
 }
 
 int main(int argc, char** argv) {
