@@ -3,6 +3,7 @@
      map -> odom.
      roslaunch laser_odom laser_odom.launch [params:=FILE.yaml] [standalone:=false]
        [manager:=laser_odom_manager] [start_manager:=true] [scan:=/scan] [odom:=/odom]
+       [vehicle_file:=config/vehicles/auriga_off_on.yaml]
      standalone: true runs the node (a loader of the same nodelet); false loads the nodelet
      laser_odom/IcpOdometry into `manager` (started here when start_manager is true). -->
 <launch>
@@ -12,6 +13,8 @@
   <arg name="start_manager" default="true"/>
   <arg name="scan" default="/scan"/>
   <arg name="odom" default="/odom"/>
+  <arg name="vehicle_file" default=""
+       doc="vehicle YAML (config/vehicles/*.yaml) that gives max_speed, max_yaw_rate and max_acceleration; empty: the values of params"/>
 
   <node if="$(eval not standalone and start_manager)" pkg="nodelet" type="nodelet"
         name="$(arg manager)" args="manager" output="screen" required="true"/>
@@ -19,6 +22,7 @@
   <node unless="$(arg standalone)" pkg="nodelet" type="nodelet" name="laser_odom"
         args="load laser_odom/IcpOdometry $(arg manager) --no-bond" output="screen" required="true">
     <rosparam command="load" file="$(arg params)"/>
+    <param if="$(eval vehicle_file != '')" name="vehicle_file" value="$(arg vehicle_file)"/>
     <remap from="scan" to="$(arg scan)"/>
     <remap from="odom" to="$(arg odom)"/>
   </node>
@@ -26,6 +30,7 @@
   <node if="$(arg standalone)" pkg="laser_odom" type="laser_odom_node" name="laser_odom"
         output="screen" required="true">
     <rosparam command="load" file="$(arg params)"/>
+    <param if="$(eval vehicle_file != '')" name="vehicle_file" value="$(arg vehicle_file)"/>
     <remap from="scan" to="$(arg scan)"/>
     <remap from="odom" to="$(arg odom)"/>
   </node>

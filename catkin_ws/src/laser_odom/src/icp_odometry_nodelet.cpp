@@ -47,7 +47,8 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
 
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const std::string err = impl_->addOdom(*msg);
+    const auto now = receiptTime();
+    const std::string err = impl_->addOdom(*msg, now);
     if (!err.empty()) NODELET_WARN_THROTTLE(5.0, "laser_odom: odometry ignored: %s", err.c_str());
     if (!published_identity_ && err.empty() && impl_->params().publish_tf) {
       // map -> odom is the identity until the first scan is matched (architecture.md)
@@ -59,7 +60,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
       tf_pub_.sendTransform(t);
       published_identity_ = true;
     }
-    publish(impl_->processReady());
+    publish(impl_->processReady(now));
   }
 
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -80,9 +81,17 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
         return;
       }
     }
-    const std::string err = impl_->addScan(*msg, it->second);
+    const auto now = receiptTime();
+    const std::string err = impl_->addScan(*msg, it->second, now);
     if (!err.empty()) NODELET_WARN_THROTTLE(5.0, "laser_odom: scan ignored: %s", err.c_str());
-    publish(impl_->processReady());
+    publish(impl_->processReady(now));
+  }
+
+  /// When a message is received, on the node's clock (simulated time under rosbag play --clock):
+  /// it tells a sensor that is only late from one that is out. Unknown before the clock runs.
+  static std::optional<double> receiptTime() {
+    const double t = ros::Time::now().toSec();
+    return t > 0.0 ? std::optional<double>(t) : std::nullopt;
   }
 
   void publish(const std::vector<ScanOutputs>& outs) {

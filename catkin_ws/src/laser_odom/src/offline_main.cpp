@@ -140,8 +140,9 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
   std::map<std::string, mrpt::poses::CPose3D> mounts;
   for (const auto& m : view) {
     progress.update(++done);
+    const double receipt = m.getTime().toSec();  // the recorder's receipt
     if (auto odom = m.instantiate<nav_msgs::Odometry>()) {
-      if (!lo.addOdom(*odom).empty()) ++refused;
+      if (!lo.addOdom(*odom, receipt).empty()) ++refused;
     } else if (auto scan = m.instantiate<sensor_msgs::LaserScan>()) {
       auto it = mounts.find(scan->header.frame_id);
       if (it == mounts.end()) {
@@ -160,9 +161,9 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
           return 1;
         }
       }
-      if (!lo.addScan(*scan, it->second).empty()) ++refused;
+      if (!lo.addScan(*scan, it->second, receipt).empty()) ++refused;
     }
-    for (const auto& o : lo.processReady()) out.write(o);
+    for (const auto& o : lo.processReady(receipt)) out.write(o);
   }
   for (const auto& o : lo.flush()) out.write(o);
   progress.finish();

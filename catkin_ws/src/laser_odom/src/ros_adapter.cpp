@@ -242,8 +242,13 @@ LaserOdomRos::LaserOdomRos(const IcpOdometryParams& core, const AdapterParams& a
   if (!errors.empty()) throw ParamError(errors.front());
 }
 
-std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg) {
+std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg, std::optional<double> receipt) {
   const double t = msg.header.stamp.toSec();
+  if (receipt && std::isfinite(*receipt)) {  // any message shows that odometry is arriving
+    odom_receipt_ = std::max(odom_receipt_, *receipt);
+    now_ = std::max(now_, *receipt);
+  }
+  use_receipts_ = use_receipts_ || receipt.has_value();
   const auto& q = msg.pose.pose.orientation;
   const double qn = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "odometry has a non-unit orientation";
@@ -276,6 +281,10 @@ std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg) {
 }
 
 void LaserOdomRos::addConfirmedOdom(double t, const Pose2D& p) {
+  if (!use_receipts_) {  // without receipt times, a message's stamp stands for its receipt
+    odom_receipt_ = std::max(odom_receipt_, t);
+    now_ = std::max(now_, t);
+  }
   const bool had = !odom_.empty();
   const double newest = odom_.newest();
   const double timeout = odomTimeout();
@@ -297,6 +306,10 @@ void LaserOdomRos::confirmHeldOdom() {
 
 void LaserOdomRos::confirmScan(Pending& s) {
   s.confirmed = true;
+  if (!use_receipts_) {
+    scan_receipt_ = std::max(scan_receipt_, s.stamp);
+    now_ = std::max(now_, s.stamp);
+  }
   scan_stamps_.insert(std::upper_bound(scan_stamps_.begin(), scan_stamps_.end(), s.stamp), s.stamp);
   while (scan_stamps_.size() > kScanStampsKept) scan_stamps_.pop_front();
   scan_period_.add(s.stamp);  // (a late scan, older than the newest, adds no interval)
@@ -333,9 +346,15 @@ double LaserOdomRos::newestScanAtOrBefore(double t) const {
 }
 
 std::string LaserOdomRos::addScan(const sensor_msgs::LaserScan& msg,
-                                  const mrpt::poses::CPose3D& laser_in_base) {
+                                  const mrpt::poses::CPose3D& laser_in_base,
+                                  std::optional<double> receipt) {
   Pending p;
   p.stamp = msg.header.stamp.toSec();
+  if (receipt && std::isfinite(*receipt)) {  // any message shows that the laser is arriving
+    scan_receipt_ = std::max(scan_receipt_, *receipt);
+    now_ = std::max(now_, *receipt);
+  }
+  use_receipts_ = use_receipts_ || receipt.has_value();
   if (!std::isfinite(p.stamp)) return "scan has a non-finite stamp";
   if (core_.initialised() && p.stamp <= core_.last().stamp)
     return "scan at t=" + std::to_string(p.stamp) +
@@ -387,13 +406,17 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   // in no gap), or newer than odometry silent for longer than its timeout once it has waited
   // max_scan_wait for it (late odometry, e.g. a recorder's burst, is still waited for as before)
   // or once ICP_ONLY has begun. Scans that later ones contradict (a clock's glitch) do not count.
+  // Odometry that is only late (stamped behind the scans but still arriving: a loaded machine, a
+  // recorder's burst) is waited for: not covered, a scan is matched alone only when no odometry
+  // has been received for longer than the timeout either.
   const double newest = newestQueued();
   const bool waited_out = newest - s.stamp > params_.max_scan_wait;
   const double silence = covered ? gap : newest - odom_.newest();
   const double timeout = odomTimeout();
-  const bool silent =
-      core_.initialised() && !odom_.empty() && silence > timeout &&
-      (covered || (s.stamp > odom_.newest() && (waited_out || mode_ == SensorMode::kIcpOnly)));
+  const bool not_received = now_ - odom_receipt_ > timeout;
+  const bool silent = core_.initialised() && !odom_.empty() && silence > timeout &&
+                      (covered || (s.stamp > odom_.newest() && not_received &&
+                                   (waited_out || mode_ == SensorMode::kIcpOnly)));
   if (covered && !silent) {
     const double since = core_.initialised() ? s.stamp - core_.last().stamp : 0.0;
     std::optional<MotionPrior> prior;
@@ -431,9 +454,11 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
     emit(e, out);
     return true;
   }
+  // dropped: older than the odometry history, or waiting while the scans run more than the
+  // odometry history ahead (odometry that far behind cannot be waited for)
   const bool too_old = !odom_.empty() && s.stamp < odom_.oldest();
-  const bool waited = !odom_.empty() && odom_.newest() - s.stamp > params_.max_scan_wait;
-  if (too_old || waited || waited_out || final_flush) {
+  const bool too_far = newest - s.stamp > params_.odom_buffer_duration;
+  if (too_old || too_far || final_flush) {
     ++dropped_;
     scans_.pop_front();
     return true;
@@ -441,7 +466,8 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   return false;  // wait for odometry
 }
 
-std::vector<ScanOutputs> LaserOdomRos::processReady() {
+std::vector<ScanOutputs> LaserOdomRos::processReady(std::optional<double> now) {
+  if (now && std::isfinite(*now)) now_ = std::max(now_, *now);
   std::vector<ScanOutputs> out;
   while (processOne(false, out)) {
   }
@@ -454,9 +480,10 @@ void LaserOdomRos::deadReckon(std::vector<ScanOutputs>& out) {
   if (mode_ != SensorMode::kOdomOnly) {
     // the laser's silence up to the newest odometry (a scan stamped ahead of all odometry is no
     // sign of the laser at that time: it may be a clock's glitch)
+    // and no scan received for that long either (scans that are only late are waited for)
     const double silence = odom_.newest() - newestScanAtOrBefore(odom_.newest());
     const double timeout = scanTimeout();
-    if (!(silence > timeout)) return;
+    if (!(silence > timeout) || !(now_ - scan_receipt_ > timeout)) return;
     mode_ = SensorMode::kOdomOnly;
     mode_detail_ = "no scan for " + seconds(std::min(silence, 1e9)) + " s (timeout " +
                    seconds(timeout) + " s): odometry only";

@@ -4,12 +4,15 @@
 // checks that no output moves further than the vehicle can (max_speed) and the error against the
 // truth. Messages are fed in the order a robot would deliver them.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <iostream>
+#include <limits>
 #include <map>
 
 #include "adapter_messages.h"
+#include "laser_odom/carmen_reader.h"
 #include "laser_odom/ros_adapter.h"
 #include "synthetic_world.h"
 
@@ -386,4 +389,93 @@ TEST(BoundMotion, ScalesAPriorDownToTheVehicle) {
   Pose2D ok(0.05, 0.0, 0.1);
   EXPECT_FALSE(laser_odom::boundMotion(p, 0.1, ok));
   EXPECT_DOUBLE_EQ(ok.x, 0.05);
+}
+
+namespace {
+/// The Intel slice through the adapter as carmen_to_bag writes it, the scans delivered
+/// `scan_late` [s] and odometry `odom_late` [s] after their stamps (a loaded machine, a slow
+/// link); `receipts`: the adapter is told when each message was received (as the nodelet and the
+/// offline runner tell it), else it has only the stamps.
+StampRun intelThroughTheAdapter(double scan_late, double odom_late, bool receipts) {
+  const auto log =
+      laser_odom::readCarmenLog(std::string(SHARED_DATA_DIR) + "/intel_lab_room_slice.log");
+  struct Item {
+    double feed;
+    bool scan;
+    size_t i;
+  };
+  std::vector<Item> items;
+  for (size_t i = 0; i < log.scans.size(); ++i) {
+    items.push_back({log.scans[i].stamp + odom_late, false, i});
+    items.push_back({log.scans[i].stamp + scan_late, true, i});
+  }
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Item& a, const Item& b) { return a.feed < b.feed; });
+  laser_odom::LaserOdomRos lo{laser_odom::IcpOdometryParams(), laser_odom::AdapterParams()};
+  const mrpt::poses::CPose3D mount;
+  StampRun r;
+  for (const auto& it : items) {
+    const auto& s = log.scans[it.i];
+    const auto receipt = receipts ? std::optional<double>(it.feed) : std::nullopt;
+    if (it.scan) {
+      std::vector<float> ranges(s.ranges);
+      for (auto& v : ranges)
+        if (v >= 81.0f) v = std::numeric_limits<float>::infinity();
+      auto msg = makeScan(s.stamp, ranges, log.geometry.start_angle, log.geometry.increment);
+      msg.range_min = 0.0f;
+      msg.range_max = 81.0f;
+      r.refused_scans += !lo.addScan(msg, mount, receipt).empty();
+    } else {
+      r.refused_odom += !lo.addOdom(makeOdom(s.stamp, s.odom), receipt).empty();
+    }
+    for (auto& o : lo.processReady(receipt)) {
+      if (o.status_changed) r.status.push_back(o.status);
+      r.outs.push_back(std::move(o));
+    }
+  }
+  for (auto& o : lo.flush()) r.outs.push_back(std::move(o));
+  r.dropped = lo.dropped();
+  return r;
+}
+
+double largestStep(const StampRun& r) {
+  double step = 0.0;
+  for (size_t i = 1; i < r.outs.size(); ++i)
+    step = std::max(step, std::hypot(r.outs[i].estimate.pose.x - r.outs[i - 1].estimate.pose.x,
+                                     r.outs[i].estimate.pose.y - r.outs[i - 1].estimate.pose.y));
+  return step;
+}
+}  // namespace
+
+TEST(SensorStamps, IntelSliceDeliveredLateIsWaitedForNotTakenForAnOutage) {
+  // the bag of the real slice played on a loaded machine: one topic delivered up to 2 s behind
+  // the other. Told when each message was received, the adapter waits for the late sensor and
+  // gives exactly the trajectory of the messages delivered on time; from the stamps alone, a
+  // late sensor looks like one that is out
+  struct stat st;
+  if (stat((std::string(SHARED_DATA_DIR) + "/intel_lab_room_slice.log").c_str(), &st) != 0)
+    GTEST_SKIP() << "real data not found at " << SHARED_DATA_DIR;
+  const StampRun on_time = intelThroughTheAdapter(0.0, 0.0, true);
+  ASSERT_EQ(on_time.outs.size(), 359u);
+  const double own_step = largestStep(on_time);
+  for (const auto& [scan_late, odom_late] : std::vector<std::pair<double, double>>{
+           {0.3, 0.0}, {1.0, 0.0}, {2.0, 0.0}, {0.0, 0.3}, {0.0, 1.0}, {0.0, 2.0}}) {
+    const StampRun r = intelThroughTheAdapter(scan_late, odom_late, true);
+    std::cout << "[stamps] Intel slice, scans " << scan_late << " s late, odometry " << odom_late
+              << " s late: " << r.outs.size() << " outputs, largest step " << largestStep(r)
+              << " m (on time " << own_step << " m), dropped " << r.dropped << "\n";
+    EXPECT_FALSE(r.saw("ODOM_ONLY") || r.saw("ICP_ONLY")) << r.states();
+    ASSERT_EQ(r.outs.size(), on_time.outs.size());
+    EXPECT_EQ(r.dropped, 0);
+    double worst = 0.0;
+    for (size_t i = 0; i < r.outs.size(); ++i)
+      worst =
+          std::max(worst, std::hypot(r.outs[i].estimate.pose.x - on_time.outs[i].estimate.pose.x,
+                                     r.outs[i].estimate.pose.y - on_time.outs[i].estimate.pose.y));
+    EXPECT_LT(worst, 1e-9);
+  }
+  const StampRun blind = intelThroughTheAdapter(0.0, 1.0, false);
+  std::cout << "[stamps] Intel slice, odometry 1 s late, stamps only: " << blind.outs.size()
+            << " outputs, largest step " << largestStep(blind) << " m\n";
+  EXPECT_TRUE(blind.saw("ICP_ONLY")) << blind.states();
 }

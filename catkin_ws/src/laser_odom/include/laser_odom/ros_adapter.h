@@ -92,8 +92,10 @@ class LaserOdomRos {
   LaserOdomRos(const IcpOdometryParams& core, const AdapterParams& adapter);
 
   /// Returns an error message (and ignores the message) for non-finite poses or stamps that go
-  /// back in time; "" when accepted.
-  std::string addOdom(const nav_msgs::Odometry& msg);
+  /// back in time; "" when accepted. `receipt` [s]: when the message was received (the node's
+  /// clock, a bag's record time); it tells a sensor that is only late (still arriving) from one
+  /// that is out. Without it, the message's stamp stands for it.
+  std::string addOdom(const nav_msgs::Odometry& msg, std::optional<double> receipt = std::nullopt);
   /// Queues a scan with the laser's mounting in base_link. Returns "" or why it was refused.
   /// A scan older than a queued one (but newer than the last processed) takes its place in time
   /// order; a repeated stamp is refused. Clock glitches: a message stamped more than its sensor's
@@ -102,21 +104,25 @@ class LaserOdomRos {
   /// stamped within that timeout of it: the end of an outage); a later message of its sensor
   /// stamped before it shows that its stamp was a glitch: it is dropped (stamp_glitches()).
   /// Odometry the same way (addOdom).
-  std::string addScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CPose3D& laser_in_base);
-  /// Processes the queued scans that odometry covers; scans older than the odometry history or
-  /// waiting longer than max_scan_wait are dropped (counted in dropped()).
+  std::string addScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CPose3D& laser_in_base,
+                      std::optional<double> receipt = std::nullopt);
+  /// Processes the queued scans that odometry covers; scans older than the odometry history, or
+  /// waiting while the scans run more than odom_buffer_duration ahead of odometry, are dropped
+  /// (counted in dropped()). `now` [s]: the receipt clock's time (see addOdom).
   /// Sensor faults, judged on the messages' stamps (simulated time or a bag's time alike), each
   /// sensor against its own timeout (scanTimeout(), odomTimeout()):
   /// - the newest odometry more than the scan timeout newer than the newest scan stamped before
-  ///   it: ODOM_ONLY, one output per odometry pose from the last output on (dead reckoning on the
-  ///   last scan's pose; map -> odom held), until a scan is matched again ("OK: scans back after
+  ///   it, and no scan received for that long (scans that are only late are waited for): ODOM_ONLY,
+  ///   one output per odometry pose from the last output on (dead reckoning on the last scan's
+  ///   pose; map -> odom held), until a scan is matched again ("OK: scans back after
   ///   ...");
   /// - the newest scan more than the odometry timeout newer than the newest odometry, once the
   ///   oldest waiting scan has waited max_scan_wait (or a scan inside a gap of odometry longer
-  ///   than that timeout; a scan at an odometry pose's own time is inside no gap): ICP_ONLY,
+  ///   than that timeout; a scan at an odometry pose's own time is inside no gap) and no odometry
+  ///   received for that long (odometry that is only late is waited for): ICP_ONLY,
   ///   scans matched with a constant-velocity prior (VelocityEstimator: bounded by the vehicle)
   ///   as they come, until odometry covers a scan again ("OK: odometry back after ...").
-  std::vector<ScanOutputs> processReady();
+  std::vector<ScanOutputs> processReady(std::optional<double> now = std::nullopt);
   /// Processes what is left (end of a bag); scans odometry does not cover are dropped.
   std::vector<ScanOutputs> flush();
 
@@ -181,6 +187,10 @@ class LaserOdomRos {
   std::optional<std::pair<double, Pose2D>> odom_held_;  ///< odometry waiting for confirmation
   int stamp_glitches_{0};
   std::string glitch_note_;
-  VelocityEstimator velocity_;  ///< of the outputs: the constant-velocity prior, ICP_ONLY's twist
+  bool use_receipts_{false};     ///< receipt times are given (else the stamps stand for them)
+  double now_{-1e300};           ///< [s] the receipt clock: the newest receipt or `now` given
+  double scan_receipt_{-1e300};  ///< [s] when the last scan was received
+  double odom_receipt_{-1e300};  ///< [s] when the last odometry was received
+  VelocityEstimator velocity_;   ///< of the outputs: the constant-velocity prior, ICP_ONLY's twist
 };
 }  // namespace laser_odom
