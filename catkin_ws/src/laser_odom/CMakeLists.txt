@@ -59,7 +59,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/evaluate.py scripts/plot_map.py
-  scripts/compare_carmen_paths.py test/play_carmen.py
+  scripts/compare_carmen_paths.py test/play_bag.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 set(LO_CONFIG_DIR ${PROJECT_SOURCE_DIR}/../../../config)

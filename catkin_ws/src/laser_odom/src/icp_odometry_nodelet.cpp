@@ -38,16 +38,19 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     pub_pose_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("laser_odom/pose", 20);
     pub_record_ = nh.advertise<geometry_msgs::PoseStamped>("recorded_pose", 20);
     pub_status_ = nh.advertise<std_msgs::String>("laser_odom/status", 5, true);
+    // queues of about 1.3 s at 75 Hz: a scan stream that the matcher cannot keep up with for a
+    // moment (a loaded machine, a bag played fast) is processed late rather than dropped
     sub_odom_ = nh.subscribe("odom", 100, &IcpOdometryNodelet::onOdom, this);
-    sub_scan_ = nh.subscribe("scan", 20, &IcpOdometryNodelet::onScan, this);
+    sub_scan_ = nh.subscribe("scan", 100, &IcpOdometryNodelet::onScan, this);
     std_msgs::String s;
     s.data = "WAITING: no scan yet";
     pub_status_.publish(s);
   }
 
-  void onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+  void onOdom(const ros::MessageEvent<nav_msgs::Odometry const>& event) {
+    const nav_msgs::Odometry::ConstPtr& msg = event.getMessage();
     std::lock_guard<std::mutex> lock(mutex_);
-    const auto now = receiptTime();
+    const auto now = receiptTime(event.getReceiptTime());
     const std::string err = impl_->addOdom(*msg, now);
     if (!err.empty()) NODELET_WARN_THROTTLE(5.0, "laser_odom: odometry ignored: %s", err.c_str());
     if (!published_identity_ && err.empty() && impl_->params().publish_tf) {
@@ -63,7 +66,8 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     publish(impl_->processReady(now));
   }
 
-  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  void onScan(const ros::MessageEvent<sensor_msgs::LaserScan const>& event) {
+    const sensor_msgs::LaserScan::ConstPtr& msg = event.getMessage();
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = laser_pose_.find(msg->header.frame_id);
     if (it == laser_pose_.end()) {
@@ -81,16 +85,18 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
         return;
       }
     }
-    const auto now = receiptTime();
+    const auto now = receiptTime(event.getReceiptTime());
     const std::string err = impl_->addScan(*msg, it->second, now);
     if (!err.empty()) NODELET_WARN_THROTTLE(5.0, "laser_odom: scan ignored: %s", err.c_str());
     publish(impl_->processReady(now));
   }
 
-  /// When a message is received, on the node's clock (simulated time under rosbag play --clock):
-  /// it tells a sensor that is only late from one that is out. Unknown before the clock runs.
-  static std::optional<double> receiptTime() {
-    const double t = ros::Time::now().toSec();
+  /// When a message was received by the transport (not when its callback runs: a callback
+  /// thread held up for a moment does not make a sensor look out), on the node's clock
+  /// (simulated time under rosbag play --clock): it tells a sensor that is only late from one
+  /// that is out. Unknown before the clock runs.
+  static std::optional<double> receiptTime(const ros::Time& receipt) {
+    const double t = receipt.toSec();
     return t > 0.0 ? std::optional<double>(t) : std::nullopt;
   }
 

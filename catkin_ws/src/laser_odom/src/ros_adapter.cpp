@@ -403,12 +403,11 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   const bool covered = odom_.at(s.stamp, odom, &gap);
   // Matched without odometry (ICP_ONLY): a scan inside a gap of odometry longer than its
   // timeout (interpolating across it would be a guess; a scan at an odometry pose's own time is
-  // in no gap), or newer than odometry silent for longer than its timeout once it has waited
-  // max_scan_wait for it (late odometry, e.g. a recorder's burst, is still waited for as before)
-  // or once ICP_ONLY has begun. Scans that later ones contradict (a clock's glitch) do not count.
-  // Odometry that is only late (stamped behind the scans but still arriving: a loaded machine, a
-  // recorder's burst) is waited for: not covered, a scan is matched alone only when no odometry
-  // has been received for longer than the timeout either.
+  // in no gap), or a scan newer than odometry silent for longer than its timeout, in stamps and
+  // in receipts, once it has waited max_scan_wait for it or once ICP_ONLY has begun. Odometry that
+  // is only late (stamped behind the scans but still arriving: a loaded machine, a recorder's
+  // burst) is waited for. Scans stamped far ahead of both sensors and not yet confirmed do not
+  // count.
   const double newest = newestQueued();
   const bool waited_out = newest - s.stamp > params_.max_scan_wait;
   const double silence = covered ? gap : newest - odom_.newest();
@@ -478,9 +477,9 @@ std::vector<ScanOutputs> LaserOdomRos::processReady(std::optional<double> now) {
 void LaserOdomRos::deadReckon(std::vector<ScanOutputs>& out) {
   if (!core_.initialised() || odom_.empty()) return;
   if (mode_ != SensorMode::kOdomOnly) {
-    // the laser's silence up to the newest odometry (a scan stamped ahead of all odometry is no
-    // sign of the laser at that time: it may be a clock's glitch)
-    // and no scan received for that long either (scans that are only late are waited for)
+    // the laser's silence up to the newest odometry (a scan stamped ahead of all odometry says
+    // nothing of the laser at that time), and no scan received for that long either (scans that
+    // are only late are waited for); no scan at all before it prints as 1e9 s
     const double silence = odom_.newest() - newestScanAtOrBefore(odom_.newest());
     const double timeout = scanTimeout();
     if (!(silence > timeout) || !(now_ - scan_receipt_ > timeout)) return;
