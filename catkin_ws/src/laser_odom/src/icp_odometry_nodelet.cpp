@@ -38,10 +38,8 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     pub_pose_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("laser_odom/pose", 20);
     pub_record_ = nh.advertise<geometry_msgs::PoseStamped>("recorded_pose", 20);
     pub_status_ = nh.advertise<std_msgs::String>("laser_odom/status", 5, true);
-    // queues of about 1.3 s at 75 Hz: a scan stream that the matcher cannot keep up with for a
-    // moment (a loaded machine, a bag played fast) is processed late rather than dropped
     sub_odom_ = nh.subscribe("odom", 100, &IcpOdometryNodelet::onOdom, this);
-    sub_scan_ = nh.subscribe("scan", 100, &IcpOdometryNodelet::onScan, this);
+    sub_scan_ = nh.subscribe("scan", 20, &IcpOdometryNodelet::onScan, this);
     std_msgs::String s;
     s.data = "WAITING: no scan yet";
     pub_status_.publish(s);

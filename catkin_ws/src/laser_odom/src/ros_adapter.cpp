@@ -20,6 +20,8 @@ namespace {
 constexpr double kVelocityWindow = 0.25;
 /// accepted scan stamps kept for the laser's silence (ODOM_ONLY)
 constexpr size_t kScanStampsKept = 256;
+/// intervals after which a sensor's rate counts as known (receiptTimeout)
+constexpr size_t kKnownRate = 5;
 
 std::string seconds(double s) {
   std::ostringstream os;
@@ -326,6 +328,14 @@ std::optional<double> LaserOdomRos::newestScanStamp() const {
   return scan_stamps_.back();
 }
 
+double LaserOdomRos::receiptTimeout(const SensorPeriod& period, double configured) const {
+  // until the sensor has shown its rate, the whole configured timeout; then half of it (so that
+  // the transport's lag of the last message before an outage does not hold up its detection),
+  // or more for a sensor whose own rate needs more
+  if (period.intervals() < kKnownRate) return period.timeout(configured, params_.outage_periods);
+  return period.timeout(0.5 * configured, params_.outage_periods);
+}
+
 double LaserOdomRos::scanTimeout() const {
   return scan_period_.timeout(params_.scan_timeout, params_.outage_periods);
 }
@@ -412,7 +422,8 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
   const bool waited_out = newest - s.stamp > params_.max_scan_wait;
   const double silence = covered ? gap : newest - odom_.newest();
   const double timeout = odomTimeout();
-  const bool not_received = now_ - odom_receipt_ > timeout;
+  const bool not_received =
+      now_ - odom_receipt_ > receiptTimeout(odom_period_, params_.odom_timeout);
   const bool silent = core_.initialised() && !odom_.empty() && silence > timeout &&
                       (covered || (s.stamp > odom_.newest() && not_received &&
                                    (waited_out || mode_ == SensorMode::kIcpOnly)));
@@ -482,7 +493,8 @@ void LaserOdomRos::deadReckon(std::vector<ScanOutputs>& out) {
     // are only late are waited for); no scan at all before it prints as 1e9 s
     const double silence = odom_.newest() - newestScanAtOrBefore(odom_.newest());
     const double timeout = scanTimeout();
-    if (!(silence > timeout) || !(now_ - scan_receipt_ > timeout)) return;
+    const double not_received = receiptTimeout(scan_period_, params_.scan_timeout);
+    if (!(silence > timeout) || !(now_ - scan_receipt_ > not_received)) return;
     mode_ = SensorMode::kOdomOnly;
     mode_detail_ = "no scan for " + seconds(std::min(silence, 1e9)) + " s (timeout " +
                    seconds(timeout) + " s): odometry only";

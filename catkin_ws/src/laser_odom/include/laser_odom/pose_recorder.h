@@ -51,6 +51,8 @@ class SensorPeriod {
   void add(double t);
   /// [s] the 90th percentile of the last intervals; 0 before the second message.
   double typical() const { return typical_; }
+  /// Intervals seen (up to the window).
+  size_t intervals() const { return stamps_.empty() ? 0 : stamps_.size() - 1; }
   /// [s] max(`floor`, `factor` x typical()): the silence after which the sensor counts as out.
   double timeout(double floor, double factor) const { return std::max(floor, factor * typical_); }
   void clear();

@@ -110,7 +110,11 @@ class LaserOdomRos {
   /// waiting while the scans run more than odom_buffer_duration ahead of odometry, are dropped
   /// (counted in dropped()). `now` [s]: the receipt clock's time (see addOdom).
   /// Sensor faults, judged on the messages' stamps (simulated time or a bag's time alike), each
-  /// sensor against its own timeout (scanTimeout(), odomTimeout()):
+  /// sensor against its own timeout (scanTimeout(), odomTimeout()), and on receipts: a sensor
+  /// counts as still arriving (late, waited for) while something of it was received within
+  /// max(X_timeout / 2, outage_periods x its typical interval) (half the timeout: the
+  /// detection is not held up by the transport's lag of the last message before an outage;
+  /// the whole X_timeout until the sensor has shown 5 intervals):
   /// - the newest odometry more than the scan timeout newer than the newest scan stamped before
   ///   it, and no scan received for that long (scans that are only late are waited for): ODOM_ONLY,
   ///   one output per odometry pose from the last output on (dead reckoning on the last scan's
@@ -148,6 +152,8 @@ class LaserOdomRos {
   /// ODOM_ONLY: outputs for the odometry poses newer than the last output.
   void deadReckon(std::vector<ScanOutputs>& out);
   void emit(const Estimate& e, std::vector<ScanOutputs>& out);
+  /// [s] how long nothing of a sensor may be received before it counts as not arriving.
+  double receiptTimeout(const SensorPeriod& period, double configured) const;
   /// The newest confirmed queued scan's stamp.
   double newestQueued() const;
   void addConfirmedOdom(double t, const Pose2D& p);
