@@ -102,6 +102,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/bad_params.test)
   add_rostest_gtest(test_sensor_outages test/sensor_outages.test test/test_sensor_outages.cpp)
   target_link_libraries(test_sensor_outages laser_odom_core ${catkin_LIBRARIES})
+  # the real Intel slice as a bag (made at test time by carmen_to_bag) through the live nodelet,
+  # at 1x and 4x, against the offline tool on the log itself
+  add_rostest_gtest(test_carmen_bag test/carmen_bag.test test/test_carmen_bag.cpp)
+  target_link_libraries(test_carmen_bag laser_odom_core ${catkin_LIBRARIES})
+  target_compile_definitions(test_carmen_bag PRIVATE OFFLINE="$<TARGET_FILE:offline>")
+  add_dependencies(test_carmen_bag offline carmen_to_bag)
+  add_rostest(test/carmen_bag_4x.test DEPENDENCIES test_carmen_bag)
 
   # lane experiments end to end, the bag analysis, RViz inspection of a bag
   foreach(run off_on_reverse off_off_reverse off_off_forward off_on_reverse_unaided)

@@ -45,9 +45,11 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     pub_status_.publish(s);
   }
 
-  void onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+  void onOdom(const ros::MessageEvent<nav_msgs::Odometry const>& event) {
+    const nav_msgs::Odometry::ConstPtr& msg = event.getMessage();
     std::lock_guard<std::mutex> lock(mutex_);
-    const std::string err = impl_->addOdom(*msg);
+    const auto now = receiptTime(event.getReceiptTime());
+    const std::string err = impl_->addOdom(*msg, now);
     if (!err.empty()) NODELET_WARN_THROTTLE(5.0, "laser_odom: odometry ignored: %s", err.c_str());
     if (!published_identity_ && err.empty() && impl_->params().publish_tf) {
       // map -> odom is the identity until the first scan is matched (architecture.md)
@@ -59,10 +61,11 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
       tf_pub_.sendTransform(t);
       published_identity_ = true;
     }
-    publish(impl_->processReady());
+    publish(impl_->processReady(now));
   }
 
-  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  void onScan(const ros::MessageEvent<sensor_msgs::LaserScan const>& event) {
+    const sensor_msgs::LaserScan::ConstPtr& msg = event.getMessage();
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = laser_pose_.find(msg->header.frame_id);
     if (it == laser_pose_.end()) {
@@ -80,9 +83,19 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
         return;
       }
     }
-    const std::string err = impl_->addScan(*msg, it->second);
+    const auto now = receiptTime(event.getReceiptTime());
+    const std::string err = impl_->addScan(*msg, it->second, now);
     if (!err.empty()) NODELET_WARN_THROTTLE(5.0, "laser_odom: scan ignored: %s", err.c_str());
-    publish(impl_->processReady());
+    publish(impl_->processReady(now));
+  }
+
+  /// When a message was received by the transport (not when its callback runs: a callback
+  /// thread held up for a moment does not make a sensor look out), on the node's clock
+  /// (simulated time under rosbag play --clock): it tells a sensor that is only late from one
+  /// that is out. Unknown before the clock runs.
+  static std::optional<double> receiptTime(const ros::Time& receipt) {
+    const double t = receipt.toSec();
+    return t > 0.0 ? std::optional<double>(t) : std::nullopt;
   }
 
   void publish(const std::vector<ScanOutputs>& outs) {
