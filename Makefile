@@ -1,6 +1,7 @@
 # One entry point for the whole stack. See README.md.
 #   make demo   install what is missing, build, run the main job headless
-#   make test   install, build, run every gtest/rostest + format check + short fuzz run;
+#   make test   install, build, run every gtest/rostest (two_hosts alone after the others),
+#               the install-space test, format check and a short fuzz run;
 #               last line "N passed, N failed"
 #   make bench  Google Benchmark binaries of the cores
 #   make fuzz   libFuzzer targets of the loaders and kinematics, FUZZ_TIME s each (fuzz/README.md)
@@ -21,7 +22,7 @@ FUZZ_TIME ?= 60
 # make test fuzzes every target this long (7 targets: about 1.5 min, plus 2 min to build once)
 FUZZ_TEST_TIME ?= 10
 
-.PHONY: all deps build test test-install test-two-hosts demo bench campaign screenshots fuzz format format-check clean
+.PHONY: all deps build test test-install test-repeat test-two-hosts demo bench campaign screenshots fuzz format format-check clean
 
 all: build
 
@@ -32,8 +33,11 @@ deps:
 # configures, and only with the directories that exist then: on a fresh clone the generated Python
 # messages (devel/lib/python3/dist-packages) come later, so CMake is run once more when they are
 # missing from it.
+# Progress: one line per built target (scripts/progress.py); the whole output in build/make_build.log.
 build: deps
-	@$(CATKIN) -j$(JOBS) 2>&1 | tail -n 40; exit $${PIPESTATUS[0]}
+	@mkdir -p $(WS)/build; echo "[build] catkin_make -j$(JOBS) (log: $(WS)/build/make_build.log)"
+	@$(CATKIN) -j$(JOBS) 2>&1 | /usr/bin/python3 $(CURDIR)/scripts/progress.py build $(WS)/build/make_build.log; \
+	  rc=$${PIPESTATUS[0]}; if [ $$rc -ne 0 ]; then tail -n 30 $(WS)/build/make_build.log; fi; exit $$rc
 	@if [ -d $(WS)/devel/lib/python3/dist-packages ] && \
 	    ! grep -q "devel/lib/python3/dist-packages" $(WS)/build/catkin_generated/setup_cached.sh; then \
 	  echo "[build] re-running CMake: the test environment lacks the generated Python messages"; \
@@ -41,9 +45,15 @@ build: deps
 
 test: build
 	@rm -rf $(WS)/build/test_results
-	@$(CATKIN) -j$(JOBS) run_tests > $(WS)/build/run_tests.log 2>&1; \
-	  rc=$$?; tail -n 30 $(WS)/build/run_tests.log; \
-	  if [ $$rc -ne 0 ]; then echo "[test] catkin_make run_tests exited $$rc (see $(WS)/build/run_tests.log)"; fi
+	@echo "[test] catkin_make run_tests: building the tests, then one line per test started (log: $(WS)/build/run_tests.log)"
+	@$(CATKIN) -j$(JOBS) run_tests 2>&1 | /usr/bin/python3 $(CURDIR)/scripts/progress.py test $(WS)/build/run_tests.log; \
+	  rc=$${PIPESTATUS[0]}; \
+	  if [ $$rc -ne 0 ]; then tail -n 30 $(WS)/build/run_tests.log; echo "[test] catkin_make run_tests exited $$rc (see $(WS)/build/run_tests.log)"; fi
+	@echo "[test] two_hosts.test alone (its stop-time claims need the cores to itself; log: $(WS)/build/two_hosts.log)"
+	@$(ROSENV) source $(WS)/devel/setup.bash && \
+	  rostest --results-base-dir $(WS)/build/test_results --results-filename two_hosts.xml \
+	    auriga_bringup two_hosts.test > $(WS)/build/two_hosts.log 2>&1; \
+	  grep -E "^(fault|link down|delay|60 %|stops without)|RESULT|skipped" $(WS)/build/two_hosts.log | sed 's/^/[two_hosts] /' || true
 	@bash scripts/format_check.sh --junit $(WS)/build/test_results/format/format_check.xml || true
 	@bash scripts/install_test.sh --junit $(WS)/build/test_results/install/install_space.xml || true
 	@bash scripts/fuzz.sh --time $(FUZZ_TEST_TIME) --junit $(WS)/build/test_results/fuzz/fuzz.xml || true
@@ -54,7 +64,13 @@ test: build
 test-install: deps
 	@bash scripts/install_test.sh
 
-# the two-computer rostest (root: network namespaces, veth, tc, nftables); not in `make test` yet
+# the whole suite N times from fresh clones of HEAD (HOGS busy loops beside it), with a table
+N ?= 10
+HOGS ?= 0
+test-repeat: deps
+	@bash scripts/test_repeat.sh -n $(N) --hogs $(HOGS)
+
+# the two-computer rostest alone (root: network namespaces, veth, tc, nftables; also in `make test`)
 test-two-hosts: build
 	@$(ROSENV) source $(WS)/devel/setup.bash && rostest auriga_bringup two_hosts.test --text
 

@@ -71,14 +71,15 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_wheel test/test_wheel.cpp)
   target_link_libraries(test_wheel adas_haptics_core)
-  target_compile_definitions(test_wheel PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+  target_compile_definitions(test_wheel PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config"
+    EVDEV_DIR="${PROJECT_SOURCE_DIR}/test/evdev")
 
   catkin_add_gtest(test_driver_model test/test_driver_model.cpp)
   target_link_libraries(test_driver_model adas_haptics_core)
   target_compile_definitions(test_driver_model PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
 endif()
 
-# --- dashboard and keyboard driver (issue 8): their own CMake fragment -----------------------------
+# --- dashboard and keyboard driver: their own CMake fragment -----------------------------
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/dashboard.cmake)
 endif()

@@ -70,9 +70,6 @@ if(CATKIN_ENABLE_TESTING)
   # simulator alone: topics, rates, frames, the lockstep, bad files, a recorder at full rate
   add_rostest_gtest(test_simulator_ros test/sim_off_on.test test/test_simulator_ros.cpp)
   target_link_libraries(test_simulator_ros ${catkin_LIBRARIES})
-  if(TARGET auriga_trailers_sim_camera)
-    target_compile_definitions(test_simulator_ros PRIVATE EXPECT_CAMERAS=1)
-  endif()
   add_rostest(test/sim_off_off.test DEPENDENCIES test_simulator_ros)
   add_rostest(test/sim_bad_files.test)
   add_rostest(test/sim_lockstep.test)
@@ -88,6 +85,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_constant_reverse ${catkin_EXPORTED_TARGETS})
   add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
   add_rostest(test/bad_config.test)
+  # the controls say 70 deg on a 60 deg force-feedback bound (a driver leaning on it): the
+  # vehicle keeps moving at g_m; past the wheel's range it stops
+  add_rostest_gtest(test_wheel_past_bound test/wheel_past_bound.test test/test_wheel_past_bound.cpp)
+  target_link_libraries(test_wheel_past_bound ${catkin_LIBRARIES})
+  add_dependencies(test_wheel_past_bound ${catkin_EXPORTED_TARGETS})
   add_rostest_gtest(test_dashboard_cameras test/dashboard_cameras.test test/test_dashboard_cameras.cpp)
   target_link_libraries(test_dashboard_cameras ${catkin_LIBRARIES})
   add_dependencies(test_dashboard_cameras ${catkin_EXPORTED_TARGETS})
@@ -109,6 +111,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/bad_params.test)
   add_rostest_gtest(test_sensor_outages test/sensor_outages.test test/test_sensor_outages.cpp)
   target_link_libraries(test_sensor_outages laser_odom_core ${catkin_LIBRARIES})
+  # the real Intel slice as a bag (made at test time by carmen_to_bag) through the live nodelet,
+  # at 1x and 4x, against the offline tool on the log itself
+  add_rostest_gtest(test_carmen_bag test/carmen_bag.test test/test_carmen_bag.cpp)
+  target_link_libraries(test_carmen_bag laser_odom_core ${catkin_LIBRARIES})
+  target_compile_definitions(test_carmen_bag PRIVATE OFFLINE="$<TARGET_FILE:offline>")
+  add_dependencies(test_carmen_bag offline carmen_to_bag)
+  add_rostest(test/carmen_bag_4x.test DEPENDENCIES test_carmen_bag)
 
   # lane experiments end to end, the bag analysis, RViz inspection of a bag
   foreach(run off_on_reverse off_off_reverse off_off_forward off_on_reverse_unaided)
@@ -137,10 +146,6 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/aggressive_reverse_off_on.test)
   endif()
 
-  # two hosts in network namespaces (root): vehicle computer + interface PC, link faults; it
-  # skips, saying why, where namespaces cannot be made or entered. Outside `make test` unless
-  # ADAS_TWO_HOSTS_TEST is set; `make test-two-hosts` runs it alone.
-  if(DEFINED ENV{ADAS_TWO_HOSTS_TEST})
-    add_rostest(test/two_hosts.test)
-  endif()
+  # two_hosts.test (root: network namespaces, veth, tc, nftables) is not registered here: `make
+  # test` runs it alone after the others, because it measures stop times on the link.
 endif()

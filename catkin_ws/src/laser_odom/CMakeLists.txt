@@ -48,13 +48,19 @@ target_link_libraries(laser_odom_node ${catkin_LIBRARIES})
 add_executable(offline src/offline_main.cpp)
 target_link_libraries(offline laser_odom_ros ${catkin_LIBRARIES})
 
+# CARMEN log -> bag (/scan, /odom, /tf, /tf_static), for rosbag play, RViz and the nodelet
+add_executable(carmen_to_bag src/carmen_to_bag.cpp)
+target_link_libraries(carmen_to_bag laser_odom_ros ${catkin_LIBRARIES})
+
 install(TARGETS laser_odom_core laser_odom_ros laser_odom_nodelet laser_odom_node offline
+  carmen_to_bag
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/evaluate.py scripts/plot_map.py
+  scripts/compare_carmen_paths.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 set(LO_CONFIG_DIR ${PROJECT_SOURCE_DIR}/../../../config)
@@ -81,7 +87,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_laser_odom_core test/test_core.cpp test/test_params.cpp
     test/test_recorder.cpp test/test_carmen.cpp test/test_ros_adapter.cpp
-    test/test_sensor_faults.cpp)
+    test/test_sensor_faults.cpp test/test_sensor_stamps.cpp)
   target_include_directories(test_laser_odom_core PRIVATE test)
   target_link_libraries(test_laser_odom_core laser_odom_ros)
   target_compile_definitions(test_laser_odom_core PRIVATE
@@ -93,9 +99,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_lo_config_mutations PRIVATE CONFIG_DIR="${LO_CONFIG_DIR}")
 
   catkin_add_gtest(test_offline test/test_offline.cpp)
-  add_dependencies(test_offline offline)
+  add_dependencies(test_offline offline carmen_to_bag)
   target_compile_definitions(test_offline PRIVATE
-    OFFLINE="$<TARGET_FILE:offline>" CONFIG_DIR="${LO_CONFIG_DIR}"
+    OFFLINE="$<TARGET_FILE:offline>" CARMEN_TO_BAG="$<TARGET_FILE:carmen_to_bag>"
+    CONFIG_DIR="${LO_CONFIG_DIR}"
     SHARED_DATA_DIR="${LO_SHARED_DATA_DIR}" FIXTURE_DIR="${LO_FIXTURE_DIR}"
     SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 

@@ -1,8 +1,9 @@
 // offline: runs the laser odometry core over a bag or a CARMEN log as fast as it can.
 //   offline --bag IN.bag [--scan /scan --odom /odom] --out-tum OUT.txt [--out-bag OUT.bag]
 //           [--params config/laser_odom.yaml]
-//   offline --carmen FILE.log [--no-return-range 81.0] --out-tum OUT.txt [--out-bag OUT.bag]
-//           [--odom-tum ODOM.txt]
+//   offline --carmen FILE.log [--no-return-range 81.0] [--carmen-fov DEG] --out-tum OUT.txt
+//           [--out-bag OUT.bag] [--odom-tum ODOM.txt]
+//   both: [--vehicle config/vehicles/X.yaml] (max_speed, max_yaw_rate, max_acceleration from it)
 // TUM lines: "t x y z qx qy qz qw" of base_link in map. Progress bar on stderr.
 #include <ros/time.h>
 #include <rosbag/bag.h>
@@ -13,6 +14,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -28,10 +30,17 @@ namespace {
 using laser_odom::Pose2D;
 
 void usage() {
-  std::cerr << "usage: offline --bag IN.bag [--scan /scan] [--odom /odom] --out-tum OUT.txt\n"
-               "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n"
-               "       offline --carmen FILE.log [--no-return-range 81.0] --out-tum OUT.txt\n"
-               "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n";
+  std::cerr
+      << "usage: offline --bag IN.bag [--scan /scan] [--odom /odom] --out-tum OUT.txt\n"
+         "               [--out-bag OUT.bag] [--params FILE.yaml] [--odom-tum ODOM.txt]\n"
+         "       offline --carmen FILE.log [--no-return-range 81.0] [--carmen-fov DEG]\n"
+         "               --out-tum OUT.txt [--out-bag OUT.bag] [--params FILE.yaml]\n"
+         "               [--odom-tum ODOM.txt]\n"
+         "  --carmen-fov DEG: the field of view of the FLASER readings when the log's PARAM\n"
+         "               lines do not give it and the beam count is not CARMEN's 180/181/360/361\n"
+         "  --vehicle FILE: the vehicle file (config/vehicles/*.yaml) that gives max_speed,\n"
+         "               max_yaw_rate and max_acceleration (instead of the parameters)\n"
+         "  --diag FILE:  one line of match diagnostics per scan\n";
 }
 
 class Progress {
@@ -58,6 +67,9 @@ void writeTum(std::ostream& os, double t, const Pose2D& p) {
 }
 
 struct Outputs {
+  /// when the input was open (after rosbag's index and plugins): the time per scan is measured
+  /// from here, so that the two paths compare their reading and processing of the data
+  std::chrono::steady_clock::time_point opened;
   std::ofstream tum, odom_tum;
   std::unique_ptr<rosbag::Bag> bag;
   std::map<std::string, int> status_counts;
@@ -101,10 +113,12 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
   laser_odom::LaserOdomRos lo(params, ap);
   rosbag::Bag bag;
   bag.open(in, rosbag::bagmode::Read);
-  // The laser's mounting: static TF (or /tf) base_link -> laser, read up front.
+  out.opened = std::chrono::steady_clock::now();
+  // The laser's mounting: static TF base_link -> laser, read up front; /tf too when a scan's
+  // frame is not in /tf_static.
   tf2::BufferCore tf(ros::Duration(3600.0));
-  {
-    rosbag::View tfv(bag, rosbag::TopicQuery(std::vector<std::string>{"/tf_static", "/tf"}));
+  auto read_tf = [&](const std::string& topic) {
+    rosbag::View tfv(bag, rosbag::TopicQuery(std::vector<std::string>{topic}));
     for (const auto& m : tfv) {
       auto msg = m.instantiate<tf2_msgs::TFMessage>();
       if (!msg) continue;
@@ -112,7 +126,9 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
         if (t.child_frame_id != ap.base_frame && t.child_frame_id != ap.odom_frame)
           tf.setTransform(t, "bag", true);  // mounting transforms treated as static
     }
-  }
+  };
+  read_tf("/tf_static");
+  bool read_dynamic_tf = false;
   rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{scan_topic, odom_topic}));
   if (view.size() == 0) {
     std::cerr << "offline: no messages on " << scan_topic << " or " << odom_topic << " in " << in
@@ -124,11 +140,17 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
   std::map<std::string, mrpt::poses::CPose3D> mounts;
   for (const auto& m : view) {
     progress.update(++done);
+    const double receipt = m.getTime().toSec();  // the recorder's receipt
     if (auto odom = m.instantiate<nav_msgs::Odometry>()) {
-      if (!lo.addOdom(*odom).empty()) ++refused;
+      if (!lo.addOdom(*odom, receipt).empty()) ++refused;
     } else if (auto scan = m.instantiate<sensor_msgs::LaserScan>()) {
       auto it = mounts.find(scan->header.frame_id);
       if (it == mounts.end()) {
+        if (!read_dynamic_tf &&
+            !tf.canTransform(ap.base_frame, scan->header.frame_id, ros::Time(0))) {
+          read_tf("/tf");
+          read_dynamic_tf = true;
+        }
         try {
           const auto t = tf.lookupTransform(ap.base_frame, scan->header.frame_id, ros::Time(0));
           it = mounts.emplace(scan->header.frame_id, laser_odom::toCPose3D(t.transform)).first;
@@ -139,23 +161,27 @@ int runBag(const std::string& in, const std::string& scan_topic, const std::stri
           return 1;
         }
       }
-      if (!lo.addScan(*scan, it->second).empty()) ++refused;
+      if (!lo.addScan(*scan, it->second, receipt).empty()) ++refused;
     }
-    for (const auto& o : lo.processReady()) out.write(o);
+    for (const auto& o : lo.processReady(receipt)) out.write(o);
   }
   for (const auto& o : lo.flush()) out.write(o);
   progress.finish();
   std::cerr << "offline: " << out.scans << " scans processed, " << lo.dropped()
-            << " dropped (no odometry), " << refused << " messages refused, "
-            << lo.core().keyframes() << " keyframes\n";
+            << " dropped (no odometry), " << refused << " messages refused, " << lo.stamp_glitches()
+            << " dropped as clock glitches, " << lo.core().keyframes() << " keyframes\n";
   return 0;
 }
 
-int runCarmen(const std::string& in, double no_return, const laser_odom::IcpOdometryParams& params,
-              Outputs& out) {
-  const auto log = laser_odom::readCarmenLog(in);
+int runCarmen(const std::string& in, double no_return, const laser_odom::CarmenOptions& options,
+              const laser_odom::IcpOdometryParams& params, Outputs& out) {
+  out.opened = std::chrono::steady_clock::now();
+  const auto log = laser_odom::readCarmenLog(in, options);
   std::cerr << "offline: " << log.scans.size() << " FLASER scans (" << log.out_of_order
-            << " out of time order, sorted; " << log.duplicates << " duplicate stamps dropped)\n";
+            << " out of time order, by up to " << log.max_backstep << " s: sorted; "
+            << log.duplicates << " duplicate stamps dropped); " << log.geometry.beams
+            << " readings over " << log.geometry.aperture() * 180.0 / M_PI << " deg from "
+            << log.geometry.start_angle * 180.0 / M_PI << " deg (" << log.geometry.source << ")\n";
   laser_odom::AdapterParams ap;
   laser_odom::LaserOdomRos lo(params, ap);  // for the messages and the 270 ms record
   laser_odom::IcpOdometry core(params);
@@ -164,7 +190,7 @@ int runCarmen(const std::string& in, double no_return, const laser_odom::IcpOdom
   size_t done = 0;
   for (const auto& s : log.scans) {
     progress.update(++done);
-    laser_odom::toObservation(s, no_return, obs);
+    laser_odom::toObservation(s, log.geometry, log.laser_pose, no_return, obs);
     out.write(lo.makeOutputs(core.process(s.stamp, obs, s.odom)));
   }
   progress.finish();
@@ -183,9 +209,10 @@ int main(int argc, char** argv) {
       usage();
       return 0;
     }
-    static const std::set<std::string> keys{
-        "--bag",      "--carmen",          "--scan", "--odom", "--out-tum", "--out-bag", "--params",
-        "--odom-tum", "--no-return-range", "--diag"};
+    static const std::set<std::string> keys{"--bag",    "--carmen",     "--scan",
+                                            "--odom",   "--out-tum",    "--out-bag",
+                                            "--params", "--odom-tum",   "--no-return-range",
+                                            "--diag",   "--carmen-fov", "--vehicle"};
     if (!keys.count(k) || i + 1 >= argc) {
       std::cerr << "offline: unknown option or missing value: " << k << "\n";
       usage();
@@ -207,6 +234,18 @@ int main(int argc, char** argv) {
       laser_odom::AdapterParams file_adapter;
       laser_odom::loadParamsYaml(a["--params"], params, file_adapter);
     }
+    if (a.count("--vehicle")) {
+      params.vehicle_file = a["--vehicle"];
+      params.vehicle_bounds = laser_odom::applyVehicleFile(params.vehicle_file, params);
+      laser_odom::validateOrThrow(params);
+    }
+    if (!params.vehicle_bounds.empty())
+      std::cerr << "offline: from " << params.vehicle_file << ": " << params.vehicle_bounds << "\n";
+    laser_odom::CarmenOptions carmen;
+    if (a.count("--carmen-fov")) {
+      if (!a.count("--carmen")) throw std::runtime_error("--carmen-fov needs --carmen");
+      carmen.fov = std::stod(a["--carmen-fov"]) * M_PI / 180.0;
+    }
     Outputs out;
     out.tum.open(a["--out-tum"]);
     if (!out.tum) throw std::runtime_error("cannot write " + a["--out-tum"]);
@@ -217,13 +256,15 @@ int main(int argc, char** argv) {
       out.bag->open(a["--out-bag"], rosbag::bagmode::Write);
     }
     const auto t0 = std::chrono::steady_clock::now();
+    out.opened = t0;
     int rc = a.count("--bag")
                  ? runBag(a["--bag"], a["--scan"], a["--odom"], params, out)
-                 : runCarmen(a["--carmen"], std::stod(a["--no-return-range"]), params, out);
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << "offline: " << secs << " s wall (" << (out.scans ? 1e3 * secs / out.scans : 0.0)
-              << " ms per scan); status counts:";
+                 : runCarmen(a["--carmen"], std::stod(a["--no-return-range"]), carmen, params, out);
+    const auto t1 = std::chrono::steady_clock::now();
+    const double secs = std::chrono::duration<double>(t1 - out.opened).count();
+    const double opening = std::chrono::duration<double>(out.opened - t0).count();
+    std::cerr << "offline: " << secs << " s wall after " << opening << " s opening the input ("
+              << (out.scans ? 1e3 * secs / out.scans : 0.0) << " ms per scan); status counts:";
     for (const auto& kv : out.status_counts) std::cerr << " " << kv.first << "=" << kv.second;
     std::cerr << "\n";
     if (out.bag) out.bag->close();

@@ -35,6 +35,9 @@ struct AdapterParams {
                              ///< odometry composed on the last scan's pose
   double odom_timeout{0.5};  ///< [s] no odometry for longer (the scans' time): ICP_ONLY, scans
                              ///< matched with a constant-velocity prior
+  /// [-] each sensor's timeout is at least this many of its own typical intervals (the 90th
+  /// percentile of its last 50): a sensor that comes irregularly or slowly is not taken for out
+  double outage_periods{3.0};
 };
 
 std::vector<std::string> validate(const AdapterParams& p);
@@ -89,25 +92,54 @@ class LaserOdomRos {
   LaserOdomRos(const IcpOdometryParams& core, const AdapterParams& adapter);
 
   /// Returns an error message (and ignores the message) for non-finite poses or stamps that go
-  /// back in time; "" when accepted.
-  std::string addOdom(const nav_msgs::Odometry& msg);
+  /// back in time; "" when accepted. `receipt` [s]: when the message was received (the node's
+  /// clock, a bag's record time); it tells a sensor that is only late (still arriving) from one
+  /// that is out. Without it, the message's stamp stands for it.
+  std::string addOdom(const nav_msgs::Odometry& msg, std::optional<double> receipt = std::nullopt);
   /// Queues a scan with the laser's mounting in base_link. Returns "" or why it was refused.
-  std::string addScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CPose3D& laser_in_base);
-  /// Processes the queued scans that odometry covers; scans older than the odometry history or
-  /// waiting longer than max_scan_wait are dropped (counted in dropped()).
-  /// Sensor faults, judged on the messages' stamps (simulated time or a bag's time alike):
-  /// - the newest odometry more than scan_timeout newer than the newest scan: ODOM_ONLY, one
-  ///   output per odometry pose from the last output on (dead reckoning on the last scan's pose;
-  ///   map -> odom held), until a scan is matched again ("OK: scans back after ...");
-  /// - the newest scan more than odom_timeout newer than the newest odometry, once the oldest
-  ///   waiting scan has waited max_scan_wait (or a scan inside a gap of odometry longer than
-  ///   odom_timeout): ICP_ONLY, scans matched with a constant-velocity prior as they come, until
-  ///   odometry covers a scan again ("OK: odometry back after ...").
-  std::vector<ScanOutputs> processReady();
+  /// A scan older than a queued one (but newer than the last processed) takes its place in time
+  /// order; a repeated stamp is refused. Clock glitches: a message stamped more than its sensor's
+  /// timeout after both its sensor's previous message and the other sensor's newest waits for
+  /// confirmation (a later message of its sensor stamped after it, or one of the other sensor
+  /// stamped within that timeout of it: the end of an outage); a later message of its sensor
+  /// stamped before it shows that its stamp was a glitch: it is dropped (stamp_glitches()).
+  /// Odometry the same way (addOdom).
+  std::string addScan(const sensor_msgs::LaserScan& msg, const mrpt::poses::CPose3D& laser_in_base,
+                      std::optional<double> receipt = std::nullopt);
+  /// Processes the queued scans that odometry covers; scans older than the odometry history, or
+  /// waiting while the scans run more than odom_buffer_duration ahead of odometry, are dropped
+  /// (counted in dropped()). `now` [s]: the receipt clock's time (see addOdom).
+  /// Sensor faults, judged on the messages' stamps (simulated time or a bag's time alike), each
+  /// sensor against its own timeout (scanTimeout(), odomTimeout()), and on receipts: a sensor
+  /// counts as still arriving (late, waited for) while something of it was received within
+  /// max(X_timeout / 2, outage_periods x its typical interval) (half the timeout: the
+  /// detection is not held up by the transport's lag of the last message before an outage;
+  /// the whole X_timeout until the sensor has shown 5 intervals):
+  /// - the newest odometry more than the scan timeout newer than the newest scan stamped before
+  ///   it, and no scan received for that long (scans that are only late are waited for): ODOM_ONLY,
+  ///   one output per odometry pose from the last output on (dead reckoning on the last scan's
+  ///   pose; map -> odom held), until a scan is matched again ("OK: scans back after
+  ///   ...");
+  /// - the newest scan more than the odometry timeout newer than the newest odometry, once the
+  ///   oldest waiting scan has waited max_scan_wait (or a scan inside a gap of odometry longer
+  ///   than that timeout; a scan at an odometry pose's own time is inside no gap) and no odometry
+  ///   received for that long (odometry that is only late is waited for): ICP_ONLY,
+  ///   scans matched with a constant-velocity prior (VelocityEstimator: bounded by the vehicle)
+  ///   as they come, until odometry covers a scan again ("OK: odometry back after ...").
+  std::vector<ScanOutputs> processReady(std::optional<double> now = std::nullopt);
   /// Processes what is left (end of a bag); scans odometry does not cover are dropped.
   std::vector<ScanOutputs> flush();
 
   int dropped() const { return dropped_; }
+  /// Messages dropped as clock glitches (stamps far ahead of the messages that followed them).
+  int stamp_glitches() const { return stamp_glitches_; }
+  /// [s] the silence after which the laser counts as out: max(scan_timeout, outage_periods x
+  /// its typical interval).
+  double scanTimeout() const;
+  /// [s] the same for odometry: max(odom_timeout, outage_periods x its typical interval).
+  double odomTimeout() const;
+  /// What the last clock glitch was ("" if none).
+  const std::string& glitch_note() const { return glitch_note_; }
   SensorMode mode() const { return mode_; }
   const IcpOdometry& core() const { return core_; }
   const AdapterParams& params() const { return params_; }
@@ -119,9 +151,22 @@ class LaserOdomRos {
   bool processOne(bool final_flush, std::vector<ScanOutputs>& out);
   /// ODOM_ONLY: outputs for the odometry poses newer than the last output.
   void deadReckon(std::vector<ScanOutputs>& out);
-  /// Constant-velocity increment of base_link over `dt` [s], from the recent outputs.
-  Pose2D constantVelocity(double dt) const;
   void emit(const Estimate& e, std::vector<ScanOutputs>& out);
+  /// [s] how long nothing of a sensor may be received before it counts as not arriving.
+  double receiptTimeout(const SensorPeriod& period, double configured) const;
+  /// The newest confirmed queued scan's stamp.
+  double newestQueued() const;
+  void addConfirmedOdom(double t, const Pose2D& p);
+  void confirmHeldOdom();
+  struct Pending;
+  void confirmScan(Pending& s);
+  /// `t` more than `timeout` after its sensor's previous stamp and the other sensor's newest.
+  bool aheadOfBoth(double t, std::optional<double> own_previous, std::optional<double> other_newest,
+                   double timeout) const;
+  /// The newest confirmed scan stamp.
+  std::optional<double> newestScanStamp() const;
+  /// [s] the stamp of the newest scan accepted at or before `t` (-1e300 if none).
+  double newestScanAtOrBefore(double t) const;
 
   IcpOdometryParams core_params_;
   AdapterParams params_;
@@ -131,6 +176,7 @@ class LaserOdomRos {
   struct Pending {
     double stamp;
     mrpt::obs::CObservation2DRangeScan obs;
+    bool confirmed{true};  ///< false: stamped far ahead of both sensors, waiting (a glitch?)
   };
   std::deque<Pending> scans_;
   int dropped_{0};
@@ -139,10 +185,18 @@ class LaserOdomRos {
   SensorMode mode_{SensorMode::kNormal};
   std::string mode_detail_;         ///< why the mode ("no scan for 0.52 s: odometry only")
   std::string notice_;              ///< said with the next output ("scans back after 3.10 s: ...")
-  double newest_scan_{-1e300};      ///< [s] stamp of the newest accepted scan
-  double odom_gap_{0.0};            ///< [s] the last silence of odometry longer than odom_timeout
+  std::deque<double> scan_stamps_;  ///< [s] the stamps of the last accepted scans, in order
+  double odom_gap_{0.0};            ///< [s] the last silence of odometry longer than its timeout
   bool reanchor_{false};            ///< the core's odometry reference is stale (after ICP_ONLY)
   std::optional<Pose2D> odom_ref_;  ///< T_odom_base standing in for the last scan's, if reanchor_
-  std::deque<std::pair<double, Pose2D>> recent_;  ///< outputs of the last kVelocityWindow s
+  SensorPeriod scan_period_, odom_period_;
+  std::optional<std::pair<double, Pose2D>> odom_held_;  ///< odometry waiting for confirmation
+  int stamp_glitches_{0};
+  std::string glitch_note_;
+  bool use_receipts_{false};     ///< receipt times are given (else the stamps stand for them)
+  double now_{-1e300};           ///< [s] the receipt clock: the newest receipt or `now` given
+  double scan_receipt_{-1e300};  ///< [s] when the last scan was received
+  double odom_receipt_{-1e300};  ///< [s] when the last odometry was received
+  VelocityEstimator velocity_;   ///< of the outputs: the constant-velocity prior, ICP_ONLY's twist
 };
 }  // namespace laser_odom
