@@ -9,12 +9,14 @@ PACKAGES=(
   # ROS 1 (Debian's own packages)
   ros-desktop-dev python3-rostest python3-roslaunch python3-rosbag librosbag-dev
   libnodelet-dev libtf2-ros-dev libtf2-geometry-msgs-dev libcv-bridge-dev topic-tools libtopic-tools-dev
-  libimage-transport-dev ros-robot-state-publisher
+  libimage-transport-dev ros-robot-state-publisher libdiagnostic-updater-dev
   # libraries
   libmrpt-dev libmrpt-ros1bridge-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev
   # analysis, plots, headless rendering
   python3-numpy python3-matplotlib python3-yaml python3-opencv python3-pyqt5 xvfb imagemagick
+  # the validation campaign's cluster (Dask)
+  python3-distributed
   # two-host tests (network namespaces, link faults, firewall) and fuzzing (libFuzzer + sanitizers)
   iproute2 nftables clang-14 libclang-rt-14-dev
 )

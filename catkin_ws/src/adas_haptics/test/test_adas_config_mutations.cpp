@@ -4,6 +4,7 @@
 // the file and the field's path ('adas.max_speed', 'steering_axis'), unless a rule below says why
 // the mutation is valid; then a table of out-of-range values per file. See config_mutations.h
 // (auriga_trailers/test).
+#include <auriga_common/testing/config_mutations.h>
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -14,7 +15,6 @@
 #include "adas_haptics/evdev_wheel.h"
 #include "adas_haptics/keyboard_driver.h"
 #include "adas_haptics/wheel_model.h"
-#include "config_mutations.h"
 
 using auriga_trailers::ConfigError;
 using namespace config_mutations;
@@ -121,8 +121,22 @@ TEST(AdasConfigMutations, Driver) {
        {"driver.turn_pedal", "1.1", ""},
        {"driver.start_delay", "-0.1", ""},
        {"driver.start_delay", "10.1", ""},
-       {"driver.end_distance", "-0.1", ""}},
-      {}, 10);
+       {"driver.end_distance", "-0.1", ""},
+       {"driver.aggressive_hold_min", "-0.1", ""},
+       {"driver.aggressive_hold_min", "9", "driver.aggressive_hold_max"},  // above the max
+       {"driver.aggressive_hold_max", "0.4", ""},                          // below the min
+       {"driver.aggressive_hold_max", "601", ""},
+       {"driver.aggressive_pedal", "-0.1", ""},
+       {"driver.aggressive_pedal", "1.1", ""},
+       {"driver.noise_deg", "-1", ""},
+       {"driver.noise_deg", "31", ""},
+       {"driver.noise_time", "0", ""},
+       {"driver.noise_time", "11", ""},
+       {"driver.overshoot", "-0.1", ""},
+       {"driver.overshoot", "2.1", ""},
+       {"driver.overshoot_time", "0", ""},
+       {"driver.overshoot_time", "11", ""}},
+      {}, 17);
 }
 
 TEST(AdasConfigMutations, Dashboard) {
@@ -203,8 +217,15 @@ TEST(AdasConfigMutations, Devices) {
       {"max_torque", "51", ""},
       {"update_rate", "499", ""},
       {"update_rate", "10001", ""},
-      {"stop_stiffness", "0.05", ""},
-      {"stop_stiffness", "1001", ""},
+      {"stop_ramp_deg", "0.05", ""},
+      {"stop_ramp_deg", "5.1", ""},
+      {"stop_damping", "-0.1", ""},
+      {"stop_damping", "1.1", ""},
+      {"exit_gain", "-0.1", ""},
+      {"exit_gain", "1.1", ""},
+      {"exit_autocenter", "1.5", ""},
+      {"reconnect_period", "0.01", ""},
+      {"reconnect_period", "11", ""},
   };
   for (const char* d : {"gamepad", "logitech_g29", "logitech_g923"}) {
     std::vector<Rule> rules = {

@@ -11,6 +11,7 @@
 #include <adas_haptics/AdasState.h>
 #include <adas_haptics/DriverControls.h>
 #include <adas_haptics/WheelBounds.h>
+#include <auriga_common/ros_params.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
@@ -22,7 +23,6 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adas_haptics/adas_core.h"
-#include "private_params.h"
 
 namespace adas_haptics {
 
@@ -33,7 +33,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string vehicle_file, adas_file;
     try {
-      namespace pp = private_params;
+      namespace pp = auriga_common::ros_params;
       if (!pp::get(pnh, "vehicle_file", vehicle_file) || !pp::get(pnh, "adas_file", adas_file))
         throw auriga_trailers::ConfigError("parameters ~vehicle_file and ~adas_file are required");
       const auto vehicle = auriga_trailers::loadVehicleConfig(vehicle_file);
@@ -92,6 +92,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     c.wheel_angle = m->wheel_angle;
     c.pedal = m->pedal;
     c.lever = m->lever;
+    c.wheel_range = m->wheel_range;
     adas_->setControls(c);
   }
 
@@ -174,6 +175,8 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     state_.leading_unit = adas_->leadingUnit(o.direction);
     state_.g_m = o.g_m;
     state_.wheel_angle = adas_->controls().wheel_angle;
+    state_.wheel_range = adas_->controls().wheel_range;
+    state_.wheel_at_limit = o.wheel_at_limit;
     state_.pedal = adas_->controls().pedal;
     state_.v_s = o.v_s;
     state_.g_s = o.g_s;
