@@ -31,7 +31,6 @@ add_library(adas_haptics_core
   src/wheel_model.cpp
   src/evdev_wheel.cpp
   src/driver_model.cpp
-  src/closed_loop.cpp
 )
 # ROS-free: the vehicle model, kinematics and worlds of auriga_trailers, yaml-cpp
 target_link_libraries(adas_haptics_core auriga_trailers_sim yaml-cpp)

@@ -138,13 +138,9 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES campaign_drive)
 
   # An aggressive driver reversing both Auriga configurations with assistance: no hitch within
-  # 2 deg of its limit. Today's ADAS fails them (the hitch reaches its limit: docs/results.md);
-  # they are registered once the runtime safety envelope is in the ADAS (-DAURIGA_ENVELOPE_TESTS=ON).
-  option(AURIGA_ENVELOPE_TESTS "Register the rostests that need the runtime safety envelope" OFF)
-  if(AURIGA_ENVELOPE_TESTS)
-    add_rostest(test/aggressive_reverse_off_off.test)
-    add_rostest(test/aggressive_reverse_off_on.test)
-  endif()
+  # the envelope's 2 deg margin of its limit (on the ground truth)
+  add_rostest(test/aggressive_reverse_off_off.test)
+  add_rostest(test/aggressive_reverse_off_on.test)
 
   # two_hosts.test (root: network namespaces, veth, tc, nftables) is not registered here: `make
   # test` runs it alone after the others, because it measures stop times on the link.

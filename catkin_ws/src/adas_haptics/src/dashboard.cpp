@@ -441,6 +441,30 @@ void DashboardComposer::drawStrip(const StateView& s) {
                        : Level::kDanger;
   label(1, fmt("g_s %.3f / g_m %.3f 1/m", s.g_s, s.g_m), label_y, kText);
   centredBar(canvas_, bar(1), s.g_s, s.g_m, colourOf(gl));
+  if (s.envelope_active && std::isfinite(s.g_m) && s.g_m > 0) {
+    // The envelope, not the driver, sets the curvature: its admissible interval as ticks on the
+    // gauge (+ = left), and a badge with what the wheel asks.
+    const cv::Rect b = bar(1);
+    const cv::Scalar colour = colourOf(s.envelope_safe ? Level::kWarn : Level::kDanger);
+    for (double g : {s.g_lower, s.g_upper}) {
+      if (!std::isfinite(g)) continue;
+      const double f = std::max(-1.0, std::min(1.0, g / s.g_m));
+      const int x = b.x + b.width / 2 + static_cast<int>(std::lround(-f * (b.width / 2 - 1)));
+      cv::rectangle(canvas_, cv::Rect(x - 1, b.y - 4, 3, b.height + 8), colour, cv::FILLED);
+    }
+    const std::string text = s.envelope_safe ? fmt("ENVELOPE: wheel asks %.3f", s.g_request)
+                                             : std::string("ENVELOPE: recovering, slow");
+    int base = 0;
+    const cv::Size ts = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.45 * fs, 1, &base);
+    const int h = ts.height + 8;
+    stats_.envelope_badge = true;
+    stats_.curvature_badge = cv::Rect(b.x, std::max(top + 1, label_y - ts.height - h - 4),
+                                      std::min(b.width, ts.width + 10), h);
+    cv::rectangle(canvas_, stats_.curvature_badge, colour, cv::FILLED);
+    cv::putText(canvas_, text,
+                cv::Point(stats_.curvature_badge.x + 5, stats_.curvature_badge.y + ts.height + 4),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45 * fs, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
   label(1,
         std::isfinite(s.g_s) && std::abs(s.g_s) > 1e-6 ? fmt("radius %.2f m", 1.0 / s.g_s)
                                                        : std::string("straight"),

@@ -177,6 +177,39 @@ TEST(DashboardState, WheelHeldPastItsBoundIsShownAndIsNotAStop) {
   EXPECT_GT(countColour(img, left_edge, red), 20);
 }
 
+TEST(DashboardState, EnvelopeSteeringIsShownOverTheCurvatureGauge) {
+  const db::DashboardParams p = shipped();
+  db::DashboardComposer c(p);
+  db::DashboardInput in;
+  in.state = reverseState();
+  const int cw = p.width / 4;
+  const cv::Rect curvature_col(cw, c.stripTop(), cw, p.height - c.stripTop());
+  const cv::Scalar warn = db::colourOf(db::Level::kWarn);
+  c.compose(in);
+  EXPECT_FALSE(c.lastStats().envelope_badge);
+  const int warn_before = countColour(c.compose(in), curvature_col, warn);
+  // The wheel asks full lock, the envelope admits [-0.2, 0.25] and applies 0.25.
+  in.state.envelope_active = true;
+  in.state.g_request = in.state.g_m;
+  in.state.g_lower = -0.2;
+  in.state.g_upper = 0.25;
+  in.state.g_s = 0.25;
+  const cv::Mat& img = c.compose(in);
+  const db::ComposeStats& st = c.lastStats();
+  EXPECT_TRUE(st.envelope_badge);
+  EXPECT_FALSE(st.stop_banner);
+  ASSERT_GT(st.curvature_badge.area(), 0);
+  EXPECT_TRUE((curvature_col & st.curvature_badge) == st.curvature_badge)
+      << "badge outside the curvature column";
+  EXPECT_GT(countColour(img, st.curvature_badge, warn), st.curvature_badge.area() / 2);
+  EXPECT_GT(countColour(img, curvature_col, warn), warn_before + st.curvature_badge.area() / 2);
+  // Recovering (nothing admissible): the badge turns red.
+  in.state.envelope_safe = false;
+  const cv::Mat& img2 = c.compose(in);
+  EXPECT_GT(countColour(img2, c.lastStats().curvature_badge, db::colourOf(db::Level::kDanger)),
+            c.lastStats().curvature_badge.area() / 2);
+}
+
 TEST(DashboardPath, ArcsInTheLeadingUnitsFrame) {
   // Forward, straight: along +x.
   auto p = db::predictedPath(0.0, 1, 5.0, 0.1);

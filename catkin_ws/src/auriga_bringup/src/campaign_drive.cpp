@@ -419,6 +419,8 @@ DriveResult runDrive(const DriveSpec& spec) {
         hitch_fresh = false;
         const ah::AdasOutput& o = adas.step(t);
         simulation.setCommand(o.cmd, t);
+        // The wheel's end stops follow the envelope's admissible set-points (adas/wheel_bounds).
+        wheel.setBounds(o.wheel_lower, o.wheel_upper);
         if (o.g_m > 0) g_m = o.g_m;
         waiting_release = o.reason == ah::StopReason::kWaitingPedalRelease;
         const double cp = ap.control_period;
@@ -431,7 +433,8 @@ DriveResult runDrive(const DriveSpec& spec) {
         if (!o.stopped && o.v_s > 0) {
           const double theta = std::clamp(cs.wheel_angle, -ap.wheel_limit, ap.wheel_limit);
           const double linear = o.g_m * theta / ap.wheel_limit;
-          if (std::abs(o.g_s - linear) > 1e-9 || o.v_s < cs.pedal * ap.max_speed - 1e-9)
+          if (o.envelope_active || std::abs(o.g_s - linear) > 1e-9 ||
+              o.v_s < cs.pedal * ap.max_speed - 1e-9)
             r.time_envelope += cp;
           if (o.saturation < 1.0 - 1e-9) r.time_saturated += cp;
         }

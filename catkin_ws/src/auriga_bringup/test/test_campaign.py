@@ -8,10 +8,10 @@ again in one campaign_drive process, in another grouping. Checked:
   - every drive ran its simulation to its end (its duration, or the event that ends it);
   - the same drives give the same results, whatever the cluster and the batches;
   - the summary counts what the results say; each hitch-limit outcome is a true contact;
-  - what is true of today's ADAS: the calm lane-following driver keeps both Auriga configurations
-    off their hitch limits, unaided reversing jackknifes, the aggressive driver swings the wheel
-    far faster than the limit tool's 240 deg/s;
-  - with ENVELOPE_LANDED (below): no assisted drive reaches a hitch limit.
+  - the calm lane-following driver keeps both Auriga configurations off their hitch limits,
+    unaided reversing jackknifes, the aggressive driver swings the wheel far faster than the limit
+    tool's 240 deg/s;
+  - with the safety envelope no assisted drive reaches a hitch limit.
 """
 import importlib.machinery
 import importlib.util
@@ -23,11 +23,6 @@ import tempfile
 import unittest
 
 import rosunit
-
-# >>> Set to True once the runtime safety envelope is in AdasTransform: then no assisted drive of
-# >>> the campaign may reach a hitch limit. Today's ADAS lets the aggressive driver (and some random
-# >>> trains) reach it, so the test asserts what holds today (docs/results.md, validation campaign).
-ENVELOPE_LANDED = False
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 SCRIPT = os.path.join(HERE, "..", "scripts", "campaign")
@@ -137,7 +132,7 @@ class SmallCampaign(unittest.TestCase):
             else:
                 self.assertGreater(r["min_margin_all_deg"], 0.0, r["id"])
 
-    def test_what_holds_with_todays_adas(self):
+    def test_what_holds_with_and_without_assistance(self):
         rows = [r for r in self.results if r["ok"] and r["outcome"] != "no_limit"]
         by_id = {d["id"]: d for d in self.drives}
         # The paper's result: the calm lane-following driver, assisted, keeps both Auriga
@@ -171,9 +166,6 @@ class SmallCampaign(unittest.TestCase):
         print("[campaign-small] assisted: %d drives, %d reached a hitch limit, worst margin %s deg"
               % (assisted["ran"], assisted["hitch_limit"], assisted["worst_margin_deg"]),
               file=sys.stderr)
-        if not ENVELOPE_LANDED:
-            self.skipTest("pending the runtime safety envelope (ENVELOPE_LANDED = False): today "
-                          "%d assisted drives reach a hitch limit" % assisted["hitch_limit"])
         self.assertEqual(assisted["hitch_limit"], 0)
 
 

@@ -208,7 +208,8 @@ EnvelopeResult simulateEnvelopeLockToLock(const VehicleConfig& c, Direction dire
   const double h = dt / substeps;
   const bool forward = direction == Direction::kForward;
   const double theta_m = t.wheel_limit, speed = t.speed;
-  const double max_phase_distance = 10.0 * e.horizon;
+  // A hold that has not settled within three horizons will not (the test reports it incomplete).
+  const double max_phase_distance = 3.0 * e.horizon;
   const double max_time = 4.0 * max_phase_distance / speed;
   const double tol = 0.02 * g_m;
 

@@ -44,9 +44,9 @@ const std::vector<Rule> kVehicleRules = {
     accepted("trailers[*].body", "section-delete",
              "optional: a box derived from length and hitch_offset"),
     accepted("trailers[*].body.*", "delete", "optional: the derived box's side applies"),
-    accepted("transient,reverse,reference_limits", "section-delete",
+    accepted("transient,reverse,reference_limits,envelope", "section-delete",
              "optional sections: the defaults of vehicle_config.h apply"),
-    accepted("transient.*,reverse.*,reference_limits.*", "delete",
+    accepted("transient.*,reverse.*,reference_limits.*,envelope.*", "delete",
              "optional: the default of vehicle_config.h applies (reference limits: none)"),
 };
 

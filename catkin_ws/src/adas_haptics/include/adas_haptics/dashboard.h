@@ -5,7 +5,9 @@
 //   - bottom strip: wheel angle against its bound, g_s against g_m, every hitch angle against its
 //     limit, each bar in the colour of its level (green / amber / red, see Level); a wheel held at
 //     or past its bound (a force-feedback bound the driver leans on: not a fault) gets an
-//     "AT BOUND" badge over its gauge and a marker on the bound it is pushed against;
+//     "AT BOUND" badge over its gauge and a marker on the bound it is pushed against; while the
+//     safety envelope steers, an "ENVELOPE" badge over the curvature gauge with the wheel's
+//     request, and ticks at the admissible interval [g_lower, g_upper];
 //   - a red banner with the reason of a safety stop;
 //   - the predicted path of the leading unit for the current set-point, projected into the image
 //     of the camera carried by the leading unit (ground plane z = 0 of that unit's frame), through
@@ -92,6 +94,10 @@ struct StateView {
   double g_m = 0.0, g_s = 0.0, v_s = 0.0;       ///< [1/m], [1/m], [m/s]
   double wheel_angle = 0.0, wheel_limit = 1.0;  ///< [rad]
   bool wheel_at_limit = false;  ///< the ADAS holds g_s at +-g_m: the wheel is at/past its bound
+  /// The safety envelope sets g_s (the wheel asks g_request) or limits v_s; [g_lower, g_upper]:
+  /// the set-points it admits now [1/m]; envelope_safe false: recovering, speed limited.
+  bool envelope_active = false, envelope_safe = true;
+  double g_request = 0.0, g_lower = 0.0, g_upper = 0.0;
   double pedal = 0.0;           ///< [0..1]
   std::vector<double> hitch_angles, hitch_limits, hitch_margins;  ///< [rad]
   bool stopped = false;
@@ -124,6 +130,8 @@ struct ComposeStats {
   bool stop_banner = false;           ///< the safety-stop banner is shown
   bool wheel_at_bound = false;        ///< the AT BOUND badge is shown over the wheel gauge
   cv::Rect wheel_badge;               ///< where it went
+  bool envelope_badge = false;        ///< the ENVELOPE badge is shown over the curvature gauge
+  cv::Rect curvature_badge;           ///< where it went
   Level wheel = Level::kOk;           ///< wheel gauge level
   std::vector<Level> hitches;         ///< hitch gauge levels
   std::vector<cv::Rect> panel_rects;  ///< where each camera image went

@@ -138,7 +138,13 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     cmd.angular.z = o.cmd.w;
     cmd_pub_.publish(cmd);
 
-    if (o.reason != last_reason_ || (o.stopped && o.detail != last_detail_ && !o.detail.empty())) {
+    // Logged when the reason changes, or its detail (an envelope stop's numbers change every
+    // cycle: those at most once a second).
+    const bool detail_changed = o.stopped && o.detail != last_detail_ && !o.detail.empty() &&
+                                (o.reason != StopReason::kEnvelopeStop ||
+                                 (now - last_detail_log_).toSec() >= 1.0);
+    if (o.reason != last_reason_ || detail_changed) {
+      last_detail_log_ = now;
       if (o.stopped && o.reason != StopReason::kWaitingPedalRelease &&
           o.reason != StopReason::kNoDirection)
         NODELET_WARN("STOP: %s (%s)", toString(o.reason), o.detail.c_str());
@@ -219,6 +225,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
   ros::Time other_seen_;
   StopReason last_reason_ = StopReason::kOk;
   std::string last_detail_;
+  ros::Time last_detail_log_;
   AdasState state_;
 };
 

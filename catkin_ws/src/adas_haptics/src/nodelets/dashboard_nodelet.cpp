@@ -196,6 +196,11 @@ class DashboardNodelet : public nodelet::Nodelet {
       s.wheel_angle = state_.wheel_angle;
       s.wheel_limit = state_.wheel_limit;
       s.wheel_at_limit = state_.wheel_at_limit;
+      s.envelope_active = state_.envelope_active;
+      s.envelope_safe = state_.envelope_safe;
+      s.g_request = state_.g_request;
+      s.g_lower = state_.g_lower;
+      s.g_upper = state_.g_upper;
       s.pedal = state_.pedal;
       s.hitch_angles = state_.hitch_angles;
       s.hitch_limits = state_.hitch_limits;
