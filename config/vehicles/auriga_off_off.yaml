@@ -48,6 +48,8 @@ envelope:                   # runtime safety envelope (safety_envelope.h; docs/s
   lock_slack: 3.0           # [deg] full lock's steady state keeps margin + this (model error)
   recovery_depth: 0.5       # [deg] how far a recovery from a plant that left the model may go
   wheel_rate: 600.0         # [deg/s] the driver's swing in compute_limits' lock-to-lock test
+  loop_delay: 0.03          # [s] measurement to motors beyond the 10 ms sampling (ROS transport, the
+                            # simulator's 30 ms lockstep window)
 
 reverse:
   on_axle_gain: 2.5         # k*L_i of the on-axle law (> 1); chosen with the identification

@@ -1,9 +1,12 @@
 // ADAS transform core: no roscore.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+
+#include <auriga_trailers/kinematics.h>
 
 #include "adas_haptics/adas_core.h"
 
@@ -444,4 +447,52 @@ TEST(AdasCore, HitchMessagesInBurstsAreNotAStuckSensor) {
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+TEST(AdasEnvelope, AggressiveWheelNeverBringsAHitchIntoTheMargin) {
+  // The envelope on, both Auriga configurations reversing at full pedal on the nominal plant
+  // (RK4 chain, the motors' lag) while the wheel is swung lock to lock at 600 deg/s and held
+  // 1-4 s: no hitch comes within the vehicle file's envelope.margin of its limit, the vehicle
+  // keeps moving, and the envelope says when it steers and narrows the wheel's end stops.
+  for (const char* name : {"auriga_off_off", "auriga_off_on"}) {
+    const VehicleConfig v = vehicle(name);
+    AdasParams p;
+    p.envelope = true;
+    AdasTransform a(v, p);
+    const auriga_trailers::TrailerChain chain(v);
+    auriga_trailers::ChainIntegrator plant(chain);
+    auriga_trailers::TractorActuator motors(v.tractor);
+    auriga_trailers::ChainState s;
+    s.beta.assign(v.trailers.size(), 0.0);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double wheel = 0.0, target = 0.0, hold_until = 0.0, worst = 1e9, moving = 0.0;
+    int active = 0, narrowed = 0, stops = 0;
+    const double rate = 600 * kDeg * p.control_period;
+    for (int k = 0; k < 4000; ++k) {
+      const double t = k * p.control_period;
+      if (t >= hold_until) {
+        target = (target > 0 ? -1.0 : 1.0) * p.wheel_limit;
+        hold_until = t + 1.0 + 3.0 * u(rng);
+      }
+      wheel += std::clamp(target - wheel, -rate, rate);
+      a.setControls({t, wheel, k < 50 ? 0.0 : 1.0, -1});
+      a.setHitchAngles(t, s.beta);
+      const AdasOutput& o = a.step(t);
+      if (k >= 50) {
+        active += o.envelope_active;
+        narrowed += o.wheel_upper < p.wheel_limit - 1e-6 || o.wheel_lower > -p.wheel_limit + 1e-6;
+        stops += o.stopped;
+        moving += std::abs(o.cmd.v) > 1e-3 ? p.control_period : 0.0;
+      }
+      for (int j = 0; j < 10; ++j) plant.step(s, motors.step(o.cmd, 1e-3), 1e-3);
+      for (std::size_t i = 0; i < s.beta.size(); ++i)
+        worst = std::min(worst, v.trailers[i].hitch_limit - std::abs(s.beta[i]));
+    }
+    EXPECT_GE(worst, v.envelope.margin - 0.05 * kDeg) << name << ": " << worst / kDeg << " deg";
+    EXPECT_EQ(stops, 0) << name;
+    EXPECT_GT(moving, 35.0) << name;
+    EXPECT_GT(active, 0) << name;
+    EXPECT_GT(narrowed, 0) << name;
+  }
 }

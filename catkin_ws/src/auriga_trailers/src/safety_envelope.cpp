@@ -179,7 +179,8 @@ Prediction ClosedLoopPredictor::predict(Direction d, double g, const double* bet
     // for h instead, which changes the loop's average delay by (h - dt) / 2. The command of a step
     // is therefore computed from the state extrapolated by that much (test_safety_envelope:
     // against a 10 ms loop).
-    const double lead_time = 0.5 * (h - dt);
+    // A loop delay makes the command act on an older state: extrapolated back by as much.
+    const double lead_time = 0.5 * (h - dt) - e.loop_delay;
     for (std::size_t i = 0; i < n_; ++i) mid_[i] = beta_[i] + lead_time * k1_[i];
     cmd = forward ? lead : propagator_.propagateWithRates(lead, mid_.data(), k1_.data(), nullptr);
     if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) {

@@ -155,6 +155,7 @@ VehicleConfig parseVehicleConfig(const std::string& yaml_text, const std::string
     e.iterations = static_cast<int>(s.integer("iterations", e.iterations, 1, 20));
     e.wheel_rate = s.number("wheel_rate", e.wheel_rate, {"deg/s", Range::closed(1, 1e5), kDeg});
     e.stop_time = s.number("stop_time", e.stop_time, {"s (0 = computed)", Range::closed(0, 10)});
+    e.loop_delay = s.number("loop_delay", e.loop_delay, {"s", Range::closed(0, 0.5)});
     s.rejectUnknown();
   }
   {

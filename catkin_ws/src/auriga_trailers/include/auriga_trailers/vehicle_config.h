@@ -88,6 +88,10 @@ struct EnvelopeConfig {
   /// [s] from a stop order to standstill: a hitch moving outwards at rate r needs r * stop_time
   /// of margin more (0: tractor.motor_time_constant + two control periods).
   double stop_time = 0.0;
+  /// [s] delay of the control loop beyond its sampling: from the hitch angles' measurement to the
+  /// command acting on the motors (transport, a lockstep simulator's window). The prediction
+  /// computes each command from the state this much older.
+  double loop_delay = 0.0;
   double wheel_rate = 600.0 * M_PI / 180.0;    ///< [rad/s] driver's swing in the lock-to-lock test
 };
 

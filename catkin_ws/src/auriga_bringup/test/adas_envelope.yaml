@@ -1,0 +1,31 @@
+# config/adas/adas.yaml with the runtime safety envelope on (the aggressive-driver rostests).
+# ADAS transform (adas_haptics/AdasTransform). SI units; angles in degrees where the key says so.
+adas:
+  assist: true                 # false: unaided baseline, the wheel steers the actual tractor
+  control_period: 0.01         # [s] /cmd_vel every 10 ms, as the DSP's speed loop
+  max_speed: 0.5               # [m/s] leading-unit speed at full pedal
+  wheel_limit_deg: 60.0        # [deg] theta_m, the haptic wheel's bound (paper)
+  forward_limit: 0.0           # [1/m] g_m forward; 0 = computed from the vehicle file at start-up
+  backward_limit: 0.0          # [1/m] g_m backward; 0 = computed likewise
+  unaided_max_curvature: 1.0   # [1/m] tractor curvature at full lock without assistance
+  controls_timeout: 0.2        # [s] older wheel/pedal data stops the vehicle (link loss: < 0.3 s)
+  hitch_timeout: 0.2           # [s] older hitch angles stop the vehicle
+  hitch_stop_margin_deg: 0.0   # [deg] stop when |beta_i| >= limit_i - margin
+  hitch_sensor_range_deg: 90.0 # [deg] a reading beyond it is a sensor fault
+  wheel_tolerance_deg: 2.0     # [deg] accepted overshoot of a reading past the wheel's range
+                               # (wheel/controls wheel_range, or theta_m when it states none);
+                               # between theta_m and the range g_s is held at g_m, no stop
+  standstill_time: 0.3         # [s] of zero command before the direction may change
+  pedal_release: 0.05          # pedal below it counts as released (needed to resume after a stop)
+  hitch_stuck_deg: 0.0         # [deg] a hitch reading frozen while the kinematics of the commanded
+                               # twist predict this much change is a stuck sensor (1.0 tested);
+                               # 0 = no check. Off here: a tractor that does not follow its command
+                               # (a loaded simulator, tracks spinning) gives false stops.
+  envelope: true               # runtime safety envelope (assisted only; docs/safety_envelope.md):
+                               # keeps every hitch the vehicle file's envelope.margin inside its
+                               # limit whatever the wheel does; the wheel's end stops follow it
+  slip_adaptation: 2.0         # [1/m] adaptation gain of the tractor's curvature gain (slip
+                               # compensation), per metre and per rad of hitch-1 model error; 0 = off
+  slip_observer_gain: 2.0      # [1/m] pull of hitch 1's model towards its measurement
+  slip_limit: 0.3              # largest |1 - estimated curvature gain| (held there, and said so)
+  odom_timeout: 0.1            # [s] older odometry is not used by the slip estimator
