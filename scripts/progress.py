@@ -37,7 +37,7 @@ def main():
             text = line.rstrip("\n")
             context = (context + [text])[-4:]
             if ERROR.search(text) and "Werror" not in text and "-- " not in text[:3]:
-                print("[%s] %s" % (mode, "\n[%s] " % mode).join(context), flush=True)
+                print("[%s] %s" % (mode, ("\n[%s] " % mode).join(context)), flush=True)
                 context = []
                 continue
             m = BUILT.match(text)
