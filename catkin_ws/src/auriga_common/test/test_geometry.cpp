@@ -71,6 +71,13 @@ TEST(Geometry, InterpolationTakesTheShorterArc) {
   EXPECT_NEAR(ac::angleDifference(-3.1, 3.1), 2 * M_PI - 6.2, 1e-12);
 }
 
+TEST(Geometry, TranslationNormIsTheLengthOfTheIncrement) {
+  EXPECT_DOUBLE_EQ(ac::translationNorm({3.0, -4.0, 2.0}), 5.0);  // the heading does not count
+  const ac::Pose2D d = ac::between({1.0, 1.0, 0.7}, {4.0, 5.0, -0.2});
+  EXPECT_NEAR(ac::translationNorm(d), 5.0, 1e-12);  // the same in any frame
+  EXPECT_EQ(ac::translationNorm({}), 0.0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -213,6 +213,12 @@ TEST(YamlReader, TablesOfFields) {
   p.iterations = 0;
   EXPECT_EQ(refusal([&] { ac::checkFields(p, icpTable(), "icp", "<code>"); }),
             "<code>: 'icp.iterations' = 0 is out of range: allowed [1, 1000]");
+  p.threshold = std::nan("");
+  const auto problems = ac::fieldProblems(p, icpTable());  // every field outside, in table order
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0], "'threshold' = nan is out of range: allowed (0, 5] m");
+  EXPECT_EQ(problems[1], "'iterations' = 0 is out of range: allowed [1, 1000]");
+  p.threshold = 0.2;
   p.iterations = 5;
   p.angle = 50 * ac::kDeg;
   EXPECT_NE(

@@ -27,6 +27,9 @@ struct Pose2D {
   double theta = 0.0;  ///< [rad] heading (yaw), not necessarily wrapped
 };
 
+/// [m] distance of the pose's origin from the frame's: the length of an increment's translation.
+inline double translationNorm(const Pose2D& p) { return std::hypot(p.x, p.y); }
+
 /// Smallest signed angle from `b` to `a`, in (-pi, pi].
 inline double angleDifference(double a, double b) { return wrapAngle(a - b); }
 

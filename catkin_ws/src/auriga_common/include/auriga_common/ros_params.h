@@ -7,6 +7,7 @@
 #pragma once
 
 #include <auriga_common/error.h>
+#include <auriga_common/field_spec.h>
 #include <auriga_common/range.h>
 #include <ros/ros.h>
 
@@ -111,6 +112,22 @@ inline std::string required(const ros::NodeHandle& pnh, const std::string& key,
   if (!get(pnh, key, v) || v.empty())
     throw ConfigError("parameter '" + pnh.resolveName(key) + "' is required (" + what + ")");
   return v;
+}
+
+/// Reads every field of `table` that is set in `pnh`'s namespace into `out` (absent: the member
+/// keeps its value): a number (an int field: an integer) in the field's range, in the field's unit
+/// (times its scale). Refusals as get() and checkRange() give them.
+template <class T>
+void readFields(const ros::NodeHandle& pnh, T& out, const std::vector<FieldSpec<T>>& table) {
+  for (const auto& f : table) {
+    if (std::holds_alternative<double T::*>(f.member)) {
+      double v = 0.0;
+      if (get(pnh, f.key, v, f.spec.range, f.spec.unit)) setField(out, f, v);
+    } else {
+      int v = 0;
+      if (get(pnh, f.key, v, f.spec.range)) setField(out, f, v);
+    }
+  }
 }
 
 /// ConfigError "~key = value is out of range: range" unless `ok` (the unquoted shape the

@@ -13,10 +13,11 @@
 //   t.track_width = tr.number("track_width", t.track_width, {"m", Range::leftOpen(0, 10)});
 //   t.hitch_limit = tr.required("hitch_limit", {"deg", Range::leftOpen(0, 89.9), kDeg});
 //   tr.rejectUnknown();
-// or a table of fields (FieldSpec) read by readFields, as laser_odom's ParamSpec.
+// or a table of fields (FieldSpec, field_spec.h) read by readFields.
 #pragma once
 
 #include <auriga_common/error.h>
+#include <auriga_common/field_spec.h>
 #include <auriga_common/range.h>
 #include <yaml-cpp/yaml.h>
 
@@ -28,14 +29,6 @@
 #include <vector>
 
 namespace auriga_common {
-
-/// How a number is written in a file: its unit as printed in messages ("m", "deg", "1/m",
-/// "(fraction)"; may be empty), the allowed range in that unit, and the factor to SI.
-struct NumberSpec {
-  std::string unit;
-  Range range;
-  double scale = 1.0;  ///< file unit -> SI: kDeg for degrees
-};
 
 /// The whole text of a file; "<path>: cannot open <what> file" when it cannot be read.
 std::string readTextFile(const std::string& path, const std::string& what);
@@ -161,16 +154,6 @@ double yamlNumber(const YAML::Node& node, const std::string& full_key, const Num
 YamlSection oneSection(const std::string& text, const std::string& source,
                        const std::string& section);
 
-/// One row of a table of numeric fields of a struct T (the ParamSpec pattern: the table is the
-/// validation, the documentation and the input of the mutation tests at once).
-template <class T>
-struct FieldSpec {
-  const char* key;
-  NumberSpec spec;                             ///< unit and range in the file's unit, scale to SI
-  std::variant<double T::*, int T::*> member;  ///< int: an integer in [range.lo, range.hi]
-  const char* doc;
-};
-
 /// Reads every field of `table` from `section` into `out` (absent: the member keeps its value).
 template <class T>
 void readFields(YamlSection& section, T& out, const std::vector<FieldSpec<T>>& table) {
@@ -181,24 +164,6 @@ void readFields(YamlSection& section, T& out, const std::vector<FieldSpec<T>>& t
       int T::*m = std::get<int T::*>(f.member);
       out.*m = static_cast<int>(section.integer(f.key, out.*m, static_cast<long>(f.spec.range.lo),
                                                 static_cast<long>(f.spec.range.hi)));
-    }
-  }
-}
-
-/// Checks a struct built in code against `table` with the loader's rules (finite, in range):
-/// ConfigError "<source>: '<path.key>' = v is out of range: allowed [lo, hi] <unit>".
-template <class T>
-void checkFields(const T& value, const std::vector<FieldSpec<T>>& table, const std::string& path,
-                 const std::string& source) {
-  for (const auto& f : table) {
-    const double v = std::holds_alternative<double T::*>(f.member)
-                         ? value.*std::get<double T::*>(f.member) / f.spec.scale
-                         : static_cast<double>(value.*std::get<int T::*>(f.member));
-    if (!f.spec.range.contains(v)) {
-      const std::string k = path.empty() ? f.key : path + "." + f.key;
-      throw ConfigError(source + ": '" + k + "' = " + formatNumber(v) +
-                        " is out of range: allowed " + f.spec.range.str() +
-                        (f.spec.unit.empty() ? "" : " " + f.spec.unit));
     }
   }
 }
