@@ -6,7 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib sensor_msgs nav_msgs geometry_msgs std_msgs tf2 tf2_ros tf2_msgs rosbag auriga_common)
+  roscpp nodelet pluginlib sensor_msgs nav_msgs geometry_msgs std_msgs tf2 tf2_ros tf2_msgs rosbag auriga_common
+  diagnostic_updater diagnostic_msgs)
 find_package(mrpt-slam REQUIRED)
 find_package(mrpt-maps REQUIRED)
 find_package(mrpt-ros1bridge REQUIRED)
@@ -18,7 +19,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES laser_odom_core laser_odom_ros
   CATKIN_DEPENDS roscpp nodelet sensor_msgs nav_msgs geometry_msgs std_msgs tf2 tf2_ros tf2_msgs rosbag
-    auriga_common
+    auriga_common diagnostic_updater diagnostic_msgs
   DEPENDS EIGEN3
 )
 
@@ -30,10 +31,10 @@ add_library(laser_odom_core
   src/carmen_reader.cpp
 )
 target_include_directories(laser_odom_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${auriga_common_INCLUDE_DIRS})
-target_link_libraries(laser_odom_core PUBLIC mrpt::slam mrpt::maps yaml-cpp)
+target_link_libraries(laser_odom_core PUBLIC auriga_common_yaml mrpt::slam mrpt::maps yaml-cpp)
 
-# --- thin ROS adapter (parameters, conversions via mrpt::ros1bridge, messages) ------------------
-add_library(laser_odom_ros src/ros_adapter.cpp)
+# --- thin ROS adapter (parameters, conversions via mrpt::ros1bridge, messages, /diagnostics) -----
+add_library(laser_odom_ros src/ros_adapter.cpp src/diagnostics.cpp)
 target_include_directories(laser_odom_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(laser_odom_ros PUBLIC laser_odom_core mrpt::ros1bridge ${catkin_LIBRARIES})
 
@@ -87,7 +88,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_laser_odom_core test/test_core.cpp test/test_params.cpp
     test/test_recorder.cpp test/test_carmen.cpp test/test_ros_adapter.cpp
-    test/test_sensor_faults.cpp test/test_sensor_stamps.cpp)
+    test/test_sensor_faults.cpp test/test_sensor_stamps.cpp test/test_diagnostics.cpp)
   target_include_directories(test_laser_odom_core PRIVATE test)
   target_link_libraries(test_laser_odom_core laser_odom_ros)
   target_compile_definitions(test_laser_odom_core PRIVATE

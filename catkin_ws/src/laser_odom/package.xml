@@ -23,6 +23,8 @@
   <depend>tf2_msgs</depend>
   <depend>rosbag</depend>
   <depend>auriga_common</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>yaml-cpp</depend>
   <depend>eigen</depend>
   <depend>mrpt2</depend>

@@ -16,20 +16,21 @@ CONFIG = os.path.join(rospkg.RosPack().get_path('auriga_bringup'), 'config', 'la
 # (tag, line-anchored pattern in config/laser_odom.yaml, replacement, string the message names)
 YAML_CASES = [
     ('threshold_negative', r'^icp_threshold_dist: 0.5', 'icp_threshold_dist: -0.5',
-     "'icp_threshold_dist'"),
+     "'~icp_threshold_dist' = -0.5 is out of range"),
     ('algorithm_unknown', r'^icp_algorithm: classic', 'icp_algorithm: gicp', "'icp_algorithm'"),
     ('iterations_not_integer', r'^icp_max_iterations: 40', 'icp_max_iterations: 40.5',
-     "'icp_max_iterations'"),
-    ('goodness_above_one', r'^min_goodness: 0.3', 'min_goodness: 1.3', "'min_goodness'"),
-    ('record_period_text', r'^record_period: 0.27', 'record_period: often', "'record_period'"),
+     "~icp_max_iterations = '40.5' is not an integer"),
+    ('goodness_above_one', r'^min_goodness: 0.3', 'min_goodness: 1.3', "'~min_goodness' = 1.3"),
+    ('record_period_text', r'^record_period: 0.27', 'record_period: often',
+     "~record_period = 'often' is not a number"),
     ('misspelt_key', r'^keyframe_trans:', 'keyframe_tarns:', "'keyframe_tarns' is unknown"),
 ]
 
 CASES = [
-    (['_icp_threshold_dist:=-1.0'], "'icp_threshold_dist'"),
+    (['_icp_threshold_dist:=-1.0'], "'~icp_threshold_dist' = -1 is out of range"),
     (['_icp_algorithm:=gicp'], "'icp_algorithm'"),
     (['_keyframe_treshold:=0.3'], "'keyframe_treshold' is unknown"),
-    (['_icp_max_iterations:=2.5'], 'must be an integer'),
+    (['_icp_max_iterations:=2.5'], "~icp_max_iterations = '2.5' is not an integer"),
     (['_map_frame:=/map'], "'map_frame'"),
 ]
 
@@ -78,7 +79,7 @@ class BadParams(unittest.TestCase):
                             'standalone:=true'], stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                            stderr=subprocess.STDOUT, timeout=30)
         out = p.stdout.decode(errors='replace')
-        self.assertIn("'icp_threshold_dist'", out)
+        self.assertIn("'~icp_threshold_dist' = -0.5 is out of range", out)
         self.assertRegex(out, r'REQUIRED process \[laser_odom-\d+\] has died', out)
         self.assertRegex(out, r'exit code [1-9]', out)
 

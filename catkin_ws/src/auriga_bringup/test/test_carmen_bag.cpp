@@ -3,6 +3,7 @@
 // pose, that the trajectory is the offline tool's on the log itself (offline --carmen, the core
 // alone) and that no step is larger than that path's own largest one (no jump), that no sensor is
 // taken for out, and TF map -> base_link.
+#include <auriga_common/ros_geometry.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -29,7 +30,7 @@ std::map<long, Pose2D> readTum(const std::string& f) {
   std::ifstream in(f);
   double t, x, y, z, qx, qy, qz, qw;
   while (in >> t >> x >> y >> z >> qx >> qy >> qz >> qw)
-    out[std::lround(t * 1e6)] = Pose2D(x, y, 2.0 * std::atan2(qz, qw));
+    out[std::lround(t * 1e6)] = laser_odom::normalized({x, y, 2.0 * std::atan2(qz, qw)});
   return out;
 }
 
@@ -66,13 +67,12 @@ TEST(CarmenBag, TheLiveNodeletGivesTheOfflineTrajectoryWithoutAJump) {
   std::mutex m;
   std::map<long, Pose2D> est;
   std::vector<std::string> status;
-  auto s1 = nh.subscribe<nav_msgs::Odometry>(
-      "/laser_odom/odom", 1000, [&](const nav_msgs::Odometry::ConstPtr& msg) {
-        std::lock_guard<std::mutex> l(m);
-        est[std::lround(msg->header.stamp.toSec() * 1e6)] =
-            Pose2D(msg->pose.pose.position.x, msg->pose.pose.position.y,
-                   tf2::getYaw(msg->pose.pose.orientation));
-      });
+  auto s1 = nh.subscribe<nav_msgs::Odometry>("/laser_odom/odom", 1000,
+                                             [&](const nav_msgs::Odometry::ConstPtr& msg) {
+                                               std::lock_guard<std::mutex> l(m);
+                                               est[std::lround(msg->header.stamp.toSec() * 1e6)] =
+                                                   auriga_common::fromPoseMsg(msg->pose.pose);
+                                             });
   auto s2 = nh.subscribe<std_msgs::String>("/laser_odom/status", 100,
                                            [&](const std_msgs::String::ConstPtr& msg) {
                                              std::lock_guard<std::mutex> l(m);
@@ -128,7 +128,7 @@ TEST(CarmenBag, TheLiveNodeletGivesTheOfflineTrajectoryWithoutAJump) {
     }
     ++matched;
     worst = std::max(worst, std::hypot(p.x - it->second.x, p.y - it->second.y));
-    worst_yaw = std::max(worst_yaw, std::abs(laser_odom::wrapAngle(p.yaw - it->second.yaw)));
+    worst_yaw = std::max(worst_yaw, std::abs(laser_odom::wrapAngle(p.theta - it->second.theta)));
   }
   const double step = largestStep(est), ref_step = largestStep(ref);
   std::string states;

@@ -1,5 +1,6 @@
 // Rostest: laser_odom (nodelet or node) on the lane bag played with --clock. Checks the accuracy
 // against /ground_truth/base_link, the 270 ms record, the status and TF map -> base_link.
+#include <auriga_common/ros_geometry.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -17,9 +18,7 @@
 namespace {
 using laser_odom::Pose2D;
 
-Pose2D toPose(const geometry_msgs::Pose& p) {
-  return Pose2D(p.position.x, p.position.y, tf2::getYaw(p.orientation));
-}
+Pose2D toPose(const geometry_msgs::Pose& p) { return auriga_common::fromPoseMsg(p); }
 
 struct Recorder {
   std::mutex m;
@@ -108,7 +107,7 @@ TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms) {
     const Pose2D g =
         laser_odom::interpolate(lo->second, hi->second, (t - lo->first) / (hi->first - lo->first));
     se_t += std::pow(std::hypot(p.x - g.x, p.y - g.y), 2);
-    se_a += std::pow(laser_odom::wrapAngle(p.yaw - g.yaw), 2);
+    se_a += std::pow(laser_odom::wrapAngle(p.theta - g.theta), 2);
     ++n;
   }
   ASSERT_GT(static_cast<size_t>(n), min_poses);

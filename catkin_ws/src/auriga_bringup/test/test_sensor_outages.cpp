@@ -11,6 +11,7 @@
 // drive_start [s], end_time [s] (simulated), max_detect_margin [s] (over the timeout),
 // max_back [s], max_gap [s], max_error_before, max_error_during_scan, max_error_during_odom,
 // max_error_after [m]; laser_odom's scan_timeout and odom_timeout from /laser_odom/.
+#include <auriga_common/ros_geometry.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
@@ -33,9 +34,7 @@
 namespace {
 using laser_odom::Pose2D;
 
-Pose2D toPose(const geometry_msgs::Pose& p) {
-  return Pose2D(p.position.x, p.position.y, tf2::getYaw(p.orientation));
-}
+Pose2D toPose(const geometry_msgs::Pose& p) { return auriga_common::fromPoseMsg(p); }
 
 struct Outage {
   double start{-1.0}, duration{0.0};  ///< [s] simulated time
@@ -121,7 +120,7 @@ double odometryDrift(double t0, double t1) {
   if (a == data.odom.end() || b == data.odom.end() || !truthAt(a->first, g0) ||
       !truthAt(b->first, g1))
     return -1.0;
-  const Pose2D p = g0 * laser_odom::between(a->second, b->second);
+  const Pose2D p = compose(g0, laser_odom::between(a->second, b->second));
   return std::hypot(p.x - g1.x, p.y - g1.y);
 }
 

@@ -30,7 +30,7 @@ const Sequence& sequence() {
     std::mt19937 rng(21);
     const auto samples =
         synth::simulateMotion(synth::LaneMotion(), synth::DriftingOdometry(), 0.001, rng);
-    s.mount = mrpt::poses::CPose3D(m.mount.x, m.mount.y, 0, m.mount.yaw, 0, 0);
+    s.mount = mrpt::poses::CPose3D(m.mount.x, m.mount.y, 0, m.mount.theta, 0, 0);
     double next = 0.0;
     for (const auto& smp : samples) {
       if (smp.t + 1e-9 < next) continue;
@@ -112,7 +112,7 @@ void BM_Icp(benchmark::State& state) {
       ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       se_t += std::pow(std::hypot(e.pose.x - seq.truth[k].x, e.pose.y - seq.truth[k].y), 2);
-      se_a += std::pow(laser_odom::wrapAngle(e.pose.yaw - seq.truth[k].yaw), 2);
+      se_a += std::pow(laser_odom::wrapAngle(e.pose.theta - seq.truth[k].theta), 2);
       fallbacks += e.status == laser_odom::MatchStatus::kFallback;
     }
     std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
@@ -167,7 +167,7 @@ const SimBag& simBag() {
         s.odom.push_back(*m.instantiate<nav_msgs::Odometry>());
       } else if (m.getTopic() == "/ground_truth/base_link") {
         const auto g = m.instantiate<nav_msgs::Odometry>();
-        s.truth[g->header.stamp.toSec()] = laser_odom::toPose2D(g->pose.pose);
+        s.truth[g->header.stamp.toSec()] = laser_odom::fromPoseMsg(g->pose.pose);
       } else if (m.getTopic() == "/tf_static") {
         for (const auto& t : m.instantiate<tf2_msgs::TFMessage>()->transforms)
           if (t.child_frame_id == "laser") s.mount = laser_odom::toCPose3D(t.transform);

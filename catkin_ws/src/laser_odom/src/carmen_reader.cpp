@@ -153,7 +153,7 @@ CarmenLog readCarmenLog(const std::string& path, const CarmenOptions& options) {
     if (!std::isfinite(ox) || !std::isfinite(oy) || !std::isfinite(oth) ||
         !std::isfinite(logger_ts))
       throw fail("non-finite odometry or timestamp");
-    s.odom = Pose2D(ox, oy, oth);
+    s.odom = normalized({ox, oy, oth});
     s.stamp = logger_ts;
     if (s.stamp < last_stamp) {
       ++log.out_of_order;
@@ -169,7 +169,7 @@ CarmenLog readCarmenLog(const std::string& path, const CarmenOptions& options) {
   const double ly = paramNumber(log, path, {"robot_frontlaser_side_offset"}, &unused).value_or(0.0);
   const double lyaw =
       paramNumber(log, path, {"robot_frontlaser_angular_offset"}, &unused).value_or(0.0);
-  log.laser_pose = Pose2D(lx, ly, lyaw);  // CARMEN gives the angular offset in rad
+  log.laser_pose = normalized({lx, ly, lyaw});  // CARMEN gives the angular offset in rad
   std::stable_sort(log.scans.begin(), log.scans.end(),
                    [](const CarmenScan& a, const CarmenScan& b) { return a.stamp < b.stamp; });
   std::vector<CarmenScan> unique;
@@ -195,7 +195,7 @@ void toObservation(const CarmenScan& s, const CarmenLaserGeometry& g, const Pose
   // that onto [start, start + aperture] in the laser's frame, composed with the mounting
   const double centre = g.start_angle + 0.5 * g.aperture();
   obs.sensorPose =
-      mrpt::poses::CPose3D(laser_pose.x, laser_pose.y, 0, laser_pose.yaw + centre, 0, 0);
+      mrpt::poses::CPose3D(laser_pose.x, laser_pose.y, 0, laser_pose.theta + centre, 0, 0);
   obs.resizeScan(n);
   for (size_t i = 0; i < n; ++i) {
     const float r = s.ranges[i];

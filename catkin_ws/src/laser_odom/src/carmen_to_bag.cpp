@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
               << "carmen_to_bag: " << g.beams << " readings over " << g.aperture() * 180.0 / M_PI
               << " deg from " << g.start_angle * 180.0 / M_PI << " deg (" << g.source
               << "); laser at x=" << log.laser_pose.x << " y=" << log.laser_pose.y
-              << " yaw=" << log.laser_pose.yaw * 180.0 / M_PI << " deg in " << a["--base-frame"]
+              << " yaw=" << log.laser_pose.theta * 180.0 / M_PI << " deg in " << a["--base-frame"]
               << "\n";
     if (!sorted.empty())
       std::cout << "carmen_to_bag: stamps " << log.scans.front().stamp << " to "

@@ -31,15 +31,15 @@ bool boundMotion(const IcpOdometryParams& p, double dt, Pose2D& d) {
   const double t = std::max(dt, 0.0);
   const double max_trans = p.max_speed * t, max_rot = p.max_yaw_rate * t;
   bool bounded = false;
-  const double n = d.norm();
+  const double n = translationNorm(d);
   if (n > max_trans) {
     const double k = n > 0.0 ? max_trans / n : 0.0;
     d.x *= k;
     d.y *= k;
     bounded = true;
   }
-  if (std::abs(d.yaw) > max_rot) {
-    d.yaw = std::copysign(max_rot, d.yaw);
+  if (std::abs(d.theta) > max_rot) {
+    d.theta = std::copysign(max_rot, d.theta);
     bounded = true;
   }
   return bounded;
@@ -72,7 +72,7 @@ void VelocityEstimator::add(double t, const Pose2D& pose) {
   Velocity v;
   v.vx = d.x / span;
   v.vy = d.y / span;
-  v.w = d.yaw / span;
+  v.w = d.theta / span;
   v.stamp = t;
   v.valid = true;
   if (v_.valid && t > v_.stamp) {  // the change since the previous estimate: max_acceleration
@@ -99,7 +99,7 @@ void VelocityEstimator::add(double t, const Pose2D& pose) {
 
 Pose2D VelocityEstimator::increment(double dt) const {
   if (!v_.valid || !(dt > 0.0)) return Pose2D();
-  return Pose2D(v_.vx * dt, v_.vy * dt, v_.w * dt);
+  return normalized({v_.vx * dt, v_.vy * dt, v_.w * dt});
 }
 
 void VelocityEstimator::clear() {
@@ -215,12 +215,12 @@ void IcpOdometry::reset() {
 }
 
 Eigen::Matrix3d IcpOdometry::odomIncrementCovariance(const Pose2D& d) const {
-  const double dist = d.norm();
+  const double dist = translationNorm(d);
   const double st = std::max(
       params_.odom_sigma_trans_min,
-      params_.odom_sigma_trans_per_m * dist + params_.odom_sigma_trans_per_rad * std::abs(d.yaw));
+      params_.odom_sigma_trans_per_m * dist + params_.odom_sigma_trans_per_rad * std::abs(d.theta));
   const double sr =
-      std::max(params_.odom_sigma_rot_min, params_.odom_sigma_rot_per_rad * std::abs(d.yaw) +
+      std::max(params_.odom_sigma_rot_min, params_.odom_sigma_rot_per_rad * std::abs(d.theta) +
                                                params_.odom_sigma_rot_per_m * dist);
   return Eigen::Vector3d(st * st, st * st, sr * sr).asDiagonal();
 }
@@ -250,7 +250,7 @@ IcpOdometry::Refinement IcpOdometry::refine(const Pose2D& start, const Pose2D& p
   const double inv_var = 1.0 / (params_.point_sigma * params_.point_sigma);
   const int iters = params_.refine_iterations;
   for (int it = 0; it <= iters; ++it) {
-    const double c = std::cos(out.x.yaw), s = std::sin(out.x.yaw);
+    const double c = std::cos(out.x.theta), s = std::sin(out.x.theta);
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     int n = 0;
@@ -278,12 +278,12 @@ IcpOdometry::Refinement IcpOdometry::refine(const Pose2D& start, const Pose2D& p
     out.rms = n > 0 ? std::sqrt(sse / n) : 0.0;
     if (it == iters || n < 3) break;
     const Eigen::Vector3d dp(out.x.x - prior.x, out.x.y - prior.y,
-                             wrapAngle(out.x.yaw - prior.yaw));
+                             wrapAngle(out.x.theta - prior.theta));
     const Eigen::Matrix3d a = h * inv_var + prior_info;
     const Eigen::Vector3d b = g * inv_var + prior_info * dp;
     const Eigen::Vector3d delta = -a.ldlt().solve(b);
     if (!delta.allFinite()) break;
-    out.x = Pose2D(out.x.x + delta(0), out.x.y + delta(1), out.x.yaw + delta(2));
+    out.x = normalized({out.x.x + delta(0), out.x.y + delta(1), out.x.theta + delta(2)});
     if (delta.head<2>().norm() < 1e-6 && std::abs(delta(2)) < 1e-7) it = iters - 1;  // converged
   }
   return out;
@@ -292,9 +292,9 @@ IcpOdometry::Refinement IcpOdometry::refine(const Pose2D& start, const Pose2D& p
 Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRangeScan& scan,
                               const Pose2D& odom, const std::optional<MotionPrior>& prior) {
   if (!std::isfinite(stamp) || !std::isfinite(odom.x) || !std::isfinite(odom.y) ||
-      !std::isfinite(odom.yaw))
+      !std::isfinite(odom.theta))
     throw std::invalid_argument("laser_odom: non-finite scan stamp or odometry pose");
-  if (prior && (!prior->increment.vec().allFinite() || !(prior->cov_inflation > 0.0) ||
+  if (prior && (!toVector(prior->increment).allFinite() || !(prior->cov_inflation > 0.0) ||
                 !std::isfinite(prior->cov_inflation)))
     throw std::invalid_argument("laser_odom: non-finite motion prior or cov_inflation <= 0");
   if (initialised_ && stamp <= last_.stamp) {
@@ -334,15 +334,15 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
     const Pose2D asked = d_odom;
     if (boundMotion(params_, stamp - last_.stamp, d_odom)) {
       std::ostringstream os;
-      os << "motion prior of " << asked.norm() << " m / " << asked.yaw * 180.0 / M_PI << " deg in "
-         << stamp - last_.stamp << " s bounded to max_speed " << params_.max_speed
+      os << "motion prior of " << translationNorm(asked) << " m / " << asked.theta * 180.0 / M_PI
+         << " deg in " << stamp - last_.stamp << " s bounded to max_speed " << params_.max_speed
          << " m/s, max_yaw_rate " << params_.max_yaw_rate * 180.0 / M_PI << " deg/s";
       bound_note = os.str();
     }
   }
   const Eigen::Matrix3d q = odomIncrementCovariance(d_odom) * (prior ? prior->cov_inflation : 1.0);
   e.odometry_prior = !prior;
-  const Pose2D x_pred = rel_ * d_odom;
+  const Pose2D x_pred = normalized(compose(rel_, d_odom));
   const Eigen::Matrix3d p_pred = composeCovariance(rel_, rel_cov_, d_odom, q);
 
   std::string reason;
@@ -357,7 +357,7 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
     reason = "keyframe has " + std::to_string(kf_points) + " valid points (min_points " +
              std::to_string(params_.min_points) + ")";
   } else {
-    mrpt::poses::CPosePDFGaussian init(mrpt::poses::CPose2D(x_pred.x, x_pred.y, x_pred.yaw));
+    mrpt::poses::CPosePDFGaussian init(mrpt::poses::CPose2D(x_pred.x, x_pred.y, x_pred.theta));
     mrpt::slam::CICP::TReturnInfo info;
     const auto pdf = icp_.AlignPDF(&kf_.map, &cur_.map, init, info);
     const auto m = pdf->getMeanVal();
@@ -368,7 +368,7 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
       reason = os.str();
     } else {
       const Eigen::Matrix3d prior_info = (p_pred + 1e-12 * Eigen::Matrix3d::Identity()).inverse();
-      const Refinement ref = refine(Pose2D(m.x(), m.y(), m.phi()), x_pred,
+      const Refinement ref = refine(normalized({m.x(), m.y(), m.phi()}), x_pred,
                                     params_.odom_prior_weight * prior_info, cur_);
       e.correspondences = ref.correspondences;
       e.residual_rms = ref.rms;
@@ -390,7 +390,7 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
         const Eigen::Vector2d t_ref(x_cand.x, x_cand.y);
         const Eigen::Vector2d t =
             t_ref + dir * dir.dot(Eigen::Vector2d(x_pred.x, x_pred.y) - t_ref);
-        x_cand = Pose2D(t.x(), t.y(), x_cand.yaw);
+        x_cand = normalized({t.x(), t.y(), x_cand.theta});
         std::ostringstream os;
         os << "weak along (" << dir.x() << ", " << dir.y()
            << ") of the robot: " << e.weakest_constraints << " < " << threshold
@@ -409,9 +409,9 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
       if (ref.correspondences < params_.min_correspondences) {
         reason = "too few correspondences: " + std::to_string(ref.correspondences) +
                  " (min_correspondences " + std::to_string(params_.min_correspondences) + ")";
-      } else if (dev.norm() > gate_trans || std::abs(dev.yaw) > gate_rot) {
+      } else if (translationNorm(dev) > gate_trans || std::abs(dev.theta) > gate_rot) {
         std::ostringstream os;
-        os << "correction of " << dev.norm() << " m / " << dev.yaw * 180.0 / M_PI
+        os << "correction of " << translationNorm(dev) << " m / " << dev.theta * 180.0 / M_PI
            << " deg from the odometry guess exceeds " << gate_trans << " m / "
            << gate_rot * 180.0 / M_PI << " deg (max_correction_trans/rot + max_correction_sigmas)";
         reason = os.str();
@@ -433,11 +433,11 @@ Estimate IcpOdometry::process(double stamp, const mrpt::obs::CObservation2DRange
   rel_ = x;
   rel_cov_ = cov;
   last_odom_ = odom;
-  e.pose = kf_pose_ * rel_;
+  e.pose = normalized(compose(kf_pose_, rel_));
   e.covariance = composeCovariance(kf_pose_, kf_cov_, rel_, rel_cov_);
 
   const bool moved =
-      rel_.norm() > params_.keyframe_trans || std::abs(rel_.yaw) > params_.keyframe_rot;
+      translationNorm(rel_) > params_.keyframe_trans || std::abs(rel_.theta) > params_.keyframe_rot;
   // overlap = CICP's paired fraction (the refinement pairs only points whose reference has a
   // normal)
   const bool low_overlap =

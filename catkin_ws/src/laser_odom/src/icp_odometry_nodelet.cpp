@@ -1,6 +1,7 @@
 // Nodelet laser_odom/IcpOdometry: subscribes /scan and /odom, publishes /laser_odom/odom,
-// /laser_odom/pose, /recorded_pose, /laser_odom/status and TF map -> odom. All logic lives in
-// LaserOdomRos (adapter) and IcpOdometry (core).
+// /laser_odom/pose, /recorded_pose, /laser_odom/status, /diagnostics ("<node>: laser odometry",
+// ~diagnostic_period, 1 s) and TF map -> odom. All logic lives in LaserOdomRos (adapter),
+// diagnostics.h (the status) and IcpOdometry (core).
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -40,6 +41,10 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     pub_status_ = nh.advertise<std_msgs::String>("laser_odom/status", 5, true);
     sub_odom_ = nh.subscribe("odom", 100, &IcpOdometryNodelet::onOdom, this);
     sub_scan_ = nh.subscribe("scan", 20, &IcpOdometryNodelet::onScan, this);
+    diagnostics_ = std::make_unique<LaserOdomDiagnostics>(nh, pnh, getName(), "laser_odom", [this] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      return impl_->health();
+    });
     std_msgs::String s;
     s.data = "WAITING: no scan yet";
     pub_status_.publish(s);
@@ -118,6 +123,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
 
   std::mutex mutex_;
   std::unique_ptr<LaserOdomRos> impl_;
+  std::unique_ptr<LaserOdomDiagnostics> diagnostics_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_pub_;

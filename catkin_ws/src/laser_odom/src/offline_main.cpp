@@ -63,7 +63,7 @@ class Progress {
 
 void writeTum(std::ostream& os, double t, const Pose2D& p) {
   os << std::fixed << std::setprecision(6) << t << " " << p.x << " " << p.y << " 0 0 0 "
-     << std::sin(0.5 * p.yaw) << " " << std::cos(0.5 * p.yaw) << "\n";
+     << std::sin(0.5 * p.theta) << " " << std::cos(0.5 * p.theta) << "\n";
 }
 
 struct Outputs {

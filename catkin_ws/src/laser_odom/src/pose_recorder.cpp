@@ -6,7 +6,7 @@
 namespace laser_odom {
 bool OdomBuffer::add(double t, const Pose2D& pose) {
   if (!std::isfinite(t) || !std::isfinite(pose.x) || !std::isfinite(pose.y) ||
-      !std::isfinite(pose.yaw))
+      !std::isfinite(pose.theta))
     return false;
   if (!buf_.empty() && t <= buf_.back().first) return false;
   buf_.emplace_back(t, pose);
@@ -36,7 +36,7 @@ bool OdomBuffer::at(double t, Pose2D& out, double* gap) const {
   }
   const auto& a = buf_[lo - 1];
   const auto& b = buf_[lo];
-  out = interpolate(a.second, b.second, (t - a.first) / (b.first - a.first));
+  out = normalized(interpolate(a.second, b.second, (t - a.first) / (b.first - a.first)));
   if (gap) *gap = b.first - a.first;
   return true;
 }
@@ -100,7 +100,7 @@ std::vector<RecordedPose> PoseRecorder::add(double t, const Pose2D& pose) {
     const double tk = t0_ + static_cast<double>(next_k_) * period_;
     if (tk > t) break;
     const double s = (tk - last_t_) / (t - last_t_);
-    out.push_back({tk, interpolate(last_pose_, pose, s)});
+    out.push_back({tk, normalized(interpolate(last_pose_, pose, s))});
     ++next_k_;
   }
   last_t_ = t;

@@ -1,14 +1,15 @@
 #include "laser_odom/ros_adapter.h"
 
+#include <auriga_common/ros_params.h>
 #include <mrpt/ros1bridge/laser_scan.h>
 #include <mrpt/ros1bridge/pose.h>
 #include <ros/console.h>
 #include <ros/param.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <set>
@@ -30,6 +31,38 @@ std::string seconds(double s) {
 }
 }  // namespace
 
+const std::vector<auriga_common::FieldSpec<AdapterParams>>& adapterSpecs() {
+  using A = AdapterParams;
+  using auriga_common::Range;
+  static const std::vector<auriga_common::FieldSpec<A>> specs = {
+      {"transform_tolerance",
+       {"s", Range::closed(0.0, 10.0)},
+       &A::transform_tolerance,
+       "map->odom is stamped scan time + this"},
+      {"odom_buffer_duration",
+       {"s", Range::closed(0.1, 600.0)},
+       &A::odom_buffer_duration,
+       "odometry history kept"},
+      {"max_scan_wait",
+       {"s", Range::closed(0.0, 10.0)},
+       &A::max_scan_wait,
+       "a scan waits at most this for odometry"},
+      {"scan_timeout",
+       {"s", Range::closed(0.02, 10.0)},
+       &A::scan_timeout,
+       "no scan for longer: ODOM_ONLY"},
+      {"odom_timeout",
+       {"s", Range::closed(0.02, 10.0)},
+       &A::odom_timeout,
+       "no odometry for longer: ICP_ONLY"},
+      {"outage_periods",
+       {"", Range::closed(1.0, 100.0)},
+       &A::outage_periods,
+       "a sensor's timeout in its typical intervals"},
+  };
+  return specs;
+}
+
 std::vector<std::string> validate(const AdapterParams& p) {
   std::vector<std::string> e;
   auto frame = [&](const char* key, const std::string& v) {
@@ -40,141 +73,77 @@ std::vector<std::string> validate(const AdapterParams& p) {
   frame("map_frame", p.map_frame);
   frame("odom_frame", p.odom_frame);
   frame("base_frame", p.base_frame);
-  auto range = [&](const char* key, double v, double lo, double hi) {
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      std::ostringstream os;
-      os << "laser_odom parameter '" << key << "' = " << v << " s is out of the allowed range ["
-         << lo << ", " << hi << "] s";
-      e.push_back(os.str());
-    }
-  };
-  range("transform_tolerance", p.transform_tolerance, 0.0, 10.0);
-  range("odom_buffer_duration", p.odom_buffer_duration, 0.1, 600.0);
-  range("max_scan_wait", p.max_scan_wait, 0.0, 10.0);
-  range("scan_timeout", p.scan_timeout, 0.02, 10.0);
-  range("odom_timeout", p.odom_timeout, 0.02, 10.0);
-  if (!std::isfinite(p.outage_periods) || p.outage_periods < 1.0 || p.outage_periods > 100.0) {
-    std::ostringstream os;
-    os << "laser_odom parameter 'outage_periods' = " << p.outage_periods
-       << " is out of the allowed range [1, 100] (a sensor's timeout in its typical intervals)";
-    e.push_back(os.str());
-  }
+  for (const auto& s : adapterSpecs())
+    for (const auto& problem : auriga_common::fieldProblems(p, {s}))
+      e.push_back("laser_odom parameter " + problem + " (" + s.doc + ")");
   if (p.map_frame == p.odom_frame || p.odom_frame == p.base_frame || p.map_frame == p.base_frame)
     e.push_back("laser_odom parameters 'map_frame', 'odom_frame', 'base_frame' must differ");
   return e;
 }
 
-AdapterParams loadAdapterParams(const ParamSource& src) {
-  AdapterParams adapter;
-  auto get_double = [&](const std::string& key, double& v) {
-    double d = 0.0;
-    bool is_int = false;
-    if (src.number(key, d, is_int)) v = d;
-  };
-  src.text("map_frame", adapter.map_frame);
-  src.text("odom_frame", adapter.odom_frame);
-  src.text("base_frame", adapter.base_frame);
-  if (src.flag) src.flag("publish_tf", adapter.publish_tf);
-  get_double("transform_tolerance", adapter.transform_tolerance);
-  get_double("odom_buffer_duration", adapter.odom_buffer_duration);
-  get_double("max_scan_wait", adapter.max_scan_wait);
-  get_double("scan_timeout", adapter.scan_timeout);
-  get_double("odom_timeout", adapter.odom_timeout);
-  get_double("outage_periods", adapter.outage_periods);
-  const auto errors = validate(adapter);
-  if (!errors.empty()) {
-    std::string msg;
-    for (const auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
-    throw ParamError(msg);
+namespace {
+void validateOrThrow(const AdapterParams& p) {
+  const auto errors = validate(p);
+  if (errors.empty()) return;
+  std::string msg;
+  for (const auto& e : errors) msg += (msg.empty() ? "" : "\n") + e;
+  throw ParamError(msg);
+}
+}  // namespace
+
+AdapterParams readAdapterParams(auriga_common::YamlSection& section) {
+  AdapterParams a;
+  a.map_frame = section.text("map_frame", a.map_frame);
+  a.odom_frame = section.text("odom_frame", a.odom_frame);
+  a.base_frame = section.text("base_frame", a.base_frame);
+  a.publish_tf = section.flag("publish_tf", a.publish_tf);
+  auriga_common::readFields(section, a, adapterSpecs());
+  try {
+    validateOrThrow(a);
+  } catch (const ParamError& e) {
+    throw ParamError(section.source() + ": " + e.what());
   }
-  return adapter;
+  return a;
 }
 
 void loadParamsYaml(const std::string& path, IcpOdometryParams& core, AdapterParams& adapter) {
-  core = loadParamsYaml(path);  // the file is a readable YAML mapping from here on
-  const YAML::Node root = YAML::LoadFile(path);
-  ParamSource src;
-  src.number = [&](const std::string& key, double& v, bool& is_int) {
-    if (!root[key]) return false;
-    try {
-      v = root[key].as<double>();
-    } catch (const YAML::Exception&) {
-      throw ParamError("laser_odom parameter '" + key + "' = '" +
-                       (root[key].IsScalar() ? root[key].Scalar() : "<list or map>") +
-                       "' is not a number");
-    }
-    is_int = false;
-    return true;
-  };
-  src.text = [&](const std::string& key, std::string& v) {
-    if (!root[key]) return false;
-    if (!root[key].IsScalar())
-      throw ParamError("laser_odom parameter '" + key + "' is not a string");
-    v = root[key].Scalar();
-    return true;
-  };
-  src.flag = [&](const std::string& key, bool& v) {
-    if (!root[key]) return false;
-    try {
-      v = root[key].as<bool>();
-    } catch (const YAML::Exception&) {
-      throw ParamError("laser_odom parameter '" + key + "' is not a boolean");
-    }
-    return true;
-  };
-  try {
-    adapter = loadAdapterParams(src);
-  } catch (const ParamError& e) {
-    throw ParamError(path + ": " + e.what());
-  }
+  auriga_common::YamlSection top(auriga_common::loadYamlFile(path, "laser_odom parameters"), "",
+                                 path);
+  core = readParams(top);
+  adapter = readAdapterParams(top);
+  top.rejectUnknown();
 }
 
 void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core,
                        AdapterParams& adapter) {
+  namespace pp = auriga_common::ros_params;
+  // every key of the private namespace must be one of the two tables' or the string parameters
+  // diagnostic_period: read by diagnostic_updater (the nodelet's /diagnostics)
+  std::set<std::string> known{"icp_algorithm", "vehicle_file", "diagnostic_period"};
+  for (const auto& s : paramSpecs()) known.insert(s.key);
+  for (const auto& k : adapterKeys()) known.insert(k);
   const std::string ns = pnh.getNamespace() + "/";
-  ParamSource src;
-  src.number = [&](const std::string& key, double& v, bool& is_int) {
-    XmlRpc::XmlRpcValue x;
-    if (!pnh.getParam(key, x)) return false;
-    if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) {
-      v = static_cast<int>(x);
-      is_int = true;
-    } else if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
-      v = static_cast<double>(x);
-      is_int = false;
-    } else
-      throw ParamError("laser_odom parameter '" + key + "' = " + x.toXml() + " is not a number");
-    return true;
-  };
-  src.text = [&](const std::string& key, std::string& v) {
-    XmlRpc::XmlRpcValue x;
-    if (!pnh.getParam(key, x)) return false;
-    if (x.getType() != XmlRpc::XmlRpcValue::TypeString)
-      throw ParamError("laser_odom parameter '" + key + "' is not a string");
-    v = static_cast<std::string>(x);
-    return true;
-  };
-  src.keys = [&]() {
-    std::vector<std::string> names, keys;
-    ros::param::getParamNames(names);
-    for (const auto& n : names) {
-      if (n.compare(0, ns.size(), ns) != 0) continue;
-      const std::string k = n.substr(ns.size());
-      if (k.find('/') != std::string::npos) continue;
-      keys.push_back(k);
-    }
-    return keys;
-  };
-  src.flag = [&](const std::string& key, bool& v) {
-    XmlRpc::XmlRpcValue x;
-    if (!pnh.getParam(key, x)) return false;
-    if (x.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
-      throw ParamError("laser_odom parameter '" + key + "' is not a boolean");
-    v = static_cast<bool>(x);
-    return true;
-  };
-  core = loadParams(src);
-  adapter = loadAdapterParams(src);
+  std::vector<std::string> names;
+  ros::param::getParamNames(names);
+  for (const auto& n : names) {
+    if (n.compare(0, ns.size(), ns) != 0) continue;
+    const std::string k = n.substr(ns.size());
+    if (k.find('/') == std::string::npos && !known.count(k))
+      throw ParamError("laser_odom parameter '" + k +
+                       "' is unknown (misspelt?); see config/laser_odom.yaml for the keys");
+  }
+  core = IcpOdometryParams();
+  pp::readFields(pnh, core, paramSpecs());
+  pp::get(pnh, "icp_algorithm", core.icp_algorithm);
+  pp::get(pnh, "vehicle_file", core.vehicle_file);
+  completeParams(core);
+  adapter = AdapterParams();
+  pp::get(pnh, "map_frame", adapter.map_frame);
+  pp::get(pnh, "odom_frame", adapter.odom_frame);
+  pp::get(pnh, "base_frame", adapter.base_frame);
+  pp::get(pnh, "publish_tf", adapter.publish_tf);
+  pp::readFields(pnh, adapter, adapterSpecs());
+  validateOrThrow(adapter);
 }
 
 std::string convertScan(const sensor_msgs::LaserScan& msg,
@@ -219,20 +188,6 @@ mrpt::poses::CPose3D toCPose3D(const geometry_msgs::Transform& t) {
   return mrpt::ros1bridge::fromROS(p);
 }
 
-Pose2D toPose2D(const geometry_msgs::Pose& p) {
-  return Pose2D(p.position.x, p.position.y, tf2::getYaw(p.orientation));
-}
-
-geometry_msgs::Pose toPoseMsg(const Pose2D& p) {
-  geometry_msgs::Pose m;
-  m.position.x = p.x;
-  m.position.y = p.y;
-  m.position.z = 0.0;
-  m.orientation.z = std::sin(0.5 * p.yaw);
-  m.orientation.w = std::cos(0.5 * p.yaw);
-  return m;
-}
-
 LaserOdomRos::LaserOdomRos(const IcpOdometryParams& core, const AdapterParams& adapter)
     : core_params_(core),
       params_(adapter),
@@ -245,6 +200,62 @@ LaserOdomRos::LaserOdomRos(const IcpOdometryParams& core, const AdapterParams& a
 }
 
 std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg, std::optional<double> receipt) {
+  ++odom_received_;
+  std::string refused = acceptOdom(msg, receipt);
+  if (!refused.empty()) ++odom_refused_;
+  return refused;
+}
+
+std::string LaserOdomRos::addScan(const sensor_msgs::LaserScan& msg,
+                                  const mrpt::poses::CPose3D& laser_in_base,
+                                  std::optional<double> receipt) {
+  ++scans_received_;
+  std::string refused = acceptScan(msg, laser_in_base, receipt);
+  if (!refused.empty()) ++scans_refused_;
+  return refused;
+}
+
+LaserOdomHealth LaserOdomRos::health() const {
+  LaserOdomHealth h;
+  if (!output_status_.empty()) h.status = output_status_;
+  h.degraded = output_warn_;
+  h.mode = mode_ == SensorMode::kOdomOnly  ? "ODOM_ONLY"
+           : mode_ == SensorMode::kIcpOnly ? "ICP_ONLY"
+                                           : "NORMAL";
+  h.scans = scans_received_;
+  h.scans_refused = scans_refused_;
+  h.odom = odom_received_;
+  h.odom_refused = odom_refused_;
+  h.dropped = dropped_;
+  h.stamp_glitches = stamp_glitches_;
+  const bool known = now_ > -1e299;
+  h.now = known ? now_ : LaserOdomHealth::kUnknown;
+  if (known && scan_receipt_ > -1e299) h.since_scan = now_ - scan_receipt_;
+  if (known && odom_receipt_ > -1e299) h.since_odom = now_ - odom_receipt_;
+  h.scan_interval = scan_period_.typical();
+  h.odom_interval = odom_period_.typical();
+  h.scan_timeout = scanTimeout();
+  h.odom_timeout = odomTimeout();
+  h.last_icp = last_icp_;
+  h.last_icp_wall = last_icp_wall_;
+  if (core_.initialised()) {
+    h.points = core_.last().points;
+    h.correspondences = core_.last().correspondences;
+    h.goodness = core_.last().goodness;
+  }
+  return h;
+}
+
+Estimate LaserOdomRos::match(const Pending& s, const Pose2D& odom,
+                             const std::optional<MotionPrior>& prior) {
+  const auto start = std::chrono::steady_clock::now();
+  Estimate e = core_.process(s.stamp, s.obs, odom, prior);
+  last_icp_wall_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  last_icp_ = s.stamp;
+  return e;
+}
+
+std::string LaserOdomRos::acceptOdom(const nav_msgs::Odometry& msg, std::optional<double> receipt) {
   const double t = msg.header.stamp.toSec();
   if (receipt && std::isfinite(*receipt)) {  // any message shows that odometry is arriving
     odom_receipt_ = std::max(odom_receipt_, *receipt);
@@ -254,8 +265,9 @@ std::string LaserOdomRos::addOdom(const nav_msgs::Odometry& msg, std::optional<d
   const auto& q = msg.pose.pose.orientation;
   const double qn = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) return "odometry has a non-unit orientation";
-  const Pose2D p = toPose2D(msg.pose.pose);
-  if (!std::isfinite(t) || !p.vec().allFinite()) return "odometry has a non-finite stamp or pose";
+  const Pose2D p = fromPoseMsg(msg.pose.pose);
+  if (!std::isfinite(t) || !toVector(p).allFinite())
+    return "odometry has a non-finite stamp or pose";
   if (odom_held_) {
     if (t > odom_held_->first) {
       confirmHeldOdom();  // the stream goes on after it
@@ -355,9 +367,9 @@ double LaserOdomRos::newestScanAtOrBefore(double t) const {
   return it == scan_stamps_.begin() ? -1e300 : *std::prev(it);
 }
 
-std::string LaserOdomRos::addScan(const sensor_msgs::LaserScan& msg,
-                                  const mrpt::poses::CPose3D& laser_in_base,
-                                  std::optional<double> receipt) {
+std::string LaserOdomRos::acceptScan(const sensor_msgs::LaserScan& msg,
+                                     const mrpt::poses::CPose3D& laser_in_base,
+                                     std::optional<double> receipt) {
   Pending p;
   p.stamp = msg.header.stamp.toSec();
   if (receipt && std::isfinite(*receipt)) {  // any message shows that the laser is arriving
@@ -434,7 +446,7 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
       prior = MotionPrior{between(*odom_ref_, odom), 1.0, true};
     else if (reanchor_)  // the core's odometry reference is from before the silence
       prior = MotionPrior{velocity_.increment(since), core_params_.fallback_cov_inflation, false};
-    const Estimate e = core_.process(s.stamp, s.obs, odom, prior);
+    const Estimate e = match(s, odom, prior);
     if (mode_ == SensorMode::kOdomOnly)
       notice_ = "scans back after " + seconds(since) + " s" +
                 (e.status == MatchStatus::kFallback ? "" : ": scan matching again");
@@ -452,7 +464,7 @@ bool LaserOdomRos::processOne(bool final_flush, std::vector<ScanOutputs>& out) {
     if (!odom_.before(s.stamp, last_odom)) last_odom = core_.last().odom;
     const MotionPrior prior{velocity_.increment(s.stamp - core_.last().stamp),
                             core_params_.fallback_cov_inflation, false};
-    const Estimate e = core_.process(s.stamp, s.obs, last_odom, prior);
+    const Estimate e = match(s, last_odom, prior);
     if (mode_ != SensorMode::kIcpOnly) {
       mode_ = SensorMode::kIcpOnly;
       mode_detail_ = "no odometry for " + seconds(silence) + " s (timeout " + seconds(timeout) +
@@ -513,7 +525,7 @@ void LaserOdomRos::deadReckon(std::vector<ScanOutputs>& out) {
     e.stamp = t;
     e.odom = o;
     const Pose2D d = between(ref, o);
-    e.pose = anchor.pose * d;
+    e.pose = normalized(compose(anchor.pose, d));
     e.covariance =
         composeCovariance(anchor.pose, anchor.covariance, d, core_.odomIncrementCovariance(d));
     e.status = MatchStatus::kOdomOnly;
@@ -559,11 +571,11 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
     if (!e.odometry_prior || !prev_->odometry_prior) {
       const Velocity& v = velocity_.velocity();
       dt = std::max(dt, core_params_.min_prior_dt);
-      d = Pose2D(v.vx * dt, v.vy * dt, v.w * dt);
+      d = normalized({v.vx * dt, v.vy * dt, v.w * dt});
     }
     o.odom.twist.twist.linear.x = d.x / dt;
     o.odom.twist.twist.linear.y = d.y / dt;
-    o.odom.twist.twist.angular.z = d.yaw / dt;
+    o.odom.twist.twist.angular.z = d.theta / dt;
     const Eigen::Matrix3d q = core_.odomIncrementCovariance(d) / (dt * dt);
     auto& tc = o.odom.twist.covariance;
     for (int r = 0; r < 3; ++r)
@@ -573,7 +585,7 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
   o.pose.header = o.odom.header;
   o.pose.pose = o.odom.pose;
 
-  const Pose2D map_to_odom = e.pose * e.odom.inverse();
+  const Pose2D map_to_odom = normalized(compose(e.pose, inverse(e.odom)));
   o.map_to_odom.header.stamp = ros::Time(e.stamp + params_.transform_tolerance);
   o.map_to_odom.header.frame_id = params_.map_frame;
   o.map_to_odom.child_frame_id = params_.odom_frame;
@@ -605,6 +617,8 @@ ScanOutputs LaserOdomRos::makeOutputs(const Estimate& e) {
   }
   o.warn = state != toString(MatchStatus::kOk) && state != toString(MatchStatus::kInitialised);
   // a change of state (not of the numbers in the detail) is what is reported
+  output_status_ = o.status;
+  output_warn_ = o.warn;
   o.status_changed = state != last_status_;
   last_status_ = state;
   prev_ = e;

@@ -13,6 +13,7 @@
 #include "laser_odom/pose2d.h"
 
 namespace synth {
+using laser_odom::normalized;
 using laser_odom::Pose2D;
 
 struct Segment {
@@ -113,10 +114,10 @@ inline std::vector<float> simulateRanges(const World& w, const Pose2D& robot, co
                                          std::mt19937& rng) {
   std::normal_distribution<double> noise(0.0, m.sigma);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
-  const Pose2D laser = robot * m.mount;
+  const Pose2D laser = compose(robot, m.mount);
   std::vector<float> r(m.beams);
   for (int i = 0; i < m.beams; ++i) {
-    const double a = laser.yaw - 0.5 * m.fov + m.fov * i / (m.beams - 1);
+    const double a = laser.theta - 0.5 * m.fov + m.fov * i / (m.beams - 1);
     double d = w.cast(laser.x, laser.y, a);
     if (m.sigma > 0.0) d += noise(rng);
     if (m.dropout > 0.0 && uni(rng) < m.dropout)
@@ -138,7 +139,7 @@ inline void toObservation(const std::vector<float>& ranges, const LaserModel& m,
   obs.aperture = static_cast<float>(m.fov);
   obs.rightToLeft = true;
   obs.maxRange = static_cast<float>(m.range_max);
-  obs.sensorPose = mrpt::poses::CPose3D(m.mount.x, m.mount.y, 0.0, m.mount.yaw, 0.0, 0.0);
+  obs.sensorPose = mrpt::poses::CPose3D(m.mount.x, m.mount.y, 0.0, m.mount.theta, 0.0, 0.0);
   obs.resizeScan(ranges.size());
   for (size_t i = 0; i < ranges.size(); ++i) {
     obs.setScanRange(i, ranges[i]);
@@ -188,11 +189,11 @@ inline std::vector<Sample> simulateMotion(const LaneMotion& motion, const Drifti
     out.push_back({t, truth, odom});
     double v, w;
     motion.twist(t, v, w);
-    truth = truth * Pose2D(v * dt, 0.0, w * dt);
+    truth = compose(truth, normalized({v * dt, 0.0, w * dt}));
     const double moving = std::abs(v) > 1e-6 ? 1.0 : 0.0;
     const double vo = d.scale_v * v + moving * d.sigma_v * n01(rng);
     const double wo = d.scale_w * w + d.slip_per_m * std::abs(v) + moving * d.sigma_w * n01(rng);
-    odom = odom * Pose2D(vo * dt, 0.0, wo * dt);
+    odom = compose(odom, normalized({vo * dt, 0.0, wo * dt}));
   }
   return out;
 }

@@ -29,7 +29,7 @@ size_t occupiedCells(const laser_odom::CarmenLog& log, const std::vector<laser_o
     const auto& xs = pts.map.getPointsBufferRef_x();
     const auto& ys = pts.map.getPointsBufferRef_y();
     for (size_t i = 0; i < xs.size(); ++i) {
-      const laser_odom::Pose2D w = poses[k] * laser_odom::Pose2D(xs[i], ys[i], 0.0);
+      const laser_odom::Pose2D w = compose(poses[k], laser_odom::Pose2D{xs[i], ys[i], 0.0});
       cells.insert(
           {static_cast<long>(std::floor(w.x / cell)), static_cast<long>(std::floor(w.y / cell))});
     }

@@ -25,7 +25,7 @@ mrpt::obs::CObservation2DRangeScan scanAt(const synth::World& w, const Pose2D& r
 
 double transErr(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 double yawErr(const Pose2D& a, const Pose2D& b) {
-  return std::abs(laser_odom::wrapAngle(a.yaw - b.yaw));
+  return std::abs(laser_odom::wrapAngle(a.theta - b.theta));
 }
 }  // namespace
 
@@ -42,7 +42,7 @@ TEST_P(KnownTransform, RecoveredWithinMillimetres) {
   m.sigma = 0.002;
   m.dropout = 0.0;
   std::mt19937 rng(1);
-  const Pose2D start(0.5, 0.2, 10 * kDeg);
+  const Pose2D start{0.5, 0.2, 10 * kDeg};
   const std::vector<Pose2D> motions = {{0.10, 0.0, 0.0},        {0.15, -0.05, 3 * kDeg},
                                        {0.05, 0.08, -5 * kDeg}, {-0.12, 0.03, 8 * kDeg},
                                        {0.20, 0.10, 0.0},       {0.0, 0.0, 12 * kDeg}};
@@ -50,10 +50,10 @@ TEST_P(KnownTransform, RecoveredWithinMillimetres) {
     IcpOdometry lo(p);
     lo.process(0.0, scanAt(world, start, m, rng), Pose2D());
     // odometry off by 3 cm and 1.5 deg: the matcher must recover the true motion
-    const Pose2D odom_guess = d * Pose2D(0.03, -0.02, 1.5 * kDeg);
-    const Estimate e = lo.process(0.1, scanAt(world, start * d, m, rng), odom_guess);
+    const Pose2D odom_guess = compose(d, Pose2D{0.03, -0.02, 1.5 * kDeg});
+    const Estimate e = lo.process(0.1, scanAt(world, compose(start, d), m, rng), odom_guess);
     EXPECT_EQ(e.status, MatchStatus::kOk) << e.detail;
-    EXPECT_LT(transErr(e.pose, d), 0.003) << "motion " << d.x << " " << d.y << " " << d.yaw;
+    EXPECT_LT(transErr(e.pose, d), 0.003) << "motion " << d.x << " " << d.y << " " << d.theta;
     EXPECT_LT(yawErr(e.pose, d), 0.1 * kDeg);
     EXPECT_GT(e.correspondences, 200);
     // a real covariance: positive definite, millimetre-sized
@@ -100,19 +100,19 @@ TEST(IcpOdometry, StandingStillGivesNoDrift) {
   const synth::World world = synth::roomWorld();
   synth::LaserModel m;  // 1 cm noise, 1 % dropouts
   std::mt19937 rng(2);
-  const Pose2D at(1.0, -0.5, 30 * kDeg);
+  const Pose2D at{1.0, -0.5, 30 * kDeg};
   IcpOdometry lo(p);
   Estimate e;
   Pose2D odom;
   double worst = 0.0, worst_yaw = 0.0, late_sum = 0.0;
   for (int k = 0; k < 400; ++k) {
     // the odometry creeps while standing (gyro-like drift of 0.01 deg and 0.1 mm per scan)
-    odom = odom * Pose2D(0.0001, 0.0, 0.01 * kDeg);
+    odom = compose(odom, Pose2D{0.0001, 0.0, 0.01 * kDeg});
     e = lo.process(k / 75.0, scanAt(world, at, m, rng), k == 0 ? Pose2D() : odom);
     ASSERT_NE(e.status, MatchStatus::kFallback) << e.detail;
-    worst = std::max(worst, e.pose.norm());
-    worst_yaw = std::max(worst_yaw, std::abs(e.pose.yaw));
-    if (k >= 300) late_sum += e.pose.norm();
+    worst = std::max(worst, translationNorm(e.pose));
+    worst_yaw = std::max(worst_yaw, std::abs(e.pose.theta));
+    if (k >= 300) late_sum += translationNorm(e.pose);
   }
   // bounded scatter of a few tenths of a millimetre (1 cm range noise), no growth with time
   EXPECT_LT(worst, 0.005);
@@ -126,10 +126,10 @@ TEST(IcpOdometry, StandingStillGivesNoDrift) {
   Estimate s;
   for (int k = 0; k < 100; ++k)
     s = still.process(k / 75.0, scanAt(world, at, clean, rng), Pose2D());
-  EXPECT_LT(s.pose.norm(), 1e-5);
+  EXPECT_LT(translationNorm(s.pose), 1e-5);
   EXPECT_EQ(lo.keyframes(), 1);  // matched against the same keyframe throughout
   // while odometry alone drifted by 4 deg
-  EXPECT_GT(std::abs(odom.yaw), 3.9 * kDeg);
+  EXPECT_GT(std::abs(odom.theta), 3.9 * kDeg);
 }
 
 TEST(IcpOdometry, CorridorGivesLargeCovarianceAlongItAndNoJump) {
@@ -143,9 +143,9 @@ TEST(IcpOdometry, CorridorGivesLargeCovarianceAlongItAndNoJump) {
   Estimate e = lo.process(0.0, scanAt(world, truth, m, rng), odom);
   int degenerate = 0;
   for (int k = 1; k <= 150; ++k) {
-    const Pose2D step(0.01, 0.0, 0.0);
-    truth = truth * step;
-    odom = odom * Pose2D(0.0105, 0.0, 0.0);  // odometry over-reads by 5 %
+    const Pose2D step{0.01, 0.0, 0.0};
+    truth = compose(truth, step);
+    odom = compose(odom, Pose2D{0.0105, 0.0, 0.0});  // odometry over-reads by 5 %
     const Pose2D odom_prev_est = e.pose;
     e = lo.process(k / 75.0, scanAt(world, truth, m, rng), odom);
     ASSERT_NE(e.status, MatchStatus::kFallback) << e.detail;
@@ -157,7 +157,7 @@ TEST(IcpOdometry, CorridorGivesLargeCovarianceAlongItAndNoJump) {
   EXPECT_NE(lo.last().detail.find("degenerate_min_constraints"), std::string::npos);
   // across the corridor (y) and in heading the laser holds the pose; along it, odometry does
   EXPECT_LT(std::abs(e.pose.y), 0.005);
-  EXPECT_LT(std::abs(e.pose.yaw), 0.2 * kDeg);
+  EXPECT_LT(std::abs(e.pose.theta), 0.2 * kDeg);
   EXPECT_NEAR(e.pose.x, odom.x, 0.002);  // odometry's 5 % over-reading is kept, not hidden
   EXPECT_GT(e.covariance(0, 0), 10.0 * e.covariance(1, 1));
   // the same motion in the room: far smaller uncertainty along x
@@ -166,8 +166,8 @@ TEST(IcpOdometry, CorridorGivesLargeCovarianceAlongItAndNoJump) {
   Pose2D t2, o2;
   Estimate r = room.process(0.0, scanAt(rw, t2, m, rng), o2);
   for (int k = 1; k <= 150; ++k) {
-    t2 = t2 * Pose2D(0.01, 0.0, 0.0);
-    o2 = o2 * Pose2D(0.0105, 0.0, 0.0);
+    t2 = compose(t2, Pose2D{0.01, 0.0, 0.0});
+    o2 = compose(o2, Pose2D{0.0105, 0.0, 0.0});
     r = room.process(k / 75.0, scanAt(rw, t2, m, rng), o2);
   }
   EXPECT_EQ(r.status, MatchStatus::kOk);
@@ -184,8 +184,8 @@ TEST(IcpOdometry, FallsBackOnOdometryWithInflatedCovarianceAndNoJump) {
   double t = 0.0;
   Estimate e = lo.process(t, scanAt(world, truth, m, rng), odom);
   for (int k = 0; k < 10; ++k) {
-    truth = truth * Pose2D(0.01, 0, 0.002);
-    odom = odom * Pose2D(0.01, 0, 0.002);
+    truth = compose(truth, Pose2D{0.01, 0, 0.002});
+    odom = compose(odom, Pose2D{0.01, 0, 0.002});
     e = lo.process(t += 0.02, scanAt(world, truth, m, rng), odom);
     ASSERT_EQ(e.status, MatchStatus::kOk) << e.detail;
   }
@@ -193,24 +193,24 @@ TEST(IcpOdometry, FallsBackOnOdometryWithInflatedCovarianceAndNoJump) {
   // a blinded scan: only a handful of valid beams
   synth::LaserModel blind = m;
   blind.range_max = 0.06;
-  truth = truth * Pose2D(0.01, 0, 0.002);
-  odom = odom * Pose2D(0.01, 0, 0.002);
+  truth = compose(truth, Pose2D{0.01, 0, 0.002});
+  odom = compose(odom, Pose2D{0.01, 0, 0.002});
   e = lo.process(t += 0.02, scanAt(world, truth, blind, rng), odom);
   EXPECT_EQ(e.status, MatchStatus::kFallback);
   EXPECT_NE(e.detail.find("valid points"), std::string::npos) << e.detail;
-  const Pose2D expected = good.pose * laser_odom::between(good.odom, odom);
+  const Pose2D expected = compose(good.pose, laser_odom::between(good.odom, odom));
   EXPECT_LT(transErr(e.pose, expected), 1e-9);  // exactly odometry: no jump
   EXPECT_GT(e.covariance.trace(), good.covariance.trace());
   // then a scan whose odometry guess is 0.5 m off: ICP would have to jump, it is refused
-  truth = truth * Pose2D(0.01, 0, 0.0);
-  odom = odom * Pose2D(0.51, 0, 0.0);
+  truth = compose(truth, Pose2D{0.01, 0, 0.0});
+  odom = compose(odom, Pose2D{0.51, 0, 0.0});
   const Estimate before = e;
   e = lo.process(t += 0.02, scanAt(world, truth, m, rng), odom);
   EXPECT_EQ(e.status, MatchStatus::kFallback);
-  EXPECT_LT(transErr(e.pose, before.pose * Pose2D(0.51, 0, 0)), 1e-9);
+  EXPECT_LT(transErr(e.pose, compose(before.pose, Pose2D{0.51, 0, 0})), 1e-9);
   // and it recovers on the next good scan
-  truth = truth * Pose2D(0.01, 0, 0.0);
-  odom = odom * Pose2D(0.01, 0, 0.0);
+  truth = compose(truth, Pose2D{0.01, 0, 0.0});
+  odom = compose(odom, Pose2D{0.01, 0, 0.0});
   e = lo.process(t += 0.02, scanAt(world, truth, m, rng), odom);
   EXPECT_NE(e.status, MatchStatus::kFallback) << e.detail;
 }
@@ -222,7 +222,7 @@ TEST(IcpOdometry, RefusesScansOutOfTimeOrderAndNonFiniteInput) {
   std::mt19937 rng(5);
   lo.process(1.0, scanAt(world, Pose2D(), m, rng), Pose2D());
   EXPECT_THROW(lo.process(1.0, scanAt(world, Pose2D(), m, rng), Pose2D()), std::invalid_argument);
-  EXPECT_THROW(lo.process(2.0, scanAt(world, Pose2D(), m, rng), Pose2D(NAN, 0, 0)),
+  EXPECT_THROW(lo.process(2.0, scanAt(world, Pose2D(), m, rng), Pose2D{NAN, 0, 0}),
                std::invalid_argument);
 }
 

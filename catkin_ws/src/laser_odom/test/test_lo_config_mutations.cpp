@@ -3,7 +3,7 @@
 // the file and the key, through the same checks as the node's (core + adapter keys), unless a rule
 // below says why the mutation is valid. The range cases come from the file's own documentation:
 // each "(lo..hi)" in a key's comment, with a value just outside on both sides, and the documented
-// range must be the one the code checks. See auriga_trailers/test/config_mutations.h.
+// range must be the one the code checks. See auriga_common/testing/config_mutations.h.
 #include <auriga_common/testing/config_mutations.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -83,8 +83,8 @@ TEST(LaserOdomConfigMutations, DocumentedRangesAreTheCheckedOnes) {
     if (std::string(spec.key) == "min_correspondences") continue;
     auto it = documented.find(spec.key);
     ASSERT_NE(it, documented.end()) << spec.key << ": no (lo..hi) in its comment";
-    EXPECT_DOUBLE_EQ(it->second.first, spec.min) << spec.key;
-    EXPECT_DOUBLE_EQ(it->second.second, spec.max) << spec.key;
+    EXPECT_DOUBLE_EQ(it->second.first, spec.spec.range.lo) << spec.key;
+    EXPECT_DOUBLE_EQ(it->second.second, spec.spec.range.hi) << spec.key;
   }
   // Just outside each documented range, both sides (integers stay integers).
   std::vector<RangeCase> cases;

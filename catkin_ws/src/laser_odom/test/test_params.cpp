@@ -31,10 +31,11 @@ TEST(Params, DefaultsAndShippedYamlAreValid) {
 
 TEST(Params, EveryOutOfRangeValueIsRefusedWithItsName) {
   for (const auto& s : laser_odom::paramSpecs()) {
-    for (const double yaml_value : {s.min - 1.0 - std::abs(s.min), s.max + 1.0 + std::abs(s.max)}) {
+    const double lo = s.spec.range.lo, hi = s.spec.range.hi;
+    for (const double yaml_value : {lo - 1.0 - std::abs(lo), hi + 1.0 + std::abs(hi)}) {
       IcpOdometryParams p;
       if (auto d = std::get_if<double IcpOdometryParams::*>(&s.member))
-        p.** d = yaml_value * s.scale;
+        p.** d = yaml_value * s.spec.scale;
       else
         p.*std::get<int IcpOdometryParams::*>(s.member) = static_cast<int>(yaml_value);
       const auto errors = laser_odom::validate(p);
@@ -42,7 +43,7 @@ TEST(Params, EveryOutOfRangeValueIsRefusedWithItsName) {
       bool named = false;
       for (const auto& e : errors)
         named |= e.find(std::string("'") + s.key + "'") != std::string::npos &&
-                 e.find("allowed range") != std::string::npos;
+                 e.find("is out of range: allowed") != std::string::npos;
       EXPECT_TRUE(named) << s.key << ": " << errors.front();
       EXPECT_THROW(laser_odom::IcpOdometry{p}, ParamError) << s.key;
     }
@@ -83,10 +84,11 @@ TEST(Params, YamlRefusesUnknownKeysNonIntegersAndNonNumbers) {
   expectRefused("point_sigma: abc\n", "not a number");
   expectRefused("record_period: -0.27\n", "record_period");
   expectRefused("keyframe_rot: 120\n", "keyframe_rot");  // deg
-  expectRefused("- a list\n", "not a YAML map");
-  // found by fuzz/fuzz_laser_odom_params: yaml-cpp's TypedBadConversion escaped for these
+  expectRefused("- a list\n", "must be a mapping");
+  // a mapping where a string belongs, a list as a key: refused as ParamError, not yaml-cpp's
+  // TypedBadConversion
   expectRefused("icp_algorithm: {lm: 1}\n", "icp_algorithm");
-  expectRefused("icp_max_iterations: 10\n? [a, b]\n: 1\n", "not a parameter name");
+  expectRefused("icp_max_iterations: 10\n? [a, b]\n: 1\n", "not a name");
   EXPECT_THROW(laser_odom::loadParamsYaml("/nonexistent/laser_odom.yaml"), ParamError);
   // degrees at the edge, radians inside
   const std::string f = writeTemp("keyframe_rot: 20\nicp_algorithm: lm\n");
@@ -150,7 +152,7 @@ TEST(VehicleBounds, AVehicleFileSetsThemAndABadOneIsRefusedByName) {
     }
     std::remove(f.c_str());
   };
-  refused("name: x\n", "no 'tractor' section");
+  refused("name: x\n", "'tractor' is required");
   refused("tractor:\n  track_width: 0.5\n", "tractor.max_track_speed");
   refused("tractor:\n  max_track_speed: fast\n", "tractor.max_track_speed");
   refused("tractor:\n  max_track_speed: -1\n", "tractor.max_track_speed");

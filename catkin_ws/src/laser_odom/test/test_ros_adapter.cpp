@@ -7,6 +7,7 @@
 #include "laser_odom/ros_adapter.h"
 #include "synthetic_world.h"
 
+using laser_odom::normalized;
 using laser_odom::Pose2D;
 
 using adapter_messages::makeOdom;
@@ -81,14 +82,15 @@ TEST(LaserOdomRos, WaitsForOdometryAndPublishesConsistentOutputs) {
   for (int k = 0; k < 120; ++k)  // 1.6 s at 75 Hz, odometry every 30 ms
   {
     const double t = 50.0 + k / 75.0;
-    truth = Pose2D(0.3 * (t - 50.0), 0.0, 0.05 * (t - 50.0));
+    truth = normalized({0.3 * (t - 50.0), 0.0, 0.05 * (t - 50.0)});
     const auto r = synth::simulateRanges(world, truth, m, rng);
     EXPECT_EQ(lo.addScan(makeScan(t, r, -M_PI / 2, M_PI / 360), mount), "");
     // odometry arrives after the scan it must cover
     static double next_odom = 50.0;
     while (next_odom <= t + 0.03) {
       const double to = next_odom;
-      EXPECT_EQ(lo.addOdom(makeOdom(to, Pose2D(0.3 * (to - 50.0), 0.0, 0.05 * (to - 50.0)))), "");
+      EXPECT_EQ(lo.addOdom(makeOdom(to, normalized({0.3 * (to - 50.0), 0.0, 0.05 * (to - 50.0)}))),
+                "");
       next_odom += 0.03;
     }
     for (auto& o : lo.processReady()) {
@@ -108,9 +110,10 @@ TEST(LaserOdomRos, WaitsForOdometryAndPublishesConsistentOutputs) {
   EXPECT_NEAR(o.map_to_odom.header.stamp.toSec(),
               o.odom.header.stamp.toSec() + ap.transform_tolerance, 1e-6);
   // map->odom composed with odom->base_link gives the published pose
-  const Pose2D mo(o.map_to_odom.transform.translation.x, o.map_to_odom.transform.translation.y,
-                  tf2::getYaw(o.map_to_odom.transform.rotation));
-  const Pose2D mb = mo * o.estimate.odom;
+  const Pose2D mo =
+      normalized({o.map_to_odom.transform.translation.x, o.map_to_odom.transform.translation.y,
+                  tf2::getYaw(o.map_to_odom.transform.rotation)});
+  const Pose2D mb = compose(mo, o.estimate.odom);
   EXPECT_NEAR(mb.x, o.odom.pose.pose.position.x, 1e-9);
   EXPECT_NEAR(mb.y, o.odom.pose.pose.position.y, 1e-9);
   // covariance: symmetric, positive on x, y, yaw

@@ -1,4 +1,4 @@
-// Sensor faults through the ROS adapter, without a master (issue 7): the synthetic lane run in
+// Sensor faults through the ROS adapter, without a master: the synthetic lane run in
 // memory, the laser silent for 3 s (ODOM_ONLY: dead reckoning on the last matched pose) and later
 // odometry silent for 3 s (ICP_ONLY: scans matched with a constant-velocity prior). Messages are
 // fed in time order as the simulator publishes them: odometry every 30 ms, a scan every 27 ms.
@@ -15,6 +15,7 @@
 using adapter_messages::makeOdom;
 using adapter_messages::makeScan;
 using laser_odom::MatchStatus;
+using laser_odom::normalized;
 using laser_odom::Pose2D;
 
 namespace {
@@ -163,7 +164,7 @@ TEST(SensorFaults, ScanOutageFallsBackOnOdometryAndResumes) {
   // what odometry alone drifts over the outage (from the true pose at its start)
   const Pose2D o0 = r.samples[static_cast<size_t>(kScanOutage * 1000)].odom;
   const Pose2D o1 = r.samples[static_cast<size_t>((kScanOutage + kOutage) * 1000)].odom;
-  const Pose2D dr = r.truth(kScanOutage) * laser_odom::between(o0, o1);
+  const Pose2D dr = compose(r.truth(kScanOutage), laser_odom::between(o0, o1));
   const Pose2D g1 = r.truth(kScanOutage + kOutage);
   const double odom_drift = std::hypot(dr.x - g1.x, dr.y - g1.y);
   std::cout << "[faults] scan outage " << kOutage << " s: ODOM_ONLY after " << detect
@@ -217,7 +218,8 @@ TEST(SensorFaults, TimeoutsAreCheckedParameters) {
   laser_odom::AdapterParams p;
   p.scan_timeout = 0.0;
   ASSERT_FALSE(laser_odom::validate(p).empty());
-  EXPECT_NE(laser_odom::validate(p).at(0).find("'scan_timeout' = 0 s"), std::string::npos);
+  EXPECT_NE(laser_odom::validate(p).at(0).find("'scan_timeout' = 0 is out of range"),
+            std::string::npos);
   p = laser_odom::AdapterParams();
   p.odom_timeout = std::nan("");
   ASSERT_FALSE(laser_odom::validate(p).empty());
@@ -225,14 +227,14 @@ TEST(SensorFaults, TimeoutsAreCheckedParameters) {
 }
 
 TEST(SensorFaults, ShortOdometryGapsStillWaitAndInterpolate) {
-  // odometry 0.3 s late (under odom_timeout): the scans wait for it, as before, and are matched
+  // odometry 0.3 s late (under odom_timeout): the scans wait for it and are matched
   // with the interpolated odometry
   laser_odom::LaserOdomRos lo{laser_odom::IcpOdometryParams(), laser_odom::AdapterParams()};
   const synth::World world = synth::roomWorld();
   synth::LaserModel m;
   std::mt19937 rng(3);
   const mrpt::poses::CPose3D mount(m.mount.x, m.mount.y, 0, 0, 0, 0);
-  auto truth = [](double t) { return Pose2D(0.3 * t, 0.0, 0.05 * t); };
+  auto truth = [](double t) { return normalized({0.3 * t, 0.0, 0.05 * t}); };
   size_t outs = 0;
   for (int k = 0; k <= 60; ++k) {
     const double t = k * 0.02;

@@ -18,6 +18,7 @@
 
 using adapter_messages::makeOdom;
 using adapter_messages::makeScan;
+using laser_odom::normalized;
 using laser_odom::Pose2D;
 
 namespace {
@@ -109,7 +110,7 @@ StampRun feed(std::vector<Msg> msgs, const laser_odom::IcpOdometryParams& core =
       if (!why.empty() && r.first_refusal.empty()) r.first_refusal = why;
       r.refused_scans += !why.empty();
     } else {
-      r.refused_odom += !lo.addOdom(makeOdom(msg.stamp, s.odom * msg.offset)).empty();
+      r.refused_odom += !lo.addOdom(makeOdom(msg.stamp, compose(s.odom, msg.offset))).empty();
     }
     for (auto& o : lo.processReady()) {
       if (o.status_changed) r.status.push_back(o.status);
@@ -245,7 +246,7 @@ TEST(SensorStamps, OdometryOnlyAtTheScansTimesGivesTheCoreDirectPath) {
     const auto& a = r.outs[i].estimate;
     ASSERT_DOUBLE_EQ(a.stamp, e.stamp);
     worst = std::max(worst, std::hypot(a.pose.x - e.pose.x, a.pose.y - e.pose.y));
-    worst = std::max(worst, std::abs(laser_odom::wrapAngle(a.pose.yaw - e.pose.yaw)));
+    worst = std::max(worst, std::abs(laser_odom::wrapAngle(a.pose.theta - e.pose.theta)));
   }
   EXPECT_LT(worst, 1e-9);
   EXPECT_LE(r.maxError(), 0.05);
@@ -278,8 +279,8 @@ TEST(SensorStamps, BurstsDuringAnOdometryOutageNeverGiveAPriorFasterThanTheVehic
   EXPECT_LE(fastest, 0.7);  // the lane's 0.6 m/s, not the bursts' noise
   EXPECT_LE(r.maxError(), 0.05);
   EXPECT_LE(r.maxStepExcess(), 0.02);
-  // the same with a velocity from any two poses and no bound (how the prior was made before
-  // min_prior_dt and the vehicle's bounds): the prior is the noise of a 1 ms pair
+  // the same with a velocity from any two poses and no bound (min_prior_dt 1 ms, the vehicle's
+  // bounds loose): the prior is the noise of a 1 ms pair
   laser_odom::IcpOdometryParams loose;
   loose.min_prior_dt = 0.001;
   loose.max_speed = 50.0;
@@ -300,7 +301,7 @@ TEST(SensorStamps, RepeatedStampsAreRefusedAndChangeNothing) {
   doubled = clean;
   for (const auto& m : clean)
     doubled.push_back({m.feed + 0.0005, m.scan, m.stamp, m.scan ? m.k + 1 : m.k,
-                       m.scan ? Pose2D() : Pose2D(0.05, 0.0, M_PI / 180)});
+                       m.scan ? Pose2D() : Pose2D{0.05, 0.0, M_PI / 180}});
   const StampRun a = feed(clean), b = feed(doubled);
   printRun("every message twice", b);
   ASSERT_EQ(a.outs.size(), b.outs.size());
@@ -356,37 +357,37 @@ TEST(VelocityEstimator, NeverFromStampsCloserThanMinPriorDtAndBoundedByTheVehicl
   laser_odom::IcpOdometryParams p;  // max 1 m/s, 208 deg/s, 10 m/s^2; min_prior_dt 0.1 s
   laser_odom::VelocityEstimator v(p, 0.25);
   v.add(0.0, Pose2D());
-  v.add(0.001, Pose2D(0.05, 0.0, 0.0));  // a burst: 50 m/s if believed
+  v.add(0.001, Pose2D{0.05, 0.0, 0.0});  // a burst: 50 m/s if believed
   EXPECT_FALSE(v.velocity().valid);
-  EXPECT_EQ(v.increment(0.2).norm(), 0.0);
-  v.add(0.2, Pose2D(0.1, 0.0, 0.0));  // 0.5 m/s over 0.2 s
+  EXPECT_EQ(translationNorm(v.increment(0.2)), 0.0);
+  v.add(0.2, Pose2D{0.1, 0.0, 0.0});  // 0.5 m/s over 0.2 s
   ASSERT_TRUE(v.velocity().valid);
   EXPECT_NEAR(v.velocity().vx, 0.5, 1e-9);
   EXPECT_FALSE(v.velocity().bounded);
   // 0.1 m in 0.01 s after it (the window's oldest pose, 0.21 s back, gives 0.95 m/s): the change
   // of 0.45 m/s in 0.01 s is bounded by 10 m/s^2 to 0.1 m/s
-  v.add(0.21, Pose2D(0.2, 0.0, 0.0));
+  v.add(0.21, Pose2D{0.2, 0.0, 0.0});
   EXPECT_NEAR(v.velocity().vx, 0.6, 1e-9);
   EXPECT_TRUE(v.velocity().bounded);
   // 5 m/s and 20 rad/s for a second: bounded by max_speed and max_yaw_rate
   laser_odom::VelocityEstimator w(p, 0.25);
-  for (int k = 0; k <= 20; ++k) w.add(0.1 * k, Pose2D(0.5 * k, 0.0, 0.0));
+  for (int k = 0; k <= 20; ++k) w.add(0.1 * k, Pose2D{0.5 * k, 0.0, 0.0});
   EXPECT_NEAR(w.velocity().vx, 1.0, 1e-9);
   EXPECT_TRUE(w.velocity().bounded);
   laser_odom::VelocityEstimator spin(p, 0.25);
-  for (int k = 0; k <= 20; ++k) spin.add(0.1 * k, Pose2D(0.0, 0.0, 0.1 * k * 20.0));
+  for (int k = 0; k <= 20; ++k) spin.add(0.1 * k, normalized({0.0, 0.0, 0.1 * k * 20.0}));
   EXPECT_LE(std::abs(spin.velocity().w), p.max_yaw_rate + 1e-9);
-  EXPECT_NEAR(spin.increment(0.5).yaw, 0.5 * spin.velocity().w, 1e-12);
+  EXPECT_NEAR(spin.increment(0.5).theta, 0.5 * spin.velocity().w, 1e-12);
 }
 
 TEST(BoundMotion, ScalesAPriorDownToTheVehicle) {
   laser_odom::IcpOdometryParams p;
-  Pose2D d(0.3, 0.4, 0.5);  // 0.5 m and 0.5 rad in 0.1 s
+  Pose2D d{0.3, 0.4, 0.5};  // 0.5 m and 0.5 rad in 0.1 s
   EXPECT_TRUE(laser_odom::boundMotion(p, 0.1, d));
-  EXPECT_NEAR(d.norm(), 0.1, 1e-12);
+  EXPECT_NEAR(translationNorm(d), 0.1, 1e-12);
   EXPECT_NEAR(d.x / d.y, 0.75, 1e-12);  // direction kept
-  EXPECT_NEAR(d.yaw, 0.1 * p.max_yaw_rate, 1e-12);
-  Pose2D ok(0.05, 0.0, 0.1);
+  EXPECT_NEAR(d.theta, 0.1 * p.max_yaw_rate, 1e-12);
+  Pose2D ok{0.05, 0.0, 0.1};
   EXPECT_FALSE(laser_odom::boundMotion(p, 0.1, ok));
   EXPECT_DOUBLE_EQ(ok.x, 0.05);
 }

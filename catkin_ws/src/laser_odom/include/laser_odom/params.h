@@ -3,12 +3,13 @@
 #pragma once
 
 #include <auriga_common/error.h>
+#include <auriga_common/field_spec.h>
+#include <auriga_common/units.h>
+#include <auriga_common/yaml_reader.h>
 
 #include <cmath>
-#include <functional>
 #include <stdexcept>
 #include <string>
-#include <variant>
 #include <vector>
 
 namespace laser_odom {
@@ -23,8 +24,8 @@ struct IcpOdometryParams {
   /// a vehicle file (config/vehicles/*.yaml) that sets max_speed, max_yaw_rate and
   /// max_acceleration (applyVehicleFile); empty: the values of the parameters
   std::string vehicle_file;
-  std::string vehicle_bounds;  ///< what the vehicle file set (filled by loadParams, for the log)
-  int icp_max_iterations{40};  ///< [-] per alignment
+  std::string vehicle_bounds;      ///< what the vehicle file set (completeParams, for the log)
+  int icp_max_iterations{40};      ///< [-] per alignment
   double icp_threshold_dist{0.5};  ///< [m] initial correspondence distance
   double icp_threshold_ang{0.15 * M_PI /
                            180.0};           ///< [rad] growth of the distance threshold with range
@@ -99,46 +100,39 @@ struct IcpOdometryParams {
 /// Throws ParamError naming the file and the key when the file is unreadable or a value invalid.
 std::string applyVehicleFile(const std::string& path, IcpOdometryParams& p);
 
-/// One row of the parameter table. `scale` converts the YAML value to SI (deg -> rad).
-struct ParamSpec {
-  const char* key;
-  const char* unit;  ///< unit of the YAML value
-  double scale;      ///< SI value = YAML value * scale
-  double min, max;   ///< allowed range of the YAML value (inclusive)
-  std::variant<double IcpOdometryParams::*, int IcpOdometryParams::*> member;
-  const char* doc;
-};
+/// One row of the parameter table (auriga_common's FieldSpec): key, unit, range and scale of the
+/// YAML value (SI value = YAML value * scale), member, doc.
+using ParamSpec = auriga_common::FieldSpec<IcpOdometryParams>;
 
 /// The table (every numeric parameter). The string parameters are `icp_algorithm` and
 /// `vehicle_file`.
 const std::vector<ParamSpec>& paramSpecs();
 
-/// Problems of `p` as messages naming parameter, value and range; empty when valid.
+/// Problems of `p` as messages naming parameter, value and range ("laser_odom parameter
+/// 'icp_alfa' = 2 is out of range: allowed [0.01, 0.99] (threshold shrink factor)"); empty when
+/// valid. The cross-field rules: icp_smallest_threshold_dist <= icp_threshold_dist,
+/// min_correspondences <= min_points.
 std::vector<std::string> validate(const IcpOdometryParams& p);
 
 /// Throws ParamError with every problem of `p` (one per line).
 void validateOrThrow(const IcpOdometryParams& p);
 
-/// Source of values by key: returns false when the key is absent. Numbers are passed as double;
-/// `is_integer` tells whether the source value was written as an integer.
-struct ParamSource {
-  std::function<bool(const std::string& key, double& value, bool& is_integer)> number;
-  std::function<bool(const std::string& key, std::string& value)> text;
-  /// Booleans (the adapter's publish_tf); may be empty when the source has none to give.
-  std::function<bool(const std::string& key, bool& value)> flag;
-  std::function<std::vector<std::string>()> keys;  ///< all keys present (for unknown-key checks)
-};
+/// Validates `p` (validateOrThrow), then applies its vehicle_file (vehicle_bounds tells what it
+/// set) and validates again: the last step of every reader. Throws ParamError.
+void completeParams(IcpOdometryParams& p);
 
-/// Reads every parameter present in `src` (absent ones keep their defaults), rejects unknown
-/// keys and non-integers for integer parameters, then validates. Throws ParamError.
-IcpOdometryParams loadParams(const ParamSource& src);
+/// Reads the core's keys of `section` (a YAML mapping of key: value, angles in deg) into a
+/// IcpOdometryParams (absent keys keep their defaults), applies `vehicle_file` and validates.
+/// Marks the core's keys as read; the caller rejects the unknown ones. Throws ParamError naming
+/// the section's source and the key.
+IcpOdometryParams readParams(auriga_common::YamlSection& section);
 
 /// Keys of the ROS adapter (frames, timing) that may share the YAML file; ignored by the core.
 const std::vector<std::string>& adapterKeys();
 
-/// Reads the YAML file `path` (a map of key: value, angles in deg). Throws ParamError, its message
-/// prefixed with "<path>: ". The adapter's keys are accepted but not read (ros_adapter.h reads
-/// and checks both).
+/// Reads the YAML file `path` (a map of key: value, angles in deg) with readParams; unknown keys
+/// are refused. Throws ParamError naming the file and the key. The adapter's keys are accepted
+/// but not read (ros_adapter.h reads and checks both).
 IcpOdometryParams loadParamsYaml(const std::string& path);
 
 /// The parameters echoed one per line ("key: value unit"), in YAML units.

@@ -1,52 +1,31 @@
-// Planar rigid transforms and their uncertainty (ROS-free). SI units: metres, radians.
+// laser_odom's planar poses: auriga_common's Pose2D (x, y, theta [rad]; geometry.h), the headings
+// of its estimates kept wrapped to (-pi, pi] (normalized), its Eigen view and the first-order
+// covariance of a composition (ROS-free). A pose T_A_B is frame B seen from frame A.
 #pragma once
+
+#include <auriga_common/geometry.h>
 
 #include <Eigen/Core>
 #include <cmath>
 
 namespace laser_odom {
-/// Wraps an angle to (-pi, pi] [rad].
-inline double wrapAngle(double a) {
-  a = std::fmod(a + M_PI, 2.0 * M_PI);
-  if (a <= 0.0) a += 2.0 * M_PI;
-  return a - M_PI;
-}
+using auriga_common::between;
+using auriga_common::compose;
+using auriga_common::interpolate;
+using auriga_common::inverse;
+using auriga_common::normalized;
+using auriga_common::Pose2D;
+using auriga_common::translationNorm;
+using auriga_common::wrapAngle;
 
-/// Pose of frame B in frame A: x, y [m], yaw [rad]. Written T_A_B.
-struct Pose2D {
-  double x{0.0};    ///< [m]
-  double y{0.0};    ///< [m]
-  double yaw{0.0};  ///< [rad]
+/// (x, y, theta) as a vector, for the estimator's linear algebra.
+inline Eigen::Vector3d toVector(const Pose2D& p) { return {p.x, p.y, p.theta}; }
 
-  Pose2D() = default;
-  Pose2D(double x_, double y_, double yaw_) : x(x_), y(y_), yaw(wrapAngle(yaw_)) {}
-
-  /// T_A_C = T_A_B (+) T_B_C.
-  Pose2D operator*(const Pose2D& b) const {
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    return Pose2D(x + c * b.x - s * b.y, y + s * b.x + c * b.y, yaw + b.yaw);
-  }
-  /// T_B_A.
-  Pose2D inverse() const {
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    return Pose2D(-c * x - s * y, s * x - c * y, -yaw);
-  }
-  Eigen::Vector3d vec() const { return {x, y, yaw}; }
-  double norm() const { return std::hypot(x, y); }
-};
-
-/// T_a_b given T_w_a and T_w_b: the increment from a to b.
-inline Pose2D between(const Pose2D& a, const Pose2D& b) { return a.inverse() * b; }
-
-/// Linear interpolation between two poses (yaw along the shortest arc), s in [0, 1].
-inline Pose2D interpolate(const Pose2D& a, const Pose2D& b, double s) {
-  return Pose2D(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y), a.yaw + s * wrapAngle(b.yaw - a.yaw));
-}
-
-/// Covariance of c = a * b (first order): J_a Ca J_a^T + J_b Cb J_b^T, a and b independent.
+/// Covariance of c = compose(a, b) (first order): J_a Ca J_a^T + J_b Cb J_b^T, a and b
+/// independent.
 inline Eigen::Matrix3d composeCovariance(const Pose2D& a, const Eigen::Matrix3d& cov_a,
                                          const Pose2D& b, const Eigen::Matrix3d& cov_b) {
-  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  const double c = std::cos(a.theta), s = std::sin(a.theta);
   Eigen::Matrix3d ja = Eigen::Matrix3d::Identity();
   ja(0, 2) = -s * b.x - c * b.y;
   ja(1, 2) = c * b.x - s * b.y;

@@ -3,6 +3,7 @@
 // messages. Shared by the nodelet and the offline bag runner; owns no node handle or publisher.
 #pragma once
 
+#include <auriga_common/ros_geometry.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "laser_odom/diagnostics.h"
 #include "laser_odom/icp_odometry.h"
 #include "laser_odom/pose_recorder.h"
 
@@ -40,19 +42,26 @@ struct AdapterParams {
   double outage_periods{3.0};
 };
 
+/// The adapter's numeric parameters (FieldSpec table: key, unit, range, member, doc).
+const std::vector<auriga_common::FieldSpec<AdapterParams>>& adapterSpecs();
+
+/// Problems of `p` (frame ids, the table's ranges, distinct frames), naming parameter, value and
+/// range; empty when valid.
 std::vector<std::string> validate(const AdapterParams& p);
 
-/// Reads the adapter's keys present in `src` (absent ones keep their defaults) and validates
-/// them: wrong types and out-of-range values throw ParamError naming the parameter.
-AdapterParams loadAdapterParams(const ParamSource& src);
+/// Reads the adapter's keys of `section` (absent ones keep their defaults) and validates them;
+/// marks them as read. Throws ParamError naming the source and the parameter.
+AdapterParams readAdapterParams(auriga_common::YamlSection& section);
 
 /// The core's and the adapter's parameters from the YAML file `path` (config/laser_odom.yaml, the
 /// file laser_odom.launch loads into the node's namespace): the same checks as the node makes,
 /// without a parameter server. Throws ParamError naming the file and the parameter.
 void loadParamsYaml(const std::string& path, IcpOdometryParams& core, AdapterParams& adapter);
 
-/// Reads the core's and the adapter's parameters from the private namespace `pnh`; unknown keys,
-/// wrong types and out-of-range values throw ParamError naming the parameter.
+/// Reads the core's and the adapter's parameters from the private namespace `pnh` (the same
+/// tables, through auriga_common/ros_params.h); unknown keys, wrong types and out-of-range values
+/// throw ParamError naming the parameter ("'~icp_alfa' = 2 is out of range: allowed [0.01,
+/// 0.99]").
 void loadParamsFromRos(const ros::NodeHandle& pnh, IcpOdometryParams& core, AdapterParams& adapter);
 
 /// ROS scan -> MRPT scan with `laser_in_base` (from TF) via mrpt::ros1bridge::fromROS; REP-117
@@ -64,8 +73,9 @@ std::string convertScan(const sensor_msgs::LaserScan& msg,
                         mrpt::obs::CObservation2DRangeScan& out);
 
 mrpt::poses::CPose3D toCPose3D(const geometry_msgs::Transform& t);
-Pose2D toPose2D(const geometry_msgs::Pose& p);
-geometry_msgs::Pose toPoseMsg(const Pose2D& p);
+/// Planar poses <-> geometry_msgs::Pose (yaw <-> quaternion): auriga_common/ros_geometry.h.
+using auriga_common::fromPoseMsg;
+using auriga_common::toPoseMsg;
 
 /// Everything published for one processed scan.
 struct ScanOutputs {
@@ -144,10 +154,20 @@ class LaserOdomRos {
   const IcpOdometry& core() const { return core_; }
   const AdapterParams& params() const { return params_; }
 
+  /// What the adapter is doing now (counts, the last status, timeouts, the last ICP match), for
+  /// /diagnostics (diagnostics.h; the rates are measured there).
+  LaserOdomHealth health() const;
+
   /// Builds the messages of an estimate (also used by the CARMEN path of the offline tool).
   ScanOutputs makeOutputs(const Estimate& e);
 
  private:
+  std::string acceptOdom(const nav_msgs::Odometry& msg, std::optional<double> receipt);
+  std::string acceptScan(const sensor_msgs::LaserScan& msg,
+                         const mrpt::poses::CPose3D& laser_in_base, std::optional<double> receipt);
+  struct Pending;
+  /// core_.process, timed (last_icp_wall_), its stamp kept (last_icp_).
+  Estimate match(const Pending& s, const Pose2D& odom, const std::optional<MotionPrior>& prior);
   bool processOne(bool final_flush, std::vector<ScanOutputs>& out);
   /// ODOM_ONLY: outputs for the odometry poses newer than the last output.
   void deadReckon(std::vector<ScanOutputs>& out);
@@ -158,7 +178,6 @@ class LaserOdomRos {
   double newestQueued() const;
   void addConfirmedOdom(double t, const Pose2D& p);
   void confirmHeldOdom();
-  struct Pending;
   void confirmScan(Pending& s);
   /// `t` more than `timeout` after its sensor's previous stamp and the other sensor's newest.
   bool aheadOfBoth(double t, std::optional<double> own_previous, std::optional<double> other_newest,
@@ -198,5 +217,10 @@ class LaserOdomRos {
   double scan_receipt_{-1e300};  ///< [s] when the last scan was received
   double odom_receipt_{-1e300};  ///< [s] when the last odometry was received
   VelocityEstimator velocity_;   ///< of the outputs: the constant-velocity prior, ICP_ONLY's twist
+  std::uint64_t scans_received_{0}, scans_refused_{0}, odom_received_{0}, odom_refused_{0};
+  std::string output_status_;  ///< the last output's status text
+  bool output_warn_{false};
+  std::optional<double> last_icp_;                   ///< [s] stamp of the last scan matched
+  double last_icp_wall_{LaserOdomHealth::kUnknown};  ///< [s of wall time] its core_.process
 };
 }  // namespace laser_odom
