@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs cv_bridge message_generation
-  auriga_trailers auriga_common image_transport tf2_ros)
+  auriga_trailers auriga_common image_transport tf2_ros diagnostic_updater diagnostic_msgs)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(benchmark QUIET)
@@ -17,9 +17,10 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES adas_haptics_core adas_haptics_dashboard_core
+  LIBRARIES adas_haptics_core adas_haptics_diagnostics adas_haptics_dashboard_core
   CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs sensor_msgs nav_msgs message_runtime
-                 auriga_trailers auriga_common image_transport tf2_ros cv_bridge
+                 auriga_trailers auriga_common image_transport tf2_ros cv_bridge diagnostic_updater
+                 diagnostic_msgs
   DEPENDS OpenCV
 )
 
@@ -35,6 +36,10 @@ add_library(adas_haptics_core
 # ROS-free: the vehicle model, kinematics and worlds of auriga_trailers, yaml-cpp
 target_link_libraries(adas_haptics_core auriga_trailers_sim yaml-cpp)
 
+# --- ROS adapter: the nodelets' /diagnostics statuses (diagnostic_updater) ---------------------------
+add_library(adas_haptics_diagnostics src/wheel_diagnostics.cpp)
+target_link_libraries(adas_haptics_diagnostics ${catkin_LIBRARIES})
+
 # --- nodelets --------------------------------------------------------------------------------------
 add_library(adas_haptics_nodelets
   src/nodelets/adas_transform_nodelet.cpp
@@ -44,10 +49,11 @@ add_library(adas_haptics_nodelets
   src/nodelets/image_decompressor_nodelet.cpp
   src/nodelets/latency_probe_nodelet.cpp
 )
-target_link_libraries(adas_haptics_nodelets adas_haptics_core ${catkin_LIBRARIES} ${OpenCV_LIBS})
+target_link_libraries(adas_haptics_nodelets adas_haptics_core adas_haptics_diagnostics ${catkin_LIBRARIES}
+  ${OpenCV_LIBS})
 add_dependencies(adas_haptics_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
-install(TARGETS adas_haptics_core adas_haptics_nodelets
+install(TARGETS adas_haptics_core adas_haptics_diagnostics adas_haptics_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -73,6 +79,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_wheel adas_haptics_core)
   target_compile_definitions(test_wheel PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config"
     EVDEV_DIR="${PROJECT_SOURCE_DIR}/test/evdev")
+
+  catkin_add_gtest(test_wheel_diagnostics test/test_wheel_diagnostics.cpp)
+  target_link_libraries(test_wheel_diagnostics adas_haptics_diagnostics adas_haptics_core)
 
   catkin_add_gtest(test_driver_model test/test_driver_model.cpp)
   target_link_libraries(test_driver_model adas_haptics_core)

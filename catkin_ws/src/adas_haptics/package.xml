@@ -27,6 +27,8 @@
   <depend>libopencv-dev</depend>
   <depend>image_transport</depend>
   <depend>tf2_ros</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
   <build_depend>benchmark</build_depend>
   <test_depend>gtest</test_depend>
   <export>
