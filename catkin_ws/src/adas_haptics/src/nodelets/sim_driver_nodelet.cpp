@@ -84,12 +84,9 @@ class SimDriverNodelet : public nodelet::Nodelet {
         if (lane < 0 || lane >= static_cast<int>(world.lanes.size()))
           throw auriga_trailers::ConfigError(world_file + ": no lane " + std::to_string(lane));
         // The centre line in `map`: the world seen from the tractor's start pose.
-        const auto& s = world.start;
-        const double c = std::cos(s.theta), sn = std::sin(s.theta);
-        for (const auto& q : world.lanes[lane].centre_line) {
-          const double dx = q.x - s.x, dy = q.y - s.y;
-          path.x.push_back(c * dx + sn * dy);
-          path.y.push_back(-sn * dx + c * dy);
+        for (const auto& q : auriga_trailers::sim::centreLineInMap(world, lane)) {
+          path.x.push_back(q.x);
+          path.y.push_back(q.y);
         }
         if (reversed) {
           std::reverse(path.x.begin(), path.x.end());
