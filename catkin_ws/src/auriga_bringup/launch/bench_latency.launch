@@ -2,9 +2,9 @@
      mode:=nodelet  probe and ADAS in one nodelet manager (intra-process, no serialisation)
      mode:=process  probe and ADAS as separate processes (TCP over loopback) -->
 <launch>
-  <arg name="mode" default="nodelet"/>
-  <arg name="out_file" default="/tmp/bench_latency_$(arg mode).txt"/>
-  <arg name="samples" default="300"/>
+  <arg name="mode" default="nodelet" doc="nodelet (probe and ADAS in one manager) | process (separate processes, TCP)"/>
+  <arg name="out_file" default="/tmp/bench_latency_$(arg mode).txt" doc="where the latency samples are written"/>
+  <arg name="samples" default="300" doc="wheel readings measured"/>
   <arg name="config" value="$(find auriga_bringup)/config"/>
   <group if="$(eval mode == 'nodelet')">
     <node pkg="nodelet" type="nodelet" name="bench_manager" args="manager" required="true"/>

@@ -4,8 +4,8 @@
      roslaunch auriga_bringup dashboard.launch [view:=auto|front|rear|both] [trailers:=2]
                [manager:=NAME] [rviz:=true] -->
 <launch>
-  <arg name="config_dir" default="$(find auriga_bringup)/config"/>
-  <arg name="dashboard_file" default="$(arg config_dir)/adas/dashboard.yaml"/>
+  <arg name="config_dir" default="$(find auriga_bringup)/config" doc="the configuration directory (vehicles, worlds, adas, ...)"/>
+  <arg name="dashboard_file" default="$(arg config_dir)/adas/dashboard.yaml" doc="the dashboard's parameters"/>
   <arg name="view" default="" doc="auto | front | rear | both (empty: the file's)"/>
   <arg name="trailers" default="2" doc="the rear camera is on trailer_N"/>
   <arg name="manager" default="" doc="load into this running nodelet manager; empty: standalone"/>

@@ -7,12 +7,12 @@
 <launch>
   <arg name="bag" default="" doc="required: the bag to inspect"/>
   <arg name="vehicle" default="auriga_off_on" doc="the bag's vehicle (for the robot model)"/>
-  <arg name="trailers" default="2"/>
+  <arg name="trailers" default="2" doc="number of trailers of the bag's vehicle (the rear camera is on trailer_N)"/>
   <arg name="start" default="0" doc="[s] into the bag"/>
   <arg name="duration" default="0" doc="[s] to play, 0 = to the end"/>
-  <arg name="rate" default="1.0"/>
-  <arg name="rviz" default="true"/>
-  <arg name="rviz_config" default="$(find auriga_bringup)/config/rviz/inspect.rviz"/>
+  <arg name="rate" default="1.0" doc="playback rate (real-time factor)"/>
+  <arg name="rviz" default="true" doc="start RViz"/>
+  <arg name="rviz_config" default="$(find auriga_bringup)/config/rviz/inspect.rviz" doc="the RViz configuration"/>
   <arg name="config" value="$(find auriga_bringup)/config"/>
   <arg name="until" value="$(eval '-u ' + str(duration) if float(duration) > 0 else '')"/>
 

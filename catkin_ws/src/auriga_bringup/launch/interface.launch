@@ -5,10 +5,10 @@
      roslaunch auriga_bringup interface.launch driver:=keyboard [tty:=$(tty)]   (a person at a keyboard)
      The dashboard (dashboard.launch) starts too unless dashboard:=false. -->
 <launch>
-  <arg name="config_dir" default="$(find auriga_bringup)/config"/>
+  <arg name="config_dir" default="$(find auriga_bringup)/config" doc="the configuration directory (vehicles, worlds, adas, ...)"/>
   <arg name="wheel" default="sim" doc="sim (simulated wheel) | evdev (a real device)"/>
   <arg name="device" default="logitech_g29" doc="mapping in config/adas/devices (evdev only)"/>
-  <arg name="wheel_file" default="$(arg config_dir)/adas/wheel.yaml"/>
+  <arg name="wheel_file" default="$(arg config_dir)/adas/wheel.yaml" doc="the haptic wheel's parameters"/>
   <arg name="driver" default="sim"
        doc="sim | unaided | constant | aggressive | noisy | noisy_unaided (simulated drivers, driver_model.h) | none (a person at the wheel) | keyboard (a person at a keyboard: replaces the wheel)"/>
   <arg name="driver_file" default="$(arg config_dir)/adas/driver.yaml" doc="simulated driver's parameters"/>
@@ -22,9 +22,9 @@
   <arg name="wheel_deg" default="0.0" doc="constant driver: wheel angle [deg]"/>
   <arg name="pedal" default="0.0" doc="constant driver: pedal [0..1]"/>
   <arg name="start_delay" default="0.5" doc="[s] the simulated driver waits before pressing the pedal"/>
-  <arg name="world" default="lane"/>
-  <arg name="world_file" default="$(arg config_dir)/worlds/$(arg world).yaml"/>
-  <arg name="path_reversed" default="$(eval direction == 'forward')"/>
+  <arg name="world" default="lane" doc="world name in config/worlds (the dashboard draws its lane)"/>
+  <arg name="world_file" default="$(arg config_dir)/worlds/$(arg world).yaml" doc="the world YAML (default: config/worlds/WORLD.yaml)"/>
+  <arg name="path_reversed" default="$(eval direction == 'forward')" doc="the dashboard draws the lane from its end (forward runs drive it back)"/>
   <arg name="lead_topic" default="ground_truth/base_link" doc="the leading unit as the driver sees it"/>
   <arg name="manager" default="" doc="load into this running nodelet manager; empty: own manager"/>
   <arg name="start" default="world" doc="start pose of the simulation: world | lane_end"/>

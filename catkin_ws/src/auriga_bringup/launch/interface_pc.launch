@@ -10,9 +10,9 @@
   <arg name="device" default="logitech_g29" doc="mapping in config/adas/devices (evdev only)"/>
   <arg name="driver" default="none" doc="none (a person) | keyboard | sim | unaided | constant"/>
   <arg name="direction" default="reverse" doc="simulated driver: forward | reverse"/>
-  <arg name="dashboard" default="true"/>
-  <arg name="view" default=""/>
-  <arg name="trailers" default="2"/>
+  <arg name="dashboard" default="true" doc="start the driver's dashboard (dashboard.launch)"/>
+  <arg name="view" default="" doc="dashboard: auto | front | rear | both (empty: config/adas/dashboard.yaml)"/>
+  <arg name="trailers" default="2" doc="dashboard: the rear camera is on trailer_N"/>
   <arg name="rviz" default="false" doc="RViz with config/rviz/driver.rviz"/>
   <arg name="sim_time" default="true" doc="the vehicle computer publishes /clock (the simulator)"/>
 

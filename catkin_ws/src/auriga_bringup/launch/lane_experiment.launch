@@ -15,19 +15,19 @@
   <arg name="sim" default="default" doc="simulator parameters in config/sim, or a path"/>
   <arg name="direction" default="reverse" doc="forward | reverse"/>
   <arg name="driver" default="sim" doc="sim | unaided | constant | aggressive | noisy | noisy_unaided"/>
-  <arg name="assist" default="$(eval driver not in ('unaided', 'noisy_unaided'))"/>
-  <arg name="world" default="lane"/>
+  <arg name="assist" default="$(eval driver not in ('unaided', 'noisy_unaided'))" doc="true: the ADAS transform steers; false: unaided baseline (default from driver)"/>
+  <arg name="world" default="lane" doc="world name in config/worlds, or a path"/>
   <arg name="rate" default="3.0" doc="real-time factor"/>
-  <arg name="seed" default="1"/>
+  <arg name="seed" default="1" doc="simulated driver: the aggressive driver's holds, the noisy driver's hands"/>
   <arg name="max_duration" default="400" doc="[s] of simulated time"/>
   <arg name="laser_odom" default="true" doc="run the MRPT laser odometry and record /recorded_pose"/>
-  <arg name="name" default="$(eval vehicle + '_' + direction + ('_assisted' if str(assist).lower() == 'true' else '_unaided'))"/>
+  <arg name="name" default="$(eval vehicle + '_' + direction + ('_assisted' if str(assist).lower() == 'true' else '_unaided'))" doc="the run's name (default: VEHICLE_DIRECTION_assisted|unaided): its bag directory"/>
   <arg name="bag_dir" default="$(eval optenv('AURIGA_BAGS', env('HOME') + '/.ros/auriga_bags') + '/' + name)"
        doc="where run.bag and outcome.json go (default: $AURIGA_BAGS/NAME, else ~/.ros/auriga_bags/NAME)"/>
-  <arg name="record" default="true"/>
+  <arg name="record" default="true" doc="record the run (rosbag) into bag_dir"/>
   <arg name="monitor_required" default="true" doc="the run ends when the referee exits (false in rostests)"/>
-  <arg name="wheel_deg" default="0.0"/>
-  <arg name="pedal" default="0.5"/>
+  <arg name="wheel_deg" default="0.0" doc="constant driver: wheel angle [deg]"/>
+  <arg name="pedal" default="0.5" doc="constant driver: pedal [0..1]"/>
 
   <arg name="config" value="$(find auriga_bringup)/config"/>
   <arg name="plant_vehicle_file" value="$(eval plant_vehicle if '/' in plant_vehicle else config + '/vehicles/' + plant_vehicle + '.yaml')"/>

@@ -7,12 +7,12 @@
      standalone: true runs the node (a loader of the same nodelet); false loads the nodelet
      laser_odom/IcpOdometry into `manager` (started here when start_manager is true). -->
 <launch>
-  <arg name="params" default="$(find auriga_bringup)/config/laser_odom.yaml"/>
-  <arg name="standalone" default="false"/>
-  <arg name="manager" default="laser_odom_manager"/>
-  <arg name="start_manager" default="true"/>
-  <arg name="scan" default="/scan"/>
-  <arg name="odom" default="/odom"/>
+  <arg name="params" default="$(find auriga_bringup)/config/laser_odom.yaml" doc="laser_odom's parameters (YAML, loaded into the node's namespace)"/>
+  <arg name="standalone" default="false" doc="true: the node (a loader of the nodelet); false: the nodelet in manager"/>
+  <arg name="manager" default="laser_odom_manager" doc="the nodelet manager to load into (standalone:=false)"/>
+  <arg name="start_manager" default="true" doc="start that manager here"/>
+  <arg name="scan" default="/scan" doc="the laser scans (sensor_msgs/LaserScan)"/>
+  <arg name="odom" default="/odom" doc="the wheel odometry (nav_msgs/Odometry)"/>
   <arg name="vehicle_file" default=""
        doc="vehicle YAML (config/vehicles/*.yaml) that gives max_speed, max_yaw_rate and max_acceleration; empty: the values of params"/>
 

@@ -8,17 +8,17 @@
   <arg name="vehicle" default="auriga_off_on" doc="the vehicle the ADAS believes (name in config/vehicles)"/>
   <arg name="plant_vehicle" default="$(arg vehicle)"
        doc="the true train the simulator integrates (name or path); as many trailers as vehicle"/>
-  <arg name="world" default="lane"/>
+  <arg name="world" default="lane" doc="world name in config/worlds, or a path"/>
   <arg name="sim" default="default" doc="simulator parameters in config/sim, or a path"/>
   <arg name="direction" default="reverse" doc="forward | reverse"/>
   <arg name="driver" default="sim"
        doc="sim | unaided | constant | aggressive (full torque lock to lock, random holds, full pedal) | noisy | noisy_unaided"/>
-  <arg name="assist" default="$(eval driver not in ('unaided', 'noisy_unaided'))"/>
-  <arg name="wheel_deg" default="0.0"/>
-  <arg name="pedal" default="0.5"/>
+  <arg name="assist" default="$(eval driver not in ('unaided', 'noisy_unaided'))" doc="true: the ADAS transform steers; false: unaided baseline (default from driver)"/>
+  <arg name="wheel_deg" default="0.0" doc="constant driver: wheel angle [deg]"/>
+  <arg name="pedal" default="0.5" doc="constant driver: pedal [0..1]"/>
   <arg name="start_delay" default="0.5" doc="[s] the simulated driver waits before pressing the pedal"/>
   <arg name="rate" default="3.0" doc="real-time factor of the simulation"/>
-  <arg name="seed" default="1"/>
+  <arg name="seed" default="1" doc="simulator and simulated driver seed"/>
   <arg name="cmd_sync" default="0.03" doc="[s] lockstep of the simulator with /cmd_vel (0 = off)"/>
   <!-- The whole control loop is in the lockstep (simulated driver -> wheel -> ADAS -> simulator):
        a wheel or driver starved by a loaded machine is waited for, not a stale-wheel stop. -->
@@ -30,12 +30,12 @@
   <arg name="sync_outputs" default="[]" doc="consumers' outputs the lockstep waits for within 0.3 s (laser_odom/odom)"/>
   <arg name="adas_file" default="$(find auriga_bringup)/config/adas/adas.yaml" doc="ADAS parameters"/>
   <arg name="wait_for_subscribers" default="[]" doc="topics one node must subscribe to before the simulation starts"/>
-  <arg name="rviz" default="false"/>
+  <arg name="rviz" default="false" doc="RViz with config/rviz/driver.rviz"/>
   <arg name="trailers" default="2" doc="number of trailers: the last one leads in reverse"/>
   <arg name="start" default="$(eval 'lane_end' if direction == 'forward' else 'world')"
        doc="world | lane_end: forward runs drive the lane back from its end"/>
   <arg name="map_odom" default="true" doc="identity map->odom (false when laser_odom runs)"/>
-  <arg name="lead_topic" default="$(eval 'ground_truth/trailer_' + str(trailers) if direction == 'reverse' else 'ground_truth/base_link')"/>
+  <arg name="lead_topic" default="$(eval 'ground_truth/trailer_' + str(trailers) if direction == 'reverse' else 'ground_truth/base_link')" doc="the leading unit as the driver sees it (default: the last trailer in reverse)"/>
   <arg name="driver_file" default="$(find auriga_bringup)/config/adas/driver.yaml" doc="simulated driver's parameters"/>
   <arg name="plant_vehicle_file" value="$(eval plant_vehicle if '/' in plant_vehicle else find('auriga_bringup') + '/config/vehicles/' + plant_vehicle + '.yaml')"/>
 

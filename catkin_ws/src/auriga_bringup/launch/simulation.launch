@@ -14,32 +14,32 @@
   <arg name="vehicle" default="auriga_off_on" doc="the vehicle the ADAS believes (name or path)"/>
   <arg name="plant_vehicle" default="$(arg vehicle)"
        doc="the true train the simulator integrates (name or path); as many trailers as vehicle"/>
-  <arg name="world" default="lane"/>
-  <arg name="sim" default="default"/>
-  <arg name="rviz" default="false"/>
-  <arg name="rate" default="1.0"/>
-  <arg name="seed" default="1"/>
+  <arg name="world" default="lane" doc="world name in config/worlds, or a path"/>
+  <arg name="sim" default="default" doc="simulator parameters in config/sim, or a path"/>
+  <arg name="rviz" default="false" doc="RViz with config/rviz/simulation.rviz"/>
+  <arg name="rate" default="1.0" doc="real-time factor (0: as fast as possible)"/>
+  <arg name="seed" default="1" doc="the simulator's random seed (sensor noise, faults)"/>
   <!-- lockstep with the controller on /cmd_vel: at most this far ahead [s]; 0 = off -->
-  <arg name="cmd_sync" default="0.0"/>
+  <arg name="cmd_sync" default="0.0" doc="[s] lockstep with the controller on /cmd_vel: at most this far ahead (0 = off)"/>
   <!-- more topics of the control loop the lockstep waits for (by arrival), e.g. the wheel's -->
-  <arg name="sync_topics" default="[]"/>
+  <arg name="sync_topics" default="[]" doc="more topics of the control loop the lockstep waits for (by arrival)"/>
   <!-- outputs of consumers that lag by design (laser_odom/odom), waited for within their window -->
-  <arg name="sync_outputs" default="[]"/>
-  <arg name="sync_outputs_window" default="0.3"/>
+  <arg name="sync_outputs" default="[]" doc="outputs of consumers that lag by design (laser_odom/odom), waited for within sync_outputs_window"/>
+  <arg name="sync_outputs_window" default="0.3" doc="[s] how far those outputs may lag"/>
   <!-- [s of wall time] longest lockstep wait; past it that topic counts as lost until it is back -->
-  <arg name="cmd_sync_timeout" default="0.5"/>
+  <arg name="cmd_sync_timeout" default="0.5" doc="[s of wall time] longest lockstep wait; past it the topic counts as lost until it is back"/>
   <!-- start pose: world (the world file's) or lane_end (to drive the lane back forwards) -->
-  <arg name="start" default="world"/>
+  <arg name="start" default="world" doc="start pose: world (the world file's) | lane_end (to drive the lane back forwards)"/>
   <!-- simulated seconds before the simulator stops (and the launch with it); 0 = forever -->
-  <arg name="duration" default="0"/>
+  <arg name="duration" default="0" doc="[s] simulated time before the simulator stops (and the launch with it); 0 = forever"/>
   <!-- empty: standalone node; otherwise load the nodelet into this manager -->
-  <arg name="manager" default=""/>
+  <arg name="manager" default="" doc="empty: standalone node; otherwise load the nodelet into this manager"/>
   <!-- identity map -> odom while laser_odom is not running (set false when it runs) -->
-  <arg name="map_odom" default="true"/>
+  <arg name="map_odom" default="true" doc="identity map -&gt; odom while laser_odom is not running (false when it runs)"/>
   <!-- the first step waits until each of these topics has a subscriber (e.g. a recorder) -->
-  <arg name="wait_for_subscribers" default="[]"/>
+  <arg name="wait_for_subscribers" default="[]" doc="the first step waits until each of these topics has a subscriber"/>
   <!-- when the simulator stops, messages published per topic are written here (YAML) -->
-  <arg name="stats_file" default=""/>
+  <arg name="stats_file" default="" doc="when the simulator stops, the messages published per topic are written here (YAML)"/>
 
   <arg name="config" value="$(find auriga_bringup)/config"/>
   <arg name="vehicle_file" value="$(eval vehicle if '/' in vehicle else config + '/vehicles/' + vehicle + '.yaml')"/>

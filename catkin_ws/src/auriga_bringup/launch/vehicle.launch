@@ -2,9 +2,9 @@
      roslaunch auriga_bringup vehicle.launch vehicle:=auriga_off_on [assist:=false] [manager:=NAME] -->
 <launch>
   <arg name="vehicle" default="auriga_off_on" doc="vehicle name in config/vehicles, or a path to a YAML"/>
-  <arg name="config_dir" default="$(find auriga_bringup)/config"/>
-  <arg name="vehicle_file" default="$(arg config_dir)/vehicles/$(arg vehicle).yaml"/>
-  <arg name="adas_file" default="$(arg config_dir)/adas/adas.yaml"/>
+  <arg name="config_dir" default="$(find auriga_bringup)/config" doc="the configuration directory (vehicles, worlds, adas, ...)"/>
+  <arg name="vehicle_file" default="$(arg config_dir)/vehicles/$(arg vehicle).yaml" doc="the vehicle YAML (default: config/vehicles/VEHICLE.yaml)"/>
+  <arg name="adas_file" default="$(arg config_dir)/adas/adas.yaml" doc="ADAS parameters"/>
   <arg name="assist" default="true" doc="false: unaided baseline, the wheel steers the tractor"/>
   <arg name="manager" default="" doc="load into this running nodelet manager; empty: standalone"/>
 

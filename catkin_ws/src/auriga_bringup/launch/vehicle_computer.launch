@@ -7,17 +7,17 @@
      All nodes run on simulated time (/clock from the simulator); the interface PC uses it too. -->
 <launch>
   <arg name="vehicle" default="auriga_off_on" doc="vehicle name in config/vehicles"/>
-  <arg name="world" default="lane"/>
+  <arg name="world" default="lane" doc="world name in config/worlds, or a path"/>
   <arg name="sim" default="default" doc="simulator parameters in config/sim, or a path"/>
   <arg name="rate" default="1.0" doc="real-time factor: 1 on a real link"/>
-  <arg name="seed" default="1"/>
+  <arg name="seed" default="1" doc="the simulator's random seed"/>
   <arg name="assist" default="true" doc="false: unaided baseline"/>
   <arg name="start" default="world" doc="world | lane_end"/>
   <arg name="laser_odom" default="true" doc="MRPT laser odometry and /recorded_pose"/>
   <arg name="record" default="true" doc="record the run (rosbag) on the vehicle computer"/>
   <arg name="bag_dir" default="$(eval optenv('AURIGA_BAGS', env('HOME') + '/.ros/auriga_bags') + '/two_computers')"
        doc="where run.bag goes (default: $AURIGA_BAGS/two_computers, else ~/.ros/auriga_bags/two_computers)"/>
-  <arg name="adas_file" default="$(find auriga_bringup)/config/adas/adas.yaml"/>
+  <arg name="adas_file" default="$(find auriga_bringup)/config/adas/adas.yaml" doc="ADAS parameters"/>
 
   <node pkg="nodelet" type="nodelet" name="vehicle_manager" args="manager" output="screen" required="true">
     <param name="num_worker_threads" value="4"/>

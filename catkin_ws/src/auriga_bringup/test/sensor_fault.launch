@@ -2,14 +2,14 @@
      under a constant command (wheel 20 deg, pedal 0.5) and the simulator injects the fault of
      test/faults/FAULT.yaml (at t = 4 s, hitch_stuck at 2 s); test_sensor_faults.py measures what the ADAS does. -->
 <launch>
-  <arg name="fault"/>
+  <arg name="fault" doc="required: the fault injected, test/faults/FAULT.yaml"/>
   <arg name="expect" doc="AdasState stop reason expected (-1: no stop)"/>
-  <arg name="max_time_to_stop" default="0.3"/>
+  <arg name="max_time_to_stop" default="0.3" doc="[s] from the fault to zero speed"/>
   <arg name="max_distance" default="0.3" doc="[m] travelled after the fault"/>
   <arg name="fault_time" default="4.0" doc="[s] as in the fault's YAML"/>
   <arg name="fault_duration" default="-1" doc="[s] as in the fault's YAML (-1: the fault stays)"/>
-  <arg name="vehicle" default="auriga_off_off"/>
-  <arg name="adas_file" default="$(find auriga_bringup)/config/adas/adas.yaml"/>
+  <arg name="vehicle" default="auriga_off_off" doc="the vehicle (name in config/vehicles)"/>
+  <arg name="adas_file" default="$(find auriga_bringup)/config/adas/adas.yaml" doc="ADAS parameters"/>
   <include file="$(find auriga_bringup)/launch/sim_drive.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>
     <arg name="direction" value="reverse"/>

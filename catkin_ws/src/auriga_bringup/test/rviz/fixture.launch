@@ -5,9 +5,9 @@
      static map to odom to base_link 5 m into the fixture's lane, facing its start, and
      fixture_publisher.py for the scan, markers, path and camera images. -->
 <launch>
-  <arg name="vehicle" default="$(find auriga_bringup)/config/vehicles/auriga_off_on.yaml"/>
-  <arg name="front_png" default=""/>
-  <arg name="rear_png" default=""/>
+  <arg name="vehicle" default="$(find auriga_bringup)/config/vehicles/auriga_off_on.yaml" doc="the vehicle YAML of the robot model"/>
+  <arg name="front_png" default="" doc="image published as the front camera (empty: none)"/>
+  <arg name="rear_png" default="" doc="image published as the rear camera (empty: none)"/>
   <param name="robot_description" command="rosrun auriga_trailers make_urdf $(arg vehicle)"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
   <node pkg="tf2_ros" type="static_transform_publisher" name="map_to_odom"
