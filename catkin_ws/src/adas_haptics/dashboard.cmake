@@ -1,4 +1,4 @@
-# Dashboard and keyboard driver (issue 8). Included at the end of CMakeLists.txt.
+# Dashboard and keyboard driver. Included at the end of CMakeLists.txt.
 # ROS-free core adas_haptics_dashboard_core (OpenCV + the camera model), nodelet library
 # adas_haptics_dashboard (dashboard_plugins.xml), gtests, rostests, benchmark.
 get_filename_component(_adas_pkg_real "${PROJECT_SOURCE_DIR}" REALPATH)

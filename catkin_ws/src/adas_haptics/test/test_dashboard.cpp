@@ -85,7 +85,7 @@ TEST(DashboardParams, ShippedFileLoadsAndBadValuesNameTheKey) {
   EXPECT_TRUE(refused("dashboard: {camera_timeout: .nan}", "camera_timeout"));
   EXPECT_TRUE(refused("dashboard: {colour: red}", "colour"));
   EXPECT_TRUE(refused("dashboard: {height: 400.5}", "height"));
-  // found by fuzz/fuzz_adas_params: yaml-cpp exceptions, not ConfigError, escaped for these
+  // a mapping or a list where a scalar belongs: refused as ConfigError, not a yaml-cpp exception
   EXPECT_TRUE(refused("both", "dashboard"));
   EXPECT_TRUE(refused("dashboard: {view: [front, rear]}", "dashboard.view"));
   EXPECT_TRUE(refused("dashboard: {[rate]: 10}", "dashboard"));

@@ -124,7 +124,7 @@ TEST(KeyboardDriver, DocumentedWheelPedalAndLeverValues) {
     EXPECT_NE(std::string(e.what()).find("return_time"), std::string::npos);
   }
   EXPECT_THROW(kb::parseKeyboardParams("keyboard: {turbo: 1}"), auriga_trailers::ConfigError);
-  // found by fuzz/fuzz_adas_params: yaml-cpp exceptions, not ConfigError, escaped for these
+  // a mapping or a list where a scalar belongs: refused as ConfigError, not a yaml-cpp exception
   EXPECT_THROW(kb::parseKeyboardParams("keyboard"), auriga_trailers::ConfigError);
   EXPECT_THROW(kb::parseKeyboardParams("keyboard: {[pedal_step]: 0.1}"),
                auriga_trailers::ConfigError);

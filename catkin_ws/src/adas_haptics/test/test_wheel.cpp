@@ -109,7 +109,7 @@ TEST(EvdevWheel, ShippedMappingsLoadAndBadOnesAreRefused) {
   EXPECT_THROW(parseEvdevMapping("device: x\nstop_ramp_deg: 0"), auriga_trailers::ConfigError);
   EXPECT_THROW(parseEvdevMapping("device: x\nexit_gain: 1.5"), auriga_trailers::ConfigError);
   EXPECT_THROW(parseEvdevMapping("device: x\nreconnect_period: 0"), auriga_trailers::ConfigError);
-  // found by fuzz/fuzz_adas_params: yaml-cpp exceptions, not ConfigError, escaped for these
+  // a mapping or a list where a scalar belongs: refused as ConfigError, not a yaml-cpp exception
   EXPECT_THROW(parseEvdevMapping("device: {path: /dev/input/x}"), auriga_trailers::ConfigError);
   EXPECT_THROW(parseEvdevMapping("steering_axis: [ABS_X]"), auriga_trailers::ConfigError);
   EXPECT_THROW(parseEvdevMapping("ff_mode: [auto]"), auriga_trailers::ConfigError);

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest (issue 7): every adas_haptics nodelet that reads a file or parameters refuses a bad one.
+"""rostest: every adas_haptics nodelet that reads a file or parameters refuses a bad one.
 
 Each bad case mutates one field of a SHIPPED file (config/adas/*.yaml, config/adas/devices/*.yaml,
 config/vehicles/*.yaml, config/worlds/*.yaml) into a temporary copy, or gives one bad private

@@ -26,7 +26,7 @@ from std_msgs.msg import Empty
 
 PKG = "auriga_bringup"
 # [s] of simulated time allowed past a window: messages in flight and this node's own view of
-# /clock, which lags the simulator when the machine is loaded (0.032 s was seen in a full run)
+# /clock, which lags the simulator by a few hundredths of a second when the machine is loaded
 SLACK = 0.06
 
 

@@ -262,7 +262,7 @@ std::string toTable(const VehicleConfig& c, const CurvatureLimits& l) {
   if (l.backward.limit == 0.0)
     o << "  NOTE: no backward limit > 0 passes the transient test: the virtual-tractor loop does "
          "not\n"
-         "  stay within the hitch limits for any curvature (see README, known limitations).\n";
+         "  stay within the hitch limits for any curvature (see docs/limitations.md).\n";
   o << "  (steady state: stage 1, exact; limit: after the transient refinement; peaks during the\n"
        "   lock-to-lock manoeuvre at the limit, "
     << num(c.transient.speed, 2) << " m/s, wheel " << num(c.transient.wheel_rate * kRad2Deg, 0)

@@ -593,7 +593,7 @@ TEST(WorldLoader, ListKeysOverlongLanesAndATinyLastElement) {
                         "w.yaml");
       },
       {"lanes[0].path[0]", "allowed <= 10000 m"});
-  // a last element shorter than the coordinates' resolution: the lane-end start was NaN
+  // a last element shorter than the coordinates' resolution: the lane-end start is still finite
   const sim::World w =
       sim::parseWorld(ok + "lanes: [{width: 3, cone_spacing: 2, start: {x: 5, y: 0, yaw: 0}, "
                            "path: [{straight: 10}, {straight: 1e-300}]}]\n",
