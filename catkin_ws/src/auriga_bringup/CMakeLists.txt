@@ -68,9 +68,7 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch)
   # every argument a user can set in the launch and test files has a doc= (one case per package)
   catkin_run_tests_target(launch_docs check launch_docs-check.xml
-    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/check_launch_docs.py
-      --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/launch_docs-check.xml
-      ${PROJECT_SOURCE_DIR}/..)
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/check_launch_docs.py --junit=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/launch_docs-check.xml ${PROJECT_SOURCE_DIR}/..")
 
   # simulator alone: topics, rates, frames, the lockstep, bad files, a recorder at full rate
   add_rostest_gtest(test_simulator_ros test/sim_off_on.test test/test_simulator_ros.cpp)
