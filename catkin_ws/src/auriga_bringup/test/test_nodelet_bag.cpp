@@ -1,6 +1,8 @@
 // Rostest: laser_odom (nodelet or node) on the lane bag played with --clock. Checks the accuracy
-// against /ground_truth/base_link, the 270 ms record, the status and TF map -> base_link.
+// against /ground_truth/base_link, the 270 ms record, the status, /diagnostics and TF
+// map -> base_link.
 #include <auriga_common/ros_geometry.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -26,6 +28,7 @@ struct Recorder {
   std::vector<std::pair<double, Pose2D>> est;
   std::vector<double> record_stamps;
   std::vector<std::string> status;
+  std::vector<diagnostic_msgs::DiagnosticStatus> diagnostics;  ///< laser_odom's, while playing
 };
 }  // namespace
 
@@ -63,6 +66,17 @@ TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms) {
                                              std::lock_guard<std::mutex> l(r.m);
                                              r.status.push_back(m->data);
                                            });
+  auto s5 = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+        std::lock_guard<std::mutex> l(r.m);
+        for (const auto& st : m->status) {
+          const std::string suffix = ": laser odometry";
+          if (st.name.size() > suffix.size() &&
+              st.name.compare(st.name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+              !r.est.empty())
+            r.diagnostics.push_back(st);
+        }
+      });
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener(tf);
   ros::AsyncSpinner spinner(2);
@@ -124,6 +138,22 @@ TEST(NodeletBag, MeetsTheAccuracyBoundAndRecordsEvery270ms) {
   for (const auto& s : r.status) ok_seen |= s.rfind("OK", 0) == 0;
   EXPECT_TRUE(ok_seen);
   EXPECT_TRUE(tf_ok) << "no TF map -> base_link";
+  // /diagnostics (1 s of wall time) while the bag played: OK, with the scans counted and matched
+  ASSERT_FALSE(r.diagnostics.empty()) << "no laser odometry status on /diagnostics";
+  const auto& d = r.diagnostics.back();
+  EXPECT_EQ(d.hardware_id, "laser_odom");
+  bool ok_status = false;  // a moment of DEGENERATE is a WARN, not a failure of the wiring
+  for (const auto& st : r.diagnostics) {
+    ok_status |=
+        st.level == diagnostic_msgs::DiagnosticStatus::OK && st.message.rfind("OK", 0) == 0;
+    EXPECT_NE(st.level, diagnostic_msgs::DiagnosticStatus::ERROR) << st.message;
+  }
+  EXPECT_TRUE(ok_status) << "last: " << d.message;
+  std::map<std::string, std::string> values;
+  for (const auto& kv : d.values) values[kv.key] = kv.value;
+  EXPECT_GT(std::stoul(values["scans received"]), 30u);
+  EXPECT_EQ(values["sensor mode"], "NORMAL");
+  EXPECT_NE(values["last ICP match, scan stamp [s]"], "none yet");
   EXPECT_LT(tf_err, 0.02);
 }
 
