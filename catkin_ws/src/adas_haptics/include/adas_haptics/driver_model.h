@@ -108,7 +108,7 @@ class SimDriver {
   double torque_ = 0.0, last_time_ = -1.0, start_time_ = -1.0;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
-  double wander_ = 0.0;             // kNoisy: unit-variance Gauss-Markov state of the hands
+  double wander_ = 0.0;         // kNoisy: unit-variance Gauss-Markov state of the hands
   double wish_filtered_ = 0.0;  // [rad] kNoisy: the wish the overshoot is measured from
   int side_ = 0;                // kAggressive: +1 left lock, -1 right lock, 0 not started
   double hold_ = 0.0;           // [s] kAggressive: hold of the current lock

@@ -502,7 +502,8 @@ SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
     readPerHitch(d, "hitch_sensor_bias_deg", q.hitch_sensor_bias, degrees(kBiasLo, kBiasHi));
     if (d.has("motor_time_constant_factor")) {
       if (d.node("motor_time_constant_factor").IsSequence())
-        d.fail(d.key("motor_time_constant_factor"), "is a number or a range {min, max}, not a list");
+        d.fail(d.key("motor_time_constant_factor"),
+               "is a number or a range {min, max}, not a list");
       q.motor_time_constant_factor = readValue(d, "motor_time_constant_factor",
                                                {"(factor)", Range::closed(kMotorLo, kMotorHi)});
     }

@@ -109,7 +109,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     try {
       params_ = sim_ros::readSimulatorRosParams(nh, pnh);
       sim_ros::SimulatorSetup setup = sim_ros::loadSimulatorSetup(params_);
-      sim_ = std::make_unique<sim::Simulation>(setup.believed, setup.vehicle, setup.world, setup.params);
+      sim_ = std::make_unique<sim::Simulation>(setup.believed, setup.vehicle, setup.world,
+                                               setup.params);
       cameras_ = std::make_unique<sim::CameraRig>(setup.world, setup.params);
       const auto& q = setup.params.simulation;
       NODELET_INFO_STREAM("simulator: vehicle '"

@@ -21,7 +21,7 @@ struct SimulatorRosParams {
   std::string vehicle_file, world_file, sim_file;  ///< required
   /// The true train's YAML (the sim file's plant.perturbation on top); empty: vehicle_file.
   std::string plant_vehicle_file;
-  std::string start = "world";                     ///< "world" or "lane_end"
+  std::string start = "world";  ///< "world" or "lane_end"
   /// Overrides of the sim file (simulation.real_time_factor, .duration, .seed) when set.
   std::optional<double> real_time_factor, duration;
   std::optional<std::uint64_t> seed;
@@ -45,7 +45,7 @@ SimulatorRosParams readSimulatorRosParams(const ros::NodeHandle& nh, const ros::
 struct SimulatorSetup {
   VehicleConfig believed;  ///< vehicle_file: what the ADAS believes
   VehicleConfig vehicle;   ///< the true train: plant_vehicle_file, or vehicle_file
-  sim::World world;  ///< `start` is the named start (it becomes `map`)
+  sim::World world;        ///< `start` is the named start (it becomes `map`)
   sim::SimParams params;
 };
 
