@@ -1,4 +1,5 @@
 // Benchmarks of the ADAS core (make bench).
+#include <auriga_trailers/kinematics.h>
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -6,8 +7,6 @@
 #include <ctime>
 #include <random>
 #include <vector>
-
-#include <auriga_trailers/kinematics.h>
 
 #include "adas_haptics/adas_core.h"
 #include "adas_haptics/wheel_model.h"
@@ -50,9 +49,8 @@ static double threadCpuMicroseconds() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
 }
-static const char* const kEnvelopeVehicles[] = {"auriga_off_off", "auriga_off_on",
-                                                "tugger_4_carts", "farm_2_wagons",
-                                                "baggage_mixed_5"};
+static const char* const kEnvelopeVehicles[] = {"auriga_off_off", "auriga_off_on", "tugger_4_carts",
+                                                "farm_2_wagons", "baggage_mixed_5"};
 static void BM_EnvelopeCycleAggressiveReverse(benchmark::State& state) {
   const std::string name = kEnvelopeVehicles[state.range(0)];
   const auto v =
@@ -103,7 +101,8 @@ static void BM_EnvelopeCycleAggressiveReverse(benchmark::State& state) {
   state.counters["p99_of_cycle_pct"] = q(0.99) / (p.control_period * 1e6) * 100.0;
   state.counters["predictions_per_cycle"] = predictions / us.size();
   state.counters["envelope_active_pct"] = 100.0 * active / us.size();
-  state.SetLabel(name + ": AdasTransform::step with the envelope, 6000 cycles of aggressive reverse");
+  state.SetLabel(name +
+                 ": AdasTransform::step with the envelope, 6000 cycles of aggressive reverse");
 }
 BENCHMARK(BM_EnvelopeCycleAggressiveReverse)
     ->DenseRange(0, 4)

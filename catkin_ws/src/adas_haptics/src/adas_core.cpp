@@ -189,7 +189,8 @@ AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
   if (with_envelope) {
     // The envelope keeps the hitches inside whatever the wheel does: the wheel's bound is the
     // steady state that keeps the envelope's margin.
-    if (g_forward_ == 0.0) g_forward_ = auriga_trailers::envelopeSteadyLimit(vehicle_, Direction::kForward);
+    if (g_forward_ == 0.0)
+      g_forward_ = auriga_trailers::envelopeSteadyLimit(vehicle_, Direction::kForward);
     if (g_backward_ == 0.0)
       g_backward_ = auriga_trailers::envelopeSteadyLimit(vehicle_, Direction::kBackward);
     envelope_ = std::make_unique<auriga_trailers::SafetyEnvelope>(vehicle_);

@@ -1,12 +1,11 @@
 // ADAS transform core: no roscore.
+#include <auriga_trailers/kinematics.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include <auriga_trailers/kinematics.h>
 
 #include "adas_haptics/adas_core.h"
 

@@ -181,8 +181,7 @@ double envelopeSteadyLimit(const VehicleConfig& c, Direction direction) {
   return lo;
 }
 
-EnvelopeResult simulateEnvelopeLockToLock(const VehicleConfig& c, Direction direction,
-                                          double g_m) {
+EnvelopeResult simulateEnvelopeLockToLock(const VehicleConfig& c, Direction direction, double g_m) {
   const TrailerChain chain(c);
   const std::size_t n = chain.numTrailers();
   const TransientConfig& t = c.transient;
@@ -223,7 +222,8 @@ EnvelopeResult simulateEnvelopeLockToLock(const VehicleConfig& c, Direction dire
     wheel += std::clamp(target - wheel, -step, step);
     const double request = g_m * wheel / theta_m;
     const Twist2D now = actuator.output();
-    const EnvelopeDecision& dec = envelope.step(direction, request, g_m, state.beta.data(), now, speed);
+    const EnvelopeDecision& dec =
+        envelope.step(direction, request, g_m, state.beta.data(), now, speed);
     r.max_predictions = std::max(r.max_predictions, dec.predictions);
     if (dec.safe) r.longest_prediction = std::max(r.longest_prediction, dec.predicted_distance);
     double v_lead = std::min(speed, dec.speed_limit);
@@ -279,8 +279,7 @@ EnvelopeResult simulateEnvelopeLockToLock(const VehicleConfig& c, Direction dire
   }
   if (diverged) r.completed = false;
   r.duration = time;
-  if (r.completed && r.lock_to_lock_distance > 0)
-    r.mean_rate = 2.0 * g_m / r.lock_to_lock_distance;
+  if (r.completed && r.lock_to_lock_distance > 0) r.mean_rate = 2.0 * g_m / r.lock_to_lock_distance;
   return r;
 }
 
@@ -356,13 +355,14 @@ std::string toJson(const VehicleConfig& c, const CurvatureLimits& l) {
         << ", \"lock_to_lock_time\": " << num(e.lock_to_lock_time, 2)
         << ", \"lock_to_lock_distance\": " << num(e.lock_to_lock_distance, 2)
         << ", \"time_to_90\": " << num(e.time_to_90, 2)
-        << ", \"mean_rate_per_m\": " << num(e.mean_rate) << ", \"peak_hitch_deg\": "
-        << angles(e.peak_beta) << ", \"min_margin_deg\": " << num(e.min_margin * kRad2Deg, 3)
+        << ", \"mean_rate_per_m\": " << num(e.mean_rate)
+        << ", \"peak_hitch_deg\": " << angles(e.peak_beta)
+        << ", \"min_margin_deg\": " << num(e.min_margin * kRad2Deg, 3)
         << ", \"peak_tractor_curvature\": " << num(e.peak_tractor_curvature)
         << ", \"horizon\": " << num(c.envelope.horizon, 1)
         << ", \"longest_prediction\": " << num(e.longest_prediction, 2)
-        << ", \"max_predictions_per_cycle\": " << e.max_predictions
-        << ", \"stops\": " << e.stops << "}";
+        << ", \"max_predictions_per_cycle\": " << e.max_predictions << ", \"stops\": " << e.stops
+        << "}";
     }
     s << "}";
     return s.str();
@@ -427,12 +427,11 @@ std::string toTable(const VehicleConfig& c, const CurvatureLimits& l) {
                               ? 100.0 * e.limit / d.steady_state
                               : std::numeric_limits<double>::quiet_NaN();
       o << "  " << std::left << std::setw(9) << name << "  " << std::right << std::setw(9)
-        << num(e.limit) << "  " << std::setw(7) << (std::isnan(frac) ? "-" : num(frac, 0))
-        << " %  " << std::setw(16)
-        << (e.completed ? num(e.lock_to_lock_time, 1) : std::string("not reached")) << "  "
-        << std::setw(6) << num(e.lock_to_lock_distance, 1) << "  " << std::setw(11)
-        << num(e.time_to_90, 1) << "  " << std::setw(16) << num(e.min_margin * kRad2Deg, 2)
-        << "  " << std::setw(22) << num(e.longest_prediction, 1) << "  ";
+        << num(e.limit) << "  " << std::setw(7) << (std::isnan(frac) ? "-" : num(frac, 0)) << " %  "
+        << std::setw(16) << (e.completed ? num(e.lock_to_lock_time, 1) : std::string("not reached"))
+        << "  " << std::setw(6) << num(e.lock_to_lock_distance, 1) << "  " << std::setw(11)
+        << num(e.time_to_90, 1) << "  " << std::setw(16) << num(e.min_margin * kRad2Deg, 2) << "  "
+        << std::setw(22) << num(e.longest_prediction, 1) << "  ";
       for (std::size_t i = 0; i < e.peak_beta.size(); ++i)
         o << (i ? ", " : "") << num(e.peak_beta[i] * kRad2Deg, 1);
       o << "\n";

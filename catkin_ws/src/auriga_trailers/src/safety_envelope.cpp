@@ -29,9 +29,9 @@ ClosedLoopPredictor::ClosedLoopPredictor(const VehicleConfig& vehicle)
       propagator_(chain_, vehicle.reverse.on_axle_gain),
       n_(vehicle.numTrailers()),
       actuator_(vehicle.tractor),
-      stop_time_(vehicle.envelope.stop_time > 0 ? vehicle.envelope.stop_time
-                                                : vehicle.tractor.motor_time_constant +
-                                                      2.0 * vehicle.tractor.control_period) {
+      stop_time_(vehicle.envelope.stop_time > 0
+                     ? vehicle.envelope.stop_time
+                     : vehicle.tractor.motor_time_constant + 2.0 * vehicle.tractor.control_period) {
   for (const auto& t : vehicle.trailers) limits_.push_back(t.hitch_limit - vehicle.envelope.margin);
   for (auto* v : {&beta_, &mid_, &k1_, &k2_, &steady_}) v->assign(n_, 0.0);
 }
@@ -390,12 +390,12 @@ const EnvelopeDecision& SafetyEnvelope::step(Direction d, double request, double
       }
       // Farther from the violation is better (a prediction that neither violates nor settles
       // counts as far as it went).
-      const double reach_p = p.violation_distance < kInf ? p.violation_distance
-                                                         : (p.settled ? kInf : p.distance);
-      const double reach_b = best.violation_distance < kInf
-                                 ? best.violation_distance
-                                 : (best.settled ? kInf : best.distance);
-      const bool better = reach_p > reach_b || (reach_p == reach_b && p.min_margin > best.min_margin);
+      const double reach_p =
+          p.violation_distance < kInf ? p.violation_distance : (p.settled ? kInf : p.distance);
+      const double reach_b = best.violation_distance < kInf ? best.violation_distance
+                                                            : (best.settled ? kInf : best.distance);
+      const bool better =
+          reach_p > reach_b || (reach_p == reach_b && p.min_margin > best.min_margin);
       if (better) {
         best = p;
         best_g = g;
@@ -420,8 +420,7 @@ const EnvelopeDecision& SafetyEnvelope::step(Direction d, double request, double
       const double reach = best.violation_distance < kInf ? best.violation_distance
                                                           : (best.settled ? kInf : best.distance);
       out_.speed_limit =
-          reach < kInf ? std::max(0.0, reach - cfg_.prediction_step) / predictor_.stopTime()
-                       : kInf;
+          reach < kInf ? std::max(0.0, reach - cfg_.prediction_step) / predictor_.stopTime() : kInf;
       out_.stop = out_.speed_limit < kCreepSpeed;
     }
   }

@@ -148,7 +148,8 @@ VehicleConfig parseVehicleConfig(const std::string& yaml_text, const std::string
     e.horizon = s.number("horizon", e.horizon, {"m", Range::closed(1, 1000)});
     e.settle_tolerance =
         s.number("settle_tolerance", e.settle_tolerance, {"deg", Range::closed(0.001, 2), kDeg});
-    e.accept_margin = s.number("accept_margin", e.accept_margin, {"deg", Range::closed(0, 5), kDeg});
+    e.accept_margin =
+        s.number("accept_margin", e.accept_margin, {"deg", Range::closed(0, 5), kDeg});
     e.lock_slack = s.number("lock_slack", e.lock_slack, {"deg", Range::closed(0, 20), kDeg});
     e.recovery_depth =
         s.number("recovery_depth", e.recovery_depth, {"deg", Range::closed(0, 20), kDeg});

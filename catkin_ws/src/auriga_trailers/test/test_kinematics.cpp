@@ -298,8 +298,8 @@ TEST(Kinematics, OnAxleFeedForwardLeavesTheseTrainsToTheEnvelope) {
   // From straight to a held curvature of 0.35 1/m they overshoot past 40 deg or jackknife; the
   // runtime envelope, which predicts this same loop, does not admit such set-points.
   int failures = 0;
-  for (const auto& lh : std::vector<std::vector<double>>{
-           {0.0, 0.0, 0.4}, {0.4, 0.0, 0.4}, {0.0, 0.4, 0.4}}) {
+  for (const auto& lh :
+       std::vector<std::vector<double>>{{0.0, 0.0, 0.4}, {0.4, 0.0, 0.4}, {0.0, 0.4, 0.4}}) {
     const TrailerChain chain({1.2, 1.5, 1.3}, lh);
     for (double g : {0.2, -0.35}) {
       const auto ff = reverseToSteadyState(chain, 2.5, g, true);

@@ -101,8 +101,7 @@ TEST(SafetyEnvelope, PredictionMatchesTheSampledLoop) {
             tractor = {0.5, from * gm * 0.5};
           }
           tractor = TractorActuator(c.tractor).saturate(tractor);
-          const Prediction pr =
-              p.predict(d, to * gm, beta.data(), tractor, 0.5, -10.0, false);
+          const Prediction pr = p.predict(d, to * gm, beta.data(), tractor, 0.5, -10.0, false);
           if (!pr.settled) {
             // Not settled within the horizon (the farm tractor's steering bound binds on the way
             // from straight to full lock): refused by the envelope, nothing to compare.
@@ -171,7 +170,8 @@ TEST(SafetyEnvelope, LockToLockOfEveryShippedVehicle) {
   // from lock to lock. Every vehicle gets there without a stop and without entering the margin;
   // the bound is the steady state that keeps margin + lock slack, most of the steady state.
   // (farm_2_wagons is left to compute_limits: its 80 m predictions make the test take minutes.)
-  for (const char* name : {"auriga_off_off", "auriga_off_on", "tugger_4_carts", "baggage_mixed_5"}) {
+  for (const char* name :
+       {"auriga_off_off", "auriga_off_on", "tugger_4_carts", "baggage_mixed_5"}) {
     const VehicleConfig c = load(name);
     for (Direction d : {Direction::kForward, Direction::kBackward}) {
       const double ss = steadyStateLimit(c, d);
@@ -182,10 +182,11 @@ TEST(SafetyEnvelope, LockToLockOfEveryShippedVehicle) {
       EXPECT_GE(r.min_margin, c.envelope.margin) << name << " " << toString(d);
       EXPECT_LT(r.lock_to_lock_time, 30.0) << name << " " << toString(d);
       EXPECT_GE(gm / ss, 0.6) << name << " " << toString(d);
-      std::printf("%-16s %-8s steady %.3f envelope %.3f (%.0f %%) lock to lock %.1f s %.1f m, "
-                  "min margin %.2f deg\n",
-                  name, toString(d), ss, gm, 100 * gm / ss, r.lock_to_lock_time,
-                  r.lock_to_lock_distance, r.min_margin / kDeg);
+      std::printf(
+          "%-16s %-8s steady %.3f envelope %.3f (%.0f %%) lock to lock %.1f s %.1f m, "
+          "min margin %.2f deg\n",
+          name, toString(d), ss, gm, 100 * gm / ss, r.lock_to_lock_time, r.lock_to_lock_distance,
+          r.min_margin / kDeg);
     }
   }
 }
@@ -232,7 +233,8 @@ TEST(SafetyEnvelope, AdmissibleIntervalContainsTheAppliedSetPointAndShrinksNearT
   const SetpointPropagator prop(chain, c.reverse.on_axle_gain);
   const Twist2D lead{-0.5, gm * 0.5};
   const Twist2D tractor = prop.propagate(lead, beta.data(), lead);
-  for (int k = 0; k < 40; ++k) at_lock.step(Direction::kBackward, gm, gm, beta.data(), tractor, 0.5);
+  for (int k = 0; k < 40; ++k)
+    at_lock.step(Direction::kBackward, gm, gm, beta.data(), tractor, 0.5);
   const EnvelopeDecision& e = at_lock.decision();
   EXPECT_TRUE(e.safe);
   EXPECT_NEAR(e.applied, gm, 1e-9);

@@ -126,13 +126,13 @@ struct ControlsSample {
 
 /// Everything the ADAS decided in one cycle (mirrors AdasState.msg).
 struct AdasOutput {
-  Twist2D cmd;              ///< tractor command for /cmd_vel
-  int direction = 0;        ///< +1 forward, -1 reverse, 0 none yet
-  double g_m = 0.0;         ///< [1/m]
-  double v_s = 0.0;         ///< [m/s] speed set-point applied (pedal, envelope's speed limit)
-  double g_s = 0.0;         ///< [1/m] curvature set-point applied, driver's frame
-  double g_request = 0.0;   ///< [1/m] what the wheel asks: g_m theta / theta_m
-  double saturation = 1.0;  ///< factor applied to keep the tracks within their speed
+  Twist2D cmd;                   ///< tractor command for /cmd_vel
+  int direction = 0;             ///< +1 forward, -1 reverse, 0 none yet
+  double g_m = 0.0;              ///< [1/m]
+  double v_s = 0.0;              ///< [m/s] speed set-point applied (pedal, envelope's speed limit)
+  double g_s = 0.0;              ///< [1/m] curvature set-point applied, driver's frame
+  double g_request = 0.0;        ///< [1/m] what the wheel asks: g_m theta / theta_m
+  double saturation = 1.0;       ///< factor applied to keep the tracks within their speed
   bool envelope_active = false;  ///< the envelope, not the driver, sets g_s (or limits v_s)
   bool envelope_safe = true;     ///< false: nothing admissible, recovering (speed limited)
   double g_lower = 0.0;          ///< [1/m] admissible set-points now: [g_lower, g_upper]
@@ -141,10 +141,10 @@ struct AdasOutput {
   double wheel_upper = 0.0;
   double predicted_margin = 0.0;  ///< [rad] smallest predicted margin above limit - margin
   double speed_limit = std::numeric_limits<double>::infinity();  ///< [m/s] envelope's, lead
-  int predictions = 0;            ///< envelope predictions this cycle
-  double curvature_gain = 1.0;    ///< estimated delivered / commanded tractor curvature
+  int predictions = 0;                   ///< envelope predictions this cycle
+  double curvature_gain = 1.0;           ///< estimated delivered / commanded tractor curvature
   bool curvature_gain_at_limit = false;  ///< the estimate sits at 1 +- slip_limit
-  bool wheel_at_limit = false;  ///< |theta| >= theta_m: the request is held at +-g_m
+  bool wheel_at_limit = false;           ///< |theta| >= theta_m: the request is held at +-g_m
   bool stopped = true;
   StopReason reason = StopReason::kNoDirection;
   std::string detail;           ///< e.g. "hitch_2 = nan"
@@ -220,12 +220,12 @@ class AdasTransform {
   std::unique_ptr<auriga_trailers::SafetyEnvelope> envelope_;
   auriga_trailers::TractorActuator motors_;  // model of the tracks, fed with the commands sent
   OdometrySample odom_;
-  double kappa_ = 1.0;             // estimated curvature gain of the tractor
-  double beta1_model_ = 0.0;       // [rad] hitch 1 in the estimator's model
+  double kappa_ = 1.0;        // estimated curvature gain of the tractor
+  double beta1_model_ = 0.0;  // [rad] hitch 1 in the estimator's model
   bool beta1_model_valid_ = false;
-  double slip_last_time_ = -1.0;   // [s]
-  double slip_prev_rate_ = 0.0;    // [rad/s] hitch 1's model rate at the last cycle
-  bool envelope_stop_ = false;     // this cycle: nothing admissible within stopping reach
+  double slip_last_time_ = -1.0;  // [s]
+  double slip_prev_rate_ = 0.0;   // [rad/s] hitch 1's model rate at the last cycle
+  bool envelope_stop_ = false;    // this cycle: nothing admissible within stopping reach
 
   int direction_ = 0;
   double zero_since_ = -1.0;  // [s] since when the command has been zero (-1: moving)

@@ -98,7 +98,7 @@ struct StateView {
   /// the set-points it admits now [1/m]; envelope_safe false: recovering, speed limited.
   bool envelope_active = false, envelope_safe = true;
   double g_request = 0.0, g_lower = 0.0, g_upper = 0.0;
-  double pedal = 0.0;           ///< [0..1]
+  double pedal = 0.0;                                             ///< [0..1]
   std::vector<double> hitch_angles, hitch_limits, hitch_margins;  ///< [rad]
   bool stopped = false;
   int stop_reason = 0;  ///< AdasState.msg constants (adas_haptics::StopReason)

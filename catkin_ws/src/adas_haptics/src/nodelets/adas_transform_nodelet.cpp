@@ -114,8 +114,8 @@ class AdasTransformNodelet : public nodelet::Nodelet {
 
   void onOdom(const nav_msgs::Odometry::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex_);
-    adas_->setOdometry({sampleTime(m->header.stamp), m->twist.twist.linear.x,
-                        m->twist.twist.angular.z});
+    adas_->setOdometry(
+        {sampleTime(m->header.stamp), m->twist.twist.linear.x, m->twist.twist.angular.z});
   }
 
   void onCommandSeen(const ros::MessageEvent<geometry_msgs::Twist const>& ev) {
@@ -140,9 +140,9 @@ class AdasTransformNodelet : public nodelet::Nodelet {
 
     // Logged when the reason changes, or its detail (an envelope stop's numbers change every
     // cycle: those at most once a second).
-    const bool detail_changed = o.stopped && o.detail != last_detail_ && !o.detail.empty() &&
-                                (o.reason != StopReason::kEnvelopeStop ||
-                                 (now - last_detail_log_).toSec() >= 1.0);
+    const bool detail_changed =
+        o.stopped && o.detail != last_detail_ && !o.detail.empty() &&
+        (o.reason != StopReason::kEnvelopeStop || (now - last_detail_log_).toSec() >= 1.0);
     if (o.reason != last_reason_ || detail_changed) {
       last_detail_log_ = now;
       if (o.stopped && o.reason != StopReason::kWaitingPedalRelease &&

@@ -48,21 +48,22 @@ struct ManoeuvreResult {
 /// The lock-to-lock test with the runtime safety envelope in the loop (safety_envelope.h).
 ///   manoeuvre: from rest, straight, the leading unit at `transient.speed`; the wheel swings at
 ///             `envelope.wheel_rate` to +theta_m and is held until the applied set-point is within
-///             2 % of +g_m and the hitches have settled, then swings to -theta_m and is held likewise.
+///             2 % of +g_m and the hitches have settled, then swings to -theta_m and is held
+///             likewise.
 ///   vehicle:  as in stage 2 (10 ms control cycle, hitch angles sampled every cycle, RK4 chain at
 ///             transient.integration_step, TractorActuator), with SafetyEnvelope between the wheel
 ///             and the set-point propagation; the nominal model is the plant.
 ///   measured: the time and distance from the start of the second swing until the applied set-point
 ///             is within 2 % of -g_m (lock to lock), and until 90 % of the way; the hitch peaks.
 struct EnvelopeResult {
-  double limit = 0.0;                  ///< [1/m] g_m of the wheel with the envelope
-  bool completed = false;              ///< reached the other lock within 2 % of g_m
-  double lock_to_lock_time = 0.0;      ///< [s]
-  double lock_to_lock_distance = 0.0;  ///< [m] travelled by the leading unit meanwhile
-  double time_to_90 = 0.0;             ///< [s] to 90 % of the way (-0.8 g_m)
-  double mean_rate = 0.0;          ///< [1/m per m] 2 g_m / lock_to_lock_distance, per metre
-  std::vector<double> peak_beta;   ///< [rad] largest |beta_i| during the test
-  double min_margin = 0.0;         ///< [rad] smallest limit_i - |beta_i| during the test
+  double limit = 0.0;                   ///< [1/m] g_m of the wheel with the envelope
+  bool completed = false;               ///< reached the other lock within 2 % of g_m
+  double lock_to_lock_time = 0.0;       ///< [s]
+  double lock_to_lock_distance = 0.0;   ///< [m] travelled by the leading unit meanwhile
+  double time_to_90 = 0.0;              ///< [s] to 90 % of the way (-0.8 g_m)
+  double mean_rate = 0.0;               ///< [1/m per m] 2 g_m / lock_to_lock_distance, per metre
+  std::vector<double> peak_beta;        ///< [rad] largest |beta_i| during the test
+  double min_margin = 0.0;              ///< [rad] smallest limit_i - |beta_i| during the test
   double peak_tractor_curvature = 0.0;  ///< [1/m] largest |w_0 / v_0| delivered
   double longest_prediction = 0.0;      ///< [m] longest settled prediction of the applied set-point
   int max_predictions = 0;              ///< most predictions in one cycle

@@ -84,13 +84,14 @@ class TrailerChain {
 /// it (through the set-points propagated from the last trailer), which move. Without this term each
 /// on-axle loop chases a moving reference with a lag, and loops in cascade (an on-axle hitch at the
 /// tractor with hitches behind it, two on-axle hitches) interact: linearised, two on-axle hitches
-/// pushed need k_1 > 1 + L_1 / L_2 instead of k > 1, and trains with an on-axle hitch at the tractor
-/// and an off-axle one behind jackknife at any k (test_kinematics). With the term, each hitch error
-/// decays by its own law whatever the others do (the error dynamics are triangular). The rate is the
-/// chain rule over the hitch angles behind, with the hitch rates that the tractor's *current* twist
-/// gives them (TrailerChain::hitchRates of the measured angles), not those the set-point would give:
-/// those differ exactly by the errors being corrected. The set-point's own rate is not fed forward
-/// (it is held over a control cycle), nor the rates of the feed-forward terms (second order).
+/// pushed need k_1 > 1 + L_1 / L_2 instead of k > 1, and trains with an on-axle hitch at the
+/// tractor and an off-axle one behind jackknife at any k (test_kinematics). With the term, each
+/// hitch error decays by its own law whatever the others do (the error dynamics are triangular).
+/// The rate is the chain rule over the hitch angles behind, with the hitch rates that the tractor's
+/// *current* twist gives them (TrailerChain::hitchRates of the measured angles), not those the
+/// set-point would give: those differ exactly by the errors being corrected. The set-point's own
+/// rate is not fed forward (it is held over a control cycle), nor the rates of the feed-forward
+/// terms (second order).
 ///
 /// Runs on the vehicle every control cycle: no allocation, no exceptions, O(N). Not safe to call
 /// concurrently on one object (a scratch buffer of hitch rates).

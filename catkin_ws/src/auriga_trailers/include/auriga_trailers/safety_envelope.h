@@ -31,16 +31,16 @@ const char* toString(Direction d);
 
 /// One prediction of the closed loop with a set-point held.
 struct Prediction {
-  bool safe = false;  ///< settled, min_margin >= the clearance, steady state clear of the bound
+  bool safe = false;     ///< settled, min_margin >= the clearance, steady state clear of the bound
   bool settled = false;  ///< reached the candidate's steady state within the horizon
   /// [rad] smallest (limit_i - margin) - |beta_i| over the prediction (negative: a violation).
   double min_margin = 0.0;
   /// [m] leading-unit travel to the first violation (+inf: none in the prediction).
   double violation_distance = std::numeric_limits<double>::infinity();
-  double distance = 0.0;  ///< [m] leading-unit travel predicted
+  double distance = 0.0;       ///< [m] leading-unit travel predicted
   double steady_margin = 0.0;  ///< [rad] (limit_i - margin) - |beta_i| at the steady state
-  int worst_hitch = 0;    ///< 1..N: the hitch of min_margin
-  int steps = 0;          ///< prediction steps taken
+  int worst_hitch = 0;         ///< 1..N: the hitch of min_margin
+  int steps = 0;               ///< prediction steps taken
 };
 
 /// The nominal closed loop, predicted in distance. Holds scratch buffers: predict() allocates

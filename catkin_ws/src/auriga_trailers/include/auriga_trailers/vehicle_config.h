@@ -84,7 +84,7 @@ struct EnvelopeConfig {
   /// [rad] how far into the margin a recovery may let the measured state go when the plant has
   /// left the model's trajectory (0: never; stopped more often). Nominally nothing enters it.
   double recovery_depth = 0.5 * M_PI / 180.0;
-  int iterations = 6;                          ///< bisection steps per cycle towards the request
+  int iterations = 6;  ///< bisection steps per cycle towards the request
   /// [s] from a stop order to standstill: a hitch moving outwards at rate r needs r * stop_time
   /// of margin more (0: tractor.motor_time_constant + two control periods).
   double stop_time = 0.0;
@@ -92,7 +92,7 @@ struct EnvelopeConfig {
   /// command acting on the motors (transport, a lockstep simulator's window). The prediction
   /// computes each command from the state this much older.
   double loop_delay = 0.0;
-  double wheel_rate = 600.0 * M_PI / 180.0;    ///< [rad/s] driver's swing in the lock-to-lock test
+  double wheel_rate = 600.0 * M_PI / 180.0;  ///< [rad/s] driver's swing in the lock-to-lock test
 };
 
 /// Optional values reported elsewhere for this configuration (e.g. the paper's Table 1), printed
