@@ -37,8 +37,8 @@ add_library(adas_haptics_core
 target_link_libraries(adas_haptics_core auriga_trailers_sim yaml-cpp)
 
 # --- ROS adapter: the nodelets' /diagnostics statuses (diagnostic_updater) ---------------------------
-add_library(adas_haptics_diagnostics src/wheel_diagnostics.cpp)
-target_link_libraries(adas_haptics_diagnostics ${catkin_LIBRARIES})
+add_library(adas_haptics_diagnostics src/wheel_diagnostics.cpp src/adas_diagnostics.cpp)
+target_link_libraries(adas_haptics_diagnostics adas_haptics_core ${catkin_LIBRARIES})
 
 # --- nodelets --------------------------------------------------------------------------------------
 add_library(adas_haptics_nodelets
@@ -80,6 +80,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_wheel PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config"
     EVDEV_DIR="${PROJECT_SOURCE_DIR}/test/evdev")
 
+  catkin_add_gtest(test_adas_diagnostics test/test_adas_diagnostics.cpp)
+  target_link_libraries(test_adas_diagnostics adas_haptics_diagnostics adas_haptics_core)
   catkin_add_gtest(test_wheel_diagnostics test/test_wheel_diagnostics.cpp)
   target_link_libraries(test_wheel_diagnostics adas_haptics_diagnostics adas_haptics_core)
 

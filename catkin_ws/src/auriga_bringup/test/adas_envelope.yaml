@@ -24,7 +24,7 @@ adas:
   envelope: true               # runtime safety envelope (assisted only; docs/safety_envelope.md):
                                # keeps every hitch the vehicle file's envelope.margin inside its
                                # limit whatever the wheel does; the wheel's end stops follow it
-  slip_adaptation: 2.0         # [1/m] adaptation gain of the tractor's curvature gain (slip
+  slip_adaptation: 0.0         # [1/m] adaptation gain of the tractor's curvature gain (slip
                                # compensation), per metre and per rad of hitch-1 model error; 0 = off
   slip_observer_gain: 2.0      # [1/m] pull of hitch 1's model towards its measurement
   slip_limit: 0.3              # largest |1 - estimated curvature gain| (held there, and said so)

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   try {
     const auto config = auriga_trailers::loadVehicleConfig(file);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto limits = auriga_trailers::computeLimits(config);
+    const auto limits = auriga_trailers::computeLimits(config, true);
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (json) {

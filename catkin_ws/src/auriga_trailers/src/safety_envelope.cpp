@@ -360,13 +360,7 @@ const EnvelopeDecision& SafetyEnvelope::step(Direction d, double request, double
     const double now_margin = predictor_.currentMargin(beta_, tractor_);
     // Not deeper than now, and never deeper than envelope.recovery_depth into the margin (a plant
     // that keeps drifting from the model must not walk the floor down with it).
-    // A state already deeper than that may still recover as long as it goes no deeper: standing
-    // still nothing changes, so refusing it would hold the vehicle for good.
-    const double floor =
-        std::isfinite(now_margin)
-            ? std::min(std::max(-cfg_.recovery_depth, std::min(0.0, now_margin) - kRecoverSlack),
-                       now_margin - kRecoverSlack)
-            : -cfg_.recovery_depth;
+    const double floor = std::max(-cfg_.recovery_depth, std::min(0.0, now_margin) - kRecoverSlack);
     const double a = have_ ? accepted_ : request;
     // Small steps back from the accepted set-point first: near the bound, unwinding makes the
     // hitches go deeper before they come back (non-minimum phase), by about the step's size.

@@ -82,6 +82,7 @@ TEST(SafetyEnvelope, PredictionMatchesTheSampledLoop) {
   for (const char* name : kVehicles) {
     VehicleConfig c = load(name);
     c.envelope.stop_time = 1e-9;  // compare the angles alone
+    c.envelope.loop_delay = 0.0;  // the sampled loop below has none
     const ClosedLoopPredictor p(c);
     for (Direction d : {Direction::kForward, Direction::kBackward}) {
       const double gm = envelopeSteadyLimit(c, d);

@@ -91,7 +91,7 @@ struct AdasParams {
   bool envelope = false;
   /// [1/m] adaptation gain of the tractor's curvature gain (slip compensation), per metre of the
   /// tractor's travel and per rad of hitch-1 model error (0: no compensation).
-  double slip_adaptation = 2.0;
+  double slip_adaptation = 0.0;
   /// [1/m] gain of hitch 1's model towards its measurement (the estimator's observer).
   double slip_observer_gain = 2.0;
   /// largest |1 - estimated curvature gain| (the estimate stops there, and says so).

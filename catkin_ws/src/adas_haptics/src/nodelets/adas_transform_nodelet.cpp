@@ -12,6 +12,7 @@
 #include <adas_haptics/DriverControls.h>
 #include <adas_haptics/WheelBounds.h>
 #include <auriga_common/ros_params.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
@@ -23,6 +24,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adas_haptics/adas_core.h"
+#include "adas_haptics/adas_diagnostics.h"
 
 namespace adas_haptics {
 
@@ -75,6 +77,18 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     state_.wheel_limit = p.wheel_limit;
     state_.assist = p.assist;
     timer_ = nh.createTimer(ros::Duration(p.control_period), &AdasTransformNodelet::onTimer, this);
+    // /diagnostics once a second of wall time, from the last cycle's output.
+    updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
+    updater_->setHardwareID("ADAS transform");
+    updater_->add("ADAS transform", [this](diagnostic_updater::DiagnosticStatusWrapper& st) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!have_output_)
+        st.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no control cycle yet");
+      else
+        fillStatus(last_output_, adas_->params().assist, st);
+    });
+    diag_timer_ = nh.createWallTimer(
+        ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { updater_->force_update(); });
   }
 
   /// The age of an input counts from the older of its stamp and its arrival: a delayed message
@@ -132,6 +146,8 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     const bool other = !other_publisher_.empty() && (now - other_seen_).toSec() < 1.0;
     adas_->setSecondPublisher(other || cmd_sub_.getNumPublishers() > 1, other_publisher_);
     const AdasOutput& o = adas_->step(now.toSec());
+    last_output_ = o;
+    have_output_ = true;
 
     geometry_msgs::Twist cmd;
     cmd.linear.x = o.cmd.v;
@@ -227,6 +243,10 @@ class AdasTransformNodelet : public nodelet::Nodelet {
   std::string last_detail_;
   ros::Time last_detail_log_;
   AdasState state_;
+  AdasOutput last_output_;  // under mutex_
+  bool have_output_ = false;
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  ros::WallTimer diag_timer_;
 };
 
 }  // namespace adas_haptics

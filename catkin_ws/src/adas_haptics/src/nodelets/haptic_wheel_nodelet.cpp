@@ -20,6 +20,7 @@
 #include <adas_haptics/WheelBounds.h>
 #include <auriga_common/ros_params.h>
 #include <auriga_trailers/vehicle_config.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
@@ -31,6 +32,7 @@
 #include <thread>
 
 #include "adas_haptics/evdev_wheel.h"
+#include "adas_haptics/wheel_diagnostics.h"
 #include "adas_haptics/wheel_model.h"
 
 namespace adas_haptics {
@@ -88,6 +90,23 @@ class HapticWheelNodelet : public nodelet::Nodelet {
     }
     timer_ = nh.createTimer(ros::Duration(1.0 / params_.publish_rate), &HapticWheelNodelet::onTimer,
                             this);
+    // /diagnostics once a second of wall time (also while the simulated clock stands still).
+    health_.backend = backend;
+    health_.device = evdev_ ? mapping_.device : std::string();
+    health_.input_timeout = params_.input_timeout;
+    updater_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
+    updater_->setHardwareID(backend == "evdev" ? mapping_.device : std::string("simulated wheel"));
+    updater_->add("haptic wheel", [this](diagnostic_updater::DiagnosticStatusWrapper& st) {
+      WheelHealth h;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        h = health_;
+        if (sim_ && !input_time_.isZero()) h.input_age = (ros::Time::now() - input_time_).toSec();
+      }
+      fillStatus(h, st);
+    });
+    diag_timer_ = nh.createWallTimer(
+        ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { updater_->force_update(); });
   }
 
   void onInput(const DriverInput::ConstPtr& m) {
@@ -150,13 +169,17 @@ class HapticWheelNodelet : public nodelet::Nodelet {
       if (!fresh && !input_time_.isZero()) {
         NODELET_WARN_THROTTLE(1.0, "no driver input for %.2f s: wheel/controls withheld",
                               (now - input_time_).toSec());
+        ++health_.withheld;
         return;
       }
       // Pedal and lever pass through as the driver sets them (a bad value is the ADAS's to refuse).
       c.pedal = fresh ? input_.pedal : 0.0;
       c.lever = fresh ? input_.lever : 0;
     } else {
-      if (!device_ok_) return;  // nothing to report: the ADAS sees stale controls and stops
+      if (!device_ok_) {  // nothing to report: the ADAS sees stale controls and stops
+        ++health_.withheld;
+        return;
+      }
       c.wheel_angle = reading_.angle;
       c.wheel_rate = reading_.rate;
       c.at_limit = reading_.at_limit;
@@ -165,6 +188,13 @@ class HapticWheelNodelet : public nodelet::Nodelet {
       c.lever = static_cast<std::int8_t>(reading_.lever);
     }
     pub_.publish(c);
+    ++health_.published;
+    health_.angle = c.wheel_angle;
+    health_.rate = c.wheel_rate;
+    health_.limit = c.wheel_limit;
+    health_.range = c.wheel_range;
+    health_.at_limit = c.at_limit;
+    if (c.at_limit) ++health_.at_limit_periods;
   }
 
   /// evdev: poll and render at update_rate in wall time; EvdevWheel::service reopens a lost
@@ -180,6 +210,10 @@ class HapticWheelNodelet : public nodelet::Nodelet {
         std::lock_guard<std::mutex> lock(mutex_);
         st = evdev_->service(t);
         device_ok_ = evdev_->isOpen();
+        health_.device_open = device_ok_;
+        health_.device_ever_open = health_.device_ever_open || device_ok_;
+        if (st.event != EvdevWheel::Event::kNone) health_.device_event = st.message;
+        if (st.event == EvdevWheel::Event::kLost) ++health_.losses;
         if (device_ok_) {
           reading_ = evdev_->reading();
           range_ = evdev_->range();
@@ -229,6 +263,9 @@ class HapticWheelNodelet : public nodelet::Nodelet {
   ros::Time bounds_time_;
   double bounds_timeout_ = 0.3;  // [s]
   ros::Timer timer_;
+  WheelHealth health_;  // under mutex_
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  ros::WallTimer diag_timer_;
 };
 
 }  // namespace adas_haptics

@@ -104,9 +104,9 @@ EnvelopeResult simulateEnvelopeLockToLock(const VehicleConfig& config, Direction
 /// Both stages, both directions.
 /// Both stages, both directions. `envelope_test`: also the envelope's limit and its lock-to-lock
 /// test (DirectionLimit::envelope; a few seconds of CPU).
-CurvatureLimits computeLimits(const VehicleConfig& config, bool envelope_test = true);
+CurvatureLimits computeLimits(const VehicleConfig& config, bool envelope_test = false);
 DirectionLimit computeLimit(const VehicleConfig& config, Direction direction,
-                            bool envelope_test = true);
+                            bool envelope_test = false);
 
 /// One JSON object: {"vehicle":..., "forward": {...}, "backward": {...}} with curvatures in 1/m and
 /// angles in degrees (keys say so).
