@@ -57,3 +57,8 @@ TEST(AdasDiagnostics, TheEnvelopeSaysWhenItSteersOrRecovers) {
   o.envelope_safe = false;
   EXPECT_EQ(status(o).level, DiagnosticStatus::WARN);
 }
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
