@@ -43,7 +43,8 @@ add_library(core_objs OBJECT
   ${SRC}/auriga_common/src/yaml_reader.cpp
   ${SRC}/auriga_trailers/src/vehicle_config.cpp
   ${SRC}/auriga_trailers/src/kinematics.cpp
-  ${SRC}/auriga_trailers/src/curvature_limits.cpp)
+  ${SRC}/auriga_trailers/src/curvature_limits.cpp
+  ${SRC}/auriga_trailers/src/safety_envelope.cpp)
 add_library(sim_objs OBJECT
   ${SRC}/auriga_trailers/src/sim/world.cpp
   ${SRC}/auriga_trailers/src/sim/sim_params.cpp)
