@@ -1,17 +1,13 @@
 #include "adas_haptics/adas_diagnostics.h"
 
+#include <auriga_common/range.h>
 #include <diagnostic_msgs/DiagnosticStatus.h>
 
-#include <cstdio>
 #include <string>
 
 namespace adas_haptics {
 namespace {
-std::string num(double x, const char* f = "%.3f") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
+std::string num(double x) { return auriga_common::formatFixed(x, 3); }
 }  // namespace
 
 void fillStatus(const AdasOutput& o, bool assist, diagnostic_updater::DiagnosticStatusWrapper& st) {

@@ -1,5 +1,6 @@
 #include "adas_haptics/wheel_diagnostics.h"
 
+#include <auriga_common/range.h>
 #include <diagnostic_msgs/DiagnosticStatus.h>
 
 #include <cmath>
@@ -8,12 +9,7 @@
 namespace adas_haptics {
 namespace {
 
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fixed(double v, int digits) { return auriga_common::formatFixed(v, digits); }
 
 std::string deg(double rad, int digits = 1) { return fixed(rad * 180.0 / M_PI, digits); }
 

@@ -1,17 +1,13 @@
 #include "laser_odom/diagnostics.h"
 
+#include <auriga_common/range.h>
+
 #include <cmath>
-#include <cstdio>
 
 namespace laser_odom {
 namespace {
 
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fixed(double v, int digits) { return auriga_common::formatFixed(v, digits); }
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -16,6 +17,15 @@ inline std::string formatNumber(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
+}
+
+/// A number with `digits` after the point ("%.*f"), "n/a" when it is not finite: the status
+/// values of /diagnostics.
+inline std::string formatFixed(double v, int digits) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
 }
 
 /// An interval of allowed values, closed unless an end is marked open. NaN is never inside.

@@ -1,7 +1,8 @@
 #include "auriga_trailers/sim_ros/simulator_diagnostics.h"
 
+#include <auriga_common/range.h>
+
 #include <cmath>
-#include <cstdio>
 
 #include "auriga_trailers/sim/pacing.h"
 
@@ -9,12 +10,7 @@ namespace auriga_trailers {
 namespace sim_ros {
 namespace {
 
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fixed(double v, int digits) { return auriga_common::formatFixed(v, digits); }
 
 }  // namespace
 
