@@ -20,7 +20,7 @@ adas:
                                # twist predict this much change is a stuck sensor (1.0 tested);
                                # 0 = no check. Off here: a tractor that does not follow its command
                                # (a loaded simulator, tracks spinning) gives false stops.
-  envelope: false              # runtime safety envelope (assisted only; docs/safety_envelope.md):
+  envelope: true               # runtime safety envelope (assisted only; docs/safety_envelope.md):
                                # keeps every hitch the vehicle file's envelope.margin inside its
                                # limit whatever the wheel does; the wheel's end stops follow it
   slip_adaptation: 0.0         # [1/m] adaptation gain of the tractor's curvature gain (slip

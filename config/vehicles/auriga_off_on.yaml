@@ -46,7 +46,9 @@ transient:                  # off-line transient refinement (curvature_limits.h)
 
 envelope:                   # runtime safety envelope (safety_envelope.h; docs/safety_envelope.md)
   margin: 2.0               # [deg] no hitch comes closer to its limit
-  lock_slack: 3.0           # [deg] full lock's steady state keeps margin + this (model error)
+  allowance: 1.5            # [deg] kept inside the margin by the prediction (sensor error at
+                            # large angles, loop timing): it predicts margin + allowance
+  lock_slack: 1.5           # [deg] full lock's steady state keeps margin + allowance + this
   recovery_depth: 0.5       # [deg] how far a recovery from a plant that left the model may go
   wheel_rate: 600.0         # [deg/s] the driver's swing in compute_limits' lock-to-lock test
   loop_delay: 0.03          # [s] measurement to motors beyond the 10 ms sampling (ROS transport, the

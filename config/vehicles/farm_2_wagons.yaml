@@ -40,7 +40,8 @@ transient:
 
 envelope:
   margin: 2.0
-  lock_slack: 3.0
+  allowance: 1.5
+  lock_slack: 1.5
   recovery_depth: 0.5
   wheel_rate: 600.0
   horizon: 80.0             # [m] 4 m units settle over tens of metres

@@ -141,14 +141,9 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES campaign_drive)
 
   # An aggressive driver reversing both Auriga configurations with assistance and the safety
-  # envelope (test/adas_envelope.yaml): no hitch within the envelope's 2 deg margin of its limit
-  # on the ground truth. Through the ROS stack the envelope keeps 0.4-1.4 deg today
-  # (docs/results.md), so they are registered only with -DAURIGA_ENVELOPE_TESTS=ON.
-  option(AURIGA_ENVELOPE_TESTS "Register the aggressive-driver rostests with the envelope" OFF)
-  if(AURIGA_ENVELOPE_TESTS)
-    add_rostest(test/aggressive_reverse_off_off.test)
-    add_rostest(test/aggressive_reverse_off_on.test)
-  endif()
+  # envelope: no hitch within the envelope's 2 deg margin of its limit on the ground truth.
+  add_rostest(test/aggressive_reverse_off_off.test)
+  add_rostest(test/aggressive_reverse_off_on.test)
 
   # two_hosts.test (root: network namespaces, veth, tc, nftables) is not registered here: `make
   # test` runs it alone after the others, because it measures stop times on the link.

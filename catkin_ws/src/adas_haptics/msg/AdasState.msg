@@ -32,7 +32,7 @@ float64 g_lower          # [1/m] admissible set-points now: [g_lower, g_upper]
 float64 g_upper
 float64 wheel_lower      # [rad] wheel angles of g_lower and g_upper: the wheel's end stops
 float64 wheel_upper
-float64 predicted_margin # [rad] smallest predicted margin of g_s above limit - envelope margin (NaN: not running)
+float64 predicted_margin # [rad] smallest predicted margin of g_s above limit - envelope margin - allowance (NaN: not running)
 float64 envelope_speed_limit  # [m/s] leading-unit speed limit while recovering (inf: none)
 int32 envelope_predictions    # closed-loop predictions run this cycle
 float64 curvature_gain   # slip compensation: estimated delivered / commanded tractor curvature

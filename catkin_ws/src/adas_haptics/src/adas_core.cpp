@@ -503,7 +503,8 @@ const AdasOutput& AdasTransform::step(double now) {
       std::snprintf(buf, sizeof(buf),
                     "no set-point keeps the hitches %.1f deg inside their limits (predicted %.2f "
                     "deg short)",
-                    vehicle_.envelope.margin / kDeg, -out_.predicted_margin / kDeg);
+                    (vehicle_.envelope.margin + vehicle_.envelope.allowance) / kDeg,
+                    -out_.predicted_margin / kDeg);
       detail = buf;
     }
     Twist2D cmd;

@@ -86,9 +86,16 @@ TEST(AdasCore, ScalarDocumentsAndListKeysAreConfigErrors) {
 }
 
 TEST(AdasCore, LimitsAreComputedFromTheVehicleWhenNotGiven) {
-  AdasTransform a(vehicle("auriga_off_on"), AdasParams{});
+  // Without the envelope: the paper's lock-to-lock refinement (its Table 1: 0.44 and 0.45).
+  AdasParams paper;
+  paper.envelope = false;
+  AdasTransform a(vehicle("auriga_off_on"), paper);
   EXPECT_NEAR(a.forwardLimit(), 0.46, 0.02);
   EXPECT_NEAR(a.backwardLimit(), 0.40, 0.02);
+  // With it (the default): the steady state that keeps margin + allowance + lock slack.
+  AdasTransform e(vehicle("auriga_off_on"), AdasParams{});
+  EXPECT_NEAR(e.forwardLimit(), 0.431, 0.002);
+  EXPECT_NEAR(e.backwardLimit(), 0.545, 0.002);
 }
 
 TEST(AdasCore, WheelToCurvatureMapForward) {

@@ -348,6 +348,7 @@ std::string toJson(const VehicleConfig& c, const CurvatureLimits& l) {
       s << ", \"envelope\": {\"limit\": " << num(e.limit)
         << ", \"fraction_of_steady_state\": " << (std::isnan(frac) ? "null" : num(frac, 3))
         << ", \"margin_deg\": " << num(c.envelope.margin * kRad2Deg, 2)
+        << ", \"allowance_deg\": " << num(c.envelope.allowance * kRad2Deg, 2)
         << ", \"lock_slack_deg\": " << num(c.envelope.lock_slack * kRad2Deg, 2)
         << ", \"wheel_rate_deg_s\": " << num(c.envelope.wheel_rate * kRad2Deg, 0)
         << ", \"speed\": " << num(c.transient.speed, 3)
@@ -415,9 +416,10 @@ std::string toTable(const VehicleConfig& c, const CurvatureLimits& l) {
     << " deg/s)\n";
   if (l.forward.envelope.limit > 0 || l.backward.envelope.limit > 0) {
     o << "With the safety envelope (margin " << num(c.envelope.margin * kRad2Deg, 1)
-      << " deg, lock slack " << num(c.envelope.lock_slack * kRad2Deg, 1)
-      << " deg; the wheel swung at " << num(c.envelope.wheel_rate * kRad2Deg, 0) << " deg/s, "
-      << num(c.transient.speed, 2) << " m/s):\n"
+      << " deg, allowance " << num(c.envelope.allowance * kRad2Deg, 1) << " deg, lock slack "
+      << num(c.envelope.lock_slack * kRad2Deg, 1) << " deg; the wheel swung at "
+      << num(c.envelope.wheel_rate * kRad2Deg, 0) << " deg/s, " << num(c.transient.speed, 2)
+      << " m/s):\n"
       << "  direction  g_m [1/m]  of steady  lock to lock [s]  [m]     to 90 % [s]  "
          "min margin [deg]  longest prediction [m]  peak hitch angles [deg]\n";
     auto erow = [&](const char* name, const DirectionLimit& d) {

@@ -32,7 +32,8 @@ ClosedLoopPredictor::ClosedLoopPredictor(const VehicleConfig& vehicle)
       stop_time_(vehicle.envelope.stop_time > 0
                      ? vehicle.envelope.stop_time
                      : vehicle.tractor.motor_time_constant + 2.0 * vehicle.tractor.control_period) {
-  for (const auto& t : vehicle.trailers) limits_.push_back(t.hitch_limit - vehicle.envelope.margin);
+  for (const auto& t : vehicle.trailers)
+    limits_.push_back(t.hitch_limit - vehicle.envelope.margin - vehicle.envelope.allowance);
   for (auto* v : {&beta_, &mid_, &k1_, &k2_, &steady_}) v->assign(n_, 0.0);
 }
 

@@ -61,10 +61,11 @@ void validateVehicleConfig(const VehicleConfig& c, const std::string& source) {
   if (!(c.reverse.on_axle_gain > 1.0))
     fail("reverse.on_axle_gain", "= " + formatNumber(c.reverse.on_axle_gain) +
                                      " must exceed 1 (pushed on-axle hitches diverge otherwise)");
-  if (!(c.envelope.recovery_depth <= c.envelope.margin))
-    fail("envelope.recovery_depth", "= " + formatNumber(c.envelope.recovery_depth / kDeg) +
-                                        " deg must not exceed envelope.margin = " +
-                                        formatNumber(c.envelope.margin / kDeg) + " deg");
+  if (!(c.envelope.recovery_depth <= c.envelope.margin + c.envelope.allowance))
+    fail("envelope.recovery_depth",
+         "= " + formatNumber(c.envelope.recovery_depth / kDeg) +
+             " deg must not exceed envelope.margin + envelope.allowance = " +
+             formatNumber((c.envelope.margin + c.envelope.allowance) / kDeg) + " deg");
   if (!(c.envelope.horizon > 10 * c.envelope.prediction_step))
     fail("envelope.horizon", "= " + formatNumber(c.envelope.horizon) +
                                  " m must exceed 10 prediction steps (envelope.prediction_step = " +
@@ -143,6 +144,7 @@ VehicleConfig parseVehicleConfig(const std::string& yaml_text, const std::string
     YamlSection s = top.section("envelope");
     auto& e = c.envelope;
     e.margin = s.number("margin", e.margin, {"deg", Range::closed(0, 20), kDeg});
+    e.allowance = s.number("allowance", e.allowance, {"deg", Range::closed(0, 10), kDeg});
     e.prediction_step =
         s.number("prediction_step", e.prediction_step, {"m", Range::closed(0.001, 0.5)});
     e.horizon = s.number("horizon", e.horizon, {"m", Range::closed(1, 1000)});

@@ -48,7 +48,8 @@ double sampledLoopMargin(const VehicleConfig& c, Direction d, const std::vector<
       chain.propagate(out, s.beta.data(), units.data());
       travelled += std::abs((fwd ? units[0] : units[n]).v) * dt / 10;
       for (std::size_t i = 0; i < n; ++i)
-        m = std::min(m, c.trailers[i].hitch_limit - c.envelope.margin - std::abs(s.beta[i]));
+        m = std::min(m, c.trailers[i].hitch_limit - c.envelope.margin - c.envelope.allowance -
+                            std::abs(s.beta[i]));
     }
   }
   return m;
@@ -161,7 +162,8 @@ TEST(SafetyEnvelope, HoldingTheAcceptedSetPointStaysAdmissibleInTheNominalModel)
           worst = std::min(worst, c.trailers[i].hitch_limit - std::abs(s.beta[i]));
       }
       EXPECT_EQ(recoveries, 0) << name << " " << toString(d);
-      EXPECT_GE(worst, c.envelope.margin - 0.02 * kDeg) << name << " " << toString(d);
+      EXPECT_GE(worst, c.envelope.margin + c.envelope.allowance - 0.02 * kDeg)
+          << name << " " << toString(d);
     }
   }
 }

@@ -88,7 +88,7 @@ struct AdasParams {
   double hitch_stuck_change = 0.0349066;  // 2 deg
   /// Safety envelope (assisted only): a reference governor keeps every hitch the vehicle file's
   /// envelope.margin inside its limit whatever the wheel does.
-  bool envelope = false;
+  bool envelope = true;
   /// [1/m] adaptation gain of the tractor's curvature gain (slip compensation), per metre of the
   /// tractor's travel and per rad of hitch-1 model error (0: no compensation).
   double slip_adaptation = 0.0;

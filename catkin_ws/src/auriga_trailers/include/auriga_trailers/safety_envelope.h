@@ -6,12 +6,13 @@
 // tractor actuator) can be predicted in distance from the angles measured now. Every control cycle
 // the governor predicts, for a candidate set-point held from now on, the closed loop until it
 // settles at the candidate's steady state, and accepts the candidate if every |beta_i| stays
-// within limit_i - margin all the way. It applies the candidate closest to the driver's request
-// (bisection between the last accepted set-point and the request). Holding the last accepted
-// set-point continues a trajectory already predicted safe, so in the nominal model it stays
-// admissible: the envelope never has to jump. When nothing is admissible (the plant differs from
-// the model: slip, a mis-measured trailer, a bump) it applies the safest candidate and limits the
-// speed so that the vehicle stops before the predicted violation; standing still, nothing moves.
+// within limit_i - margin - allowance all the way. It applies the candidate closest to the driver's
+// request (bisection between the last accepted set-point and the request). Holding the last
+// accepted set-point continues a trajectory already predicted safe, so in the nominal model it
+// stays admissible: the envelope never has to jump. When nothing is admissible (the plant differs
+// from the model: slip, a mis-measured trailer, a bump) it applies the safest candidate and limits
+// the speed so that the vehicle stops before the predicted violation; standing still, nothing
+// moves.
 //
 // Curvatures here are the driver's: g_s of AdasTransform, the leading unit's curvature as the
 // driver sees it (forward: the tractor's w / v; reverse: the last trailer's, facing backwards,
@@ -33,14 +34,16 @@ const char* toString(Direction d);
 struct Prediction {
   bool safe = false;     ///< settled, min_margin >= the clearance, steady state clear of the bound
   bool settled = false;  ///< reached the candidate's steady state within the horizon
-  /// [rad] smallest (limit_i - margin) - |beta_i| over the prediction (negative: a violation).
+  /// [rad] smallest (limit_i - margin - allowance) - |beta_i| over the prediction (negative: a
+  /// violation).
   double min_margin = 0.0;
   /// [m] leading-unit travel to the first violation (+inf: none in the prediction).
   double violation_distance = std::numeric_limits<double>::infinity();
-  double distance = 0.0;       ///< [m] leading-unit travel predicted
-  double steady_margin = 0.0;  ///< [rad] (limit_i - margin) - |beta_i| at the steady state
-  int worst_hitch = 0;         ///< 1..N: the hitch of min_margin
-  int steps = 0;               ///< prediction steps taken
+  double distance = 0.0;  ///< [m] leading-unit travel predicted
+  double steady_margin =
+      0.0;              ///< [rad] (limit_i - margin - allowance) - |beta_i| at the steady state
+  int worst_hitch = 0;  ///< 1..N: the hitch of min_margin
+  int steps = 0;        ///< prediction steps taken
 };
 
 /// The nominal closed loop, predicted in distance. Holds scratch buffers: predict() allocates
@@ -60,7 +63,8 @@ class ClosedLoopPredictor {
 
   /// Steady-state hitch angles [rad] for set-point g (driver's); false when there is none.
   bool steadyState(Direction d, double g, double* beta) const;
-  /// [rad] smallest (limit_i - margin) - |beta_i| at the steady state of g (-inf: none).
+  /// [rad] smallest (limit_i - margin - allowance) - |beta_i| at the steady state of g (-inf:
+  /// none).
   double steadyMargin(Direction d, double g) const;
   /// [rad] margin of the state now, with the stop reserve of the hitch rates the tractor's twist
   /// gives them (Prediction::min_margin at its start).

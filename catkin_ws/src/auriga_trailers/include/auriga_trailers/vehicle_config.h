@@ -71,18 +71,23 @@ struct ReverseConfig {
 /// ADAS every control cycle and by compute_limits for the lock-to-lock test.
 struct EnvelopeConfig {
   double margin = 2.0 * M_PI / 180.0;  ///< [rad] clearance kept below every hitch limit
-  double prediction_step = 0.025;      ///< [m] leading-unit travel per prediction step
-  double horizon = 40.0;               ///< [m] longest prediction; not settled by then: refused
+  /// [rad] kept inside the margin by the prediction, for what it does not model: the hitch
+  /// sensors' error (a draw-wire sensor's noise grows towards its end of travel) and the control
+  /// loop's timing. The predicted hitches keep margin + allowance; the measured ones, margin.
+  double allowance = 1.5 * M_PI / 180.0;
+  double prediction_step = 0.025;  ///< [m] leading-unit travel per prediction step
+  double horizon = 40.0;           ///< [m] longest prediction; not settled by then: refused
   double settle_tolerance = 0.05 * M_PI / 180.0;  ///< [rad] settled: |beta_i - steady_i| below
   /// [rad] extra clearance a new set-point needs; holding one needs none (room for the drift of
   /// consecutive predictions along a fast transient).
   double accept_margin = 0.3 * M_PI / 180.0;
-  /// [rad] the wheel's bound g_m is the steady state that keeps margin + lock_slack: room for a
-  /// plant that differs from the model (its steady state at full lock lies deeper than the
-  /// model's), so that holding full lock stays admissible.
-  double lock_slack = 3.0 * M_PI / 180.0;
-  /// [rad] how far into the margin a recovery may let the measured state go when the plant has
-  /// left the model's trajectory (0: never; stopped more often). Nominally nothing enters it.
+  /// [rad] the wheel's bound g_m is the steady state that keeps margin + allowance + lock_slack:
+  /// room for a plant that differs from the model (its steady state at full lock lies deeper
+  /// than the model's), so that holding full lock stays admissible.
+  double lock_slack = 1.5 * M_PI / 180.0;
+  /// [rad] how far into margin + allowance a recovery may let the measured state go when the
+  /// plant has left the model's trajectory (0: never; stopped more often). Nominally nothing
+  /// enters it; at most the allowance keeps it out of the margin.
   double recovery_depth = 0.5 * M_PI / 180.0;
   int iterations = 6;  ///< bisection steps per cycle towards the request
   /// [s] from a stop order to standstill: a hitch moving outwards at rate r needs r * stop_time
