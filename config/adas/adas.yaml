@@ -23,8 +23,10 @@ adas:
   envelope: true               # runtime safety envelope (assisted only; docs/safety_envelope.md):
                                # keeps every hitch the vehicle file's envelope.margin inside its
                                # limit whatever the wheel does; the wheel's end stops follow it
-  slip_adaptation: 0.0         # [1/m] adaptation gain of the tractor's curvature gain (slip
-                               # compensation), per metre and per rad of hitch-1 model error; 0 = off
-  slip_observer_gain: 2.0      # [1/m] pull of hitch 1's model towards its measurement
-  slip_limit: 0.3              # largest |1 - estimated curvature gain| (held there, and said so)
-  odom_timeout: 0.1            # [s] older odometry is not used by the slip estimator
+  slip_adaptation: 0.5         # [1/m] slip compensation in reverse: adaptation of the set-point's
+                               # gain per metre of the last trailer's travel, on its relative
+                               # curvature error at steady state (from the last hitch angle); 0 = off
+  slip_limit: 0.15             # largest |1 - gain| (held there, and said so)
+  slip_settle_rate_deg: 1.5    # [deg/m] settled: every hitch turns less than this per metre
+  slip_min_curvature: 0.05     # [1/m] |g_s| below it: the gain is not adapted (straight)
+  odom_timeout: 0.1            # [s] older odometry is not used for the slip compensation's travel

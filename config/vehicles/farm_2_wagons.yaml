@@ -41,7 +41,7 @@ transient:
 envelope:
   margin: 2.0
   allowance: 1.5
-  lock_slack: 1.5
+  lock_slack: 3.0           # [deg] the Ackermann bound makes the train swing deeper before it unwinds
   recovery_depth: 0.5
   wheel_rate: 600.0
   horizon: 80.0             # [m] 4 m units settle over tens of metres

@@ -87,6 +87,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_constant_reverse ${catkin_LIBRARIES})
   add_dependencies(test_constant_reverse ${catkin_EXPORTED_TARGETS})
   add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
+  # the same on the lane world's paved ground (8 % yaw slip): the slip compensation's 2 %
+  add_rostest(test/sim_constant_reverse_lane_off_off.test DEPENDENCIES test_constant_reverse)
+  add_rostest(test/sim_constant_reverse_lane_off_on.test DEPENDENCIES test_constant_reverse)
   add_rostest(test/bad_config.test)
   # the controls say 70 deg on a 60 deg force-feedback bound (a driver leaning on it): the
   # vehicle keeps moving at g_m; past the wheel's range it stops

@@ -35,8 +35,8 @@ float64 wheel_upper
 float64 predicted_margin # [rad] smallest predicted margin of g_s above limit - envelope margin - allowance (NaN: not running)
 float64 envelope_speed_limit  # [m/s] leading-unit speed limit while recovering (inf: none)
 int32 envelope_predictions    # closed-loop predictions run this cycle
-float64 curvature_gain   # slip compensation: estimated delivered / commanded tractor curvature
-bool curvature_gain_at_limit  # the estimate sits at its bound (adas.slip_limit)
+float64 curvature_gain   # slip compensation (reverse): the set-point propagated is this x g_s
+bool curvature_gain_at_limit  # the gain sits at its bound (adas.slip_limit)
 uint8 OK = 0
 uint8 WHEEL_STALE = 1
 uint8 HITCH_STALE = 2

@@ -92,9 +92,11 @@ void validate(const AdasParams& p, const std::string& src) {
           p.hitch_stuck_change / kDeg, "[0, 28.6] deg (0 = no check)");
   require(p.slip_adaptation >= 0 && p.slip_adaptation <= 100, src, "slip_adaptation",
           p.slip_adaptation, "[0, 100] 1/m (0 = no compensation)");
-  require(p.slip_observer_gain > 0 && p.slip_observer_gain <= 100, src, "slip_observer_gain",
-          p.slip_observer_gain, "(0, 100] 1/m");
-  require(p.slip_limit > 0 && p.slip_limit <= 0.9, src, "slip_limit", p.slip_limit, "(0, 0.9]");
+  require(p.slip_limit > 0 && p.slip_limit <= 0.5, src, "slip_limit", p.slip_limit, "(0, 0.5]");
+  require(p.slip_settle_rate > 0 && p.slip_settle_rate <= 0.5, src, "slip_settle_rate_deg",
+          p.slip_settle_rate / kDeg, "(0, 28.6] deg/m");
+  require(p.slip_min_curvature > 0 && p.slip_min_curvature <= 10, src, "slip_min_curvature",
+          p.slip_min_curvature, "(0, 10] 1/m");
   require(p.odom_timeout > 0 && p.odom_timeout <= 2, src, "odom_timeout", p.odom_timeout,
           "(0, 2] s");
 }
@@ -136,8 +138,9 @@ AdasParams parseAdasParams(const std::string& text, const std::string& src) {
       {"pedal_release", &p.pedal_release, 1},
       {"hitch_stuck_deg", &p.hitch_stuck_change, kDeg},
       {"slip_adaptation", &p.slip_adaptation, 1},
-      {"slip_observer_gain", &p.slip_observer_gain, 1},
       {"slip_limit", &p.slip_limit, 1},
+      {"slip_settle_rate_deg", &p.slip_settle_rate, kDeg},
+      {"slip_min_curvature", &p.slip_min_curvature, 1},
       {"odom_timeout", &p.odom_timeout, 1},
   };
   for (const auto& kv : n) {
@@ -213,14 +216,12 @@ AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
   stuck_found_.assign(limits_.size(), 0.0);
   stuck_model_.assign(limits_.size(), 0.0);
   beta_dot_.assign(limits_.size(), 0.0);
+  slip_anchor_.assign(limits_.size(), 0.0);
   out_.margins.assign(limits_.size(), 0.0);
   out_.detail.reserve(128);
 }
 
-auriga_trailers::Twist2D AdasTransform::deliveredEstimate() const {
-  const Twist2D u = motors_.output();
-  return {u.v, u.w * kappa_};
-}
+auriga_trailers::Twist2D AdasTransform::deliveredEstimate() const { return motors_.output(); }
 
 const std::string& AdasTransform::leadingUnit(int direction) const {
   if (direction < 0 && params_.assist) return vehicle_.trailers.back().name;
@@ -406,48 +407,50 @@ void AdasTransform::runEnvelope(double g_request, bool inputs_ok) {
 }
 
 void AdasTransform::updateSlipEstimate(double now, bool moving) {
+  // The travel window of the settle test [m of the last trailer].
+  constexpr double kWindow = 0.5;
   const double dt = slip_last_time_ < 0 ? 0.0 : std::clamp(now - slip_last_time_, 0.0, 0.1);
   slip_last_time_ = now;
-  if (!params_.assist || params_.slip_adaptation <= 0.0) return;
-  if (hitch_count_received_ != beta_.size() || !std::isfinite(beta_[0])) {
-    beta1_model_valid_ = false;
+  auto restart = [&] {
+    slip_travel_ = 0.0;
+    slip_settled_windows_ = 0;
+    std::copy(beta_.begin(), beta_.end(), slip_anchor_.begin());
+  };
+  if (!params_.assist || params_.slip_adaptation <= 0.0 || direction_ >= 0 || !moving ||
+      hitch_count_received_ != beta_.size()) {
+    restart();
     return;
   }
-  // What the tracks turn with: the encoders while fresh, else the commands through the motor lag.
-  const bool odom_fresh = odom_.stamp >= 0 && now - odom_.stamp <= params_.odom_timeout &&
-                          std::isfinite(odom_.v) && std::isfinite(odom_.w);
-  const Twist2D u = odom_fresh ? Twist2D{odom_.v, odom_.w} : motors_.output();
-  const double b = beta_[0];
-  if (!beta1_model_valid_) {
-    beta1_model_ = b;
-    beta1_model_valid_ = true;
-    slip_prev_rate_ = 0.0;
+  for (double b : beta_)
+    if (!std::isfinite(b)) return restart();
+  // The last trailer's travel: the tractor's measured speed (odometry while fresh, else the motor
+  // model's) times the ratio of the last cycle's set-points (leading unit / tractor).
+  const bool odom_fresh =
+      odom_.stamp >= 0 && now - odom_.stamp <= params_.odom_timeout && std::isfinite(odom_.v);
+  const double v_tractor = std::abs(odom_fresh ? odom_.v : motors_.output().v);
+  const double ratio = out_.cmd.v != 0.0 ? out_.v_s * out_.saturation / std::abs(out_.cmd.v) : 0.0;
+  slip_travel_ += v_tractor * ratio * dt;
+  if (slip_travel_ < kWindow) return;
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < beta_.size(); ++i)
+    fastest = std::max(fastest, std::abs(beta_[i] - slip_anchor_[i]) / slip_travel_);
+  const double travelled = slip_travel_;
+  const double g = out_.g_s;  // the set-point of the cycle that just ran
+  std::copy(beta_.begin(), beta_.end(), slip_anchor_.begin());
+  slip_travel_ = 0.0;
+  if (fastest > params_.slip_settle_rate || std::abs(g) < params_.slip_min_curvature) {
+    slip_settled_windows_ = 0;
     return;
   }
-  if (dt <= 0.0) return;
-  // Hitch 1 driven by the tractor's twist (kinematics.md): db1/dt = w0 (1 + Lh0 cos b1 / L1)
-  // - v0 sin b1 / L1, with the tractor's true yaw rate kappa * w_tracks; the curvature gain
-  // kappa is what slip changes (a skid-steer turns less than its tracks say).
-  const double l1 = chain_.length(1), lh0 = chain_.hitchOffset(0);
-  const double c1 = 1.0 + lh0 * std::cos(b) / l1;
-  const double rate = kappa_ * u.w * c1 - u.v * std::sin(b) / l1;
-  const double ds = std::abs(u.v) * dt;
-  // Trapezoid over the cycle, then the observer's pull towards the measurement.
-  beta1_model_ += 0.5 * (rate + slip_prev_rate_) * dt;
-  slip_prev_rate_ = rate;
-  const double err = b - beta1_model_;
-  beta1_model_ += std::min(1.0, params_.slip_observer_gain * ds) * err;
-  // Adapt only while turning steadily: in a transient the model's error is the motors' and the
-  // sampling's, not slip (a hitch turning more than 0.1 rad per metre is a transient).
-  if (!moving || ds <= 0.0 || std::abs(rate) * dt > 0.1 * ds) return;
-  // Gradient of the model's error with respect to kappa, per metre; normalised so that the
-  // adaptation's speed in distance does not depend on how sharply the tractor turns.
-  const double phi = u.w * c1 / std::abs(u.v);
-  constexpr double kPhi0 = 0.1;  // [1/m] below it (driving straight) kappa is barely observable
-  kappa_ += params_.slip_adaptation * ds * err * phi / (phi * phi + kPhi0 * kPhi0);
+  // Two settled windows in a row: the last hitch angle gives the curvature delivered (the driver's
+  // frame: the last trailer faces backwards, its REP-103 curvature is -g).
+  if (++slip_settled_windows_ < 2) return;
+  const double delivered = -chain_.lastCurvatureAtSteadyState(beta_.back());
+  if (!std::isfinite(delivered)) return;
+  gain_ += params_.slip_adaptation * travelled * (g - delivered) / g;
   const double lo = 1.0 - params_.slip_limit, hi = 1.0 + params_.slip_limit;
-  out_.curvature_gain_at_limit = kappa_ <= lo || kappa_ >= hi;
-  kappa_ = std::clamp(kappa_, lo, hi);
+  out_.curvature_gain_at_limit = gain_ <= lo || gain_ >= hi;
+  gain_ = std::clamp(gain_, lo, hi);
 }
 
 const AdasOutput& AdasTransform::step(double now) {
@@ -469,10 +472,10 @@ const AdasOutput& AdasTransform::step(double now) {
       latched_ = false;
     }
   }
-  // The slip estimator runs on what the tracks did since the last cycle.
+  // The slip compensation runs on what the last cycle did.
   const bool was_moving = out_.cmd.v != 0.0 || out_.cmd.w != 0.0;
   updateSlipEstimate(now, was_moving && inputs_ok);
-  out_.curvature_gain = kappa_;
+  out_.curvature_gain = gain_;
 
   // Direction: changes only after the command has been zero for standstill_time.
   const int requested = controls_.lever;
@@ -512,14 +515,13 @@ const AdasOutput& AdasTransform::step(double now) {
       cmd = {out_.v_s, out_.g_s * out_.v_s};
     } else if (params_.assist) {
       // Virtual tractor: the driver faces backwards, so + g_s (left) is + yaw while v < 0.
-      const Twist2D last{-out_.v_s, out_.g_s * out_.v_s};
+      // Slip compensation: the set-point's gain brings the last trailer's curvature to g_s.
+      const Twist2D last{-out_.v_s, gain_ * out_.g_s * out_.v_s};
       cmd = propagator_.propagate(last, beta_.data(), deliveredEstimate());
     } else {
       // Unaided: the wheel steers the tractor as in a car reversing (+ g_s = + w / v).
       cmd = {-out_.v_s, -out_.g_s * out_.v_s};
     }
-    // Slip compensation: the tractor turns kappa times what it is told.
-    if (params_.assist) cmd.w /= kappa_;
     if (!std::isfinite(cmd.v) || !std::isfinite(cmd.w)) {
       reason = StopReason::kNonFiniteInput;
       detail = "propagated command is not finite";

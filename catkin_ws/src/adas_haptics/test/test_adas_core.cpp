@@ -450,6 +450,90 @@ TEST(AdasCore, HitchMessagesInBurstsAreNotAStuckSensor) {
   }
 }
 
+namespace {
+/// Reverses at a constant wheel (30 of 60 deg, half pedal) on a plant whose tractor turns
+/// `1 - yaw_slip` and moves `1 - long_slip` times what its tracks say (a skid-steer on paved
+/// ground), for `seconds`; returns the last trailer's curvature at the end over the ADAS's g_s, in
+/// the driver's frame (1: exact).
+double reverseOnSlippingGround(const VehicleConfig& believed, const VehicleConfig& truth,
+                               AdasParams p, double yaw_slip, double long_slip, double seconds,
+                               double* gain = nullptr) {
+  AdasTransform a(believed, p);
+  const auriga_trailers::TrailerChain chain(truth);
+  auriga_trailers::ChainIntegrator plant(chain);
+  auriga_trailers::TractorActuator motors(truth.tractor);
+  auriga_trailers::ChainState s;
+  s.beta.assign(truth.trailers.size(), 0.0);
+  std::vector<auriga_trailers::Twist2D> units(chain.numUnits());
+  double g_s = 0.0, ratio = 0.0;
+  const int steps = static_cast<int>(seconds / p.control_period);
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * p.control_period;
+    a.setControls({t, 30 * kDeg, k < 50 ? 0.0 : 0.5, -1});
+    a.setHitchAngles(t, s.beta);
+    const AdasOutput& o = a.step(t);
+    EXPECT_FALSE(o.stopped && k > 60) << "t = " << t << ": " << o.detail;
+    if (o.stopped && k > 60) return NAN;
+    g_s = o.g_s;
+    if (gain) *gain = o.curvature_gain;
+    for (int j = 0; j < 10; ++j) {
+      const auriga_trailers::Twist2D tracks = motors.step(o.cmd, 1e-3);
+      const auriga_trailers::Twist2D body{tracks.v * (1 - long_slip), tracks.w * (1 - yaw_slip)};
+      plant.step(s, body, 1e-3);
+      chain.propagate(body, s.beta.data(), units.data());
+    }
+    const auriga_trailers::Twist2D& last = units.back();
+    ratio = last.v != 0.0 ? -(last.w / last.v) / g_s : 0.0;  // driver's frame: -w/v
+  }
+  return ratio;
+}
+}  // namespace
+
+TEST(SlipCompensation, LastTrailerTurnsAsCommandedOnSlippingGround) {
+  // The lane world's paved ground: the tractor turns 8 % and moves 2 % less than its tracks.
+  // With the compensation the last trailer's settled curvature is within 2 % of g_s; without it,
+  // short by more than 2.5 % (what the compensation is for). 60 s at 0.25 m/s: 15 m.
+  for (const char* name : {"auriga_off_off", "auriga_off_on"}) {
+    const VehicleConfig v = vehicle(name);
+    AdasParams on;
+    double gain = 1.0;
+    const double with = reverseOnSlippingGround(v, v, on, 0.08, 0.02, 60.0, &gain);
+    EXPECT_NEAR(with, 1.0, 0.02) << name << " gain " << gain;
+    EXPECT_GT(gain, 1.01) << name;
+    AdasParams off;
+    off.slip_adaptation = 0.0;
+    const double without = reverseOnSlippingGround(v, v, off, 0.08, 0.02, 60.0);
+    EXPECT_LT(without, 0.975) << name;
+    std::printf("[slip] %s: last trailer / g_s = %.4f compensated (gain %.4f), %.4f without\n",
+                name, with, gain, without);
+  }
+}
+
+TEST(SlipCompensation, ChangesNothingWithoutSlip) {
+  for (const char* name : {"auriga_off_off", "auriga_off_on"}) {
+    const VehicleConfig v = vehicle(name);
+    double gain = 0.0;
+    const double r = reverseOnSlippingGround(v, v, AdasParams{}, 0.0, 0.0, 60.0, &gain);
+    EXPECT_NEAR(r, 1.0, 0.005) << name;
+    EXPECT_NEAR(gain, 1.0, 0.01) << name;
+  }
+}
+
+TEST(SlipCompensation, MisMeasuredTrailerLengths) {
+  // The true trailers 5 % longer than the vehicle file says, and slip: the compensation closes
+  // the loop through the believed geometry (tan(beta_N) = L_N g_N for an on-axle last hitch), so
+  // the error left is about the length's, 5 %: identify_lengths finds the true lengths.
+  for (const char* name : {"auriga_off_off", "auriga_off_on"}) {
+    const VehicleConfig v = vehicle(name);
+    VehicleConfig truth = v;
+    for (auto& t : truth.trailers) t.length *= 1.05;
+    const double r = reverseOnSlippingGround(v, truth, AdasParams{}, 0.08, 0.02, 60.0);
+    EXPECT_NEAR(r, 1.0, 0.055) << name;
+    std::printf("[slip] %s, trailers 5 %% longer than believed: last trailer / g_s = %.4f\n", name,
+                r);
+  }
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

@@ -10,9 +10,8 @@ again in one campaign_drive process, in another grouping. Checked:
   - the summary counts what the results say; each hitch-limit outcome is a true contact;
   - the calm lane-following driver keeps both Auriga configurations off their hitch limits,
     unaided reversing jackknifes, the aggressive driver swings the wheel far faster than the limit
-    tool's 240 deg/s;
-  - with the safety envelope on in the shipped adas.yaml, no assisted drive reaches a hitch limit
-    (skipped while it is opt-in there).
+    tool's 240 deg/s where nothing holds it;
+  - no assisted drive (the shipped adas.yaml: the safety envelope on) reaches a hitch limit.
 """
 import importlib.machinery
 import importlib.util
@@ -148,12 +147,13 @@ class SmallCampaign(unittest.TestCase):
         self.assertGreater(len(unaided), 0)
         rate = sum(r["outcome"] == "hitch_limit" for r in unaided) / len(unaided)
         self.assertGreaterEqual(rate, 0.5, "unaided reverse jackknife rate %.2f" % rate)
-        # The aggressive driver swings the wheel far faster than the limit tool's 240 deg/s.
-        aggressive = [r for r in rows if by_id[r["id"]]["driver_group"] == "aggressive"]
+        # The aggressive driver swings the wheel far faster than the limit tool's 240 deg/s where
+        # nothing holds it (assisted, the envelope's end stops may hold it at a lock).
+        aggressive = [r for r in rows if by_id[r["id"]]["driver_group"] == "aggressive"
+                      and not r["assist"] and r["sim_time"] > 1.0]
         self.assertGreater(len(aggressive), 0)
         for r in aggressive:
-            if r["sim_time"] > 1.0:
-                self.assertGreater(r["max_wheel_rate_deg_s"], 4 * 240.0, r["id"])
+            self.assertGreater(r["max_wheel_rate_deg_s"], 4 * 240.0, r["id"])
         # Mismatch drawn where asked, none where not.
         for r in rows:
             p = r["perturbation"]
@@ -167,13 +167,6 @@ class SmallCampaign(unittest.TestCase):
         print("[campaign-small] assisted: %d drives, %d reached a hitch limit, worst margin %s deg"
               % (assisted["ran"], assisted["hitch_limit"], assisted["worst_margin_deg"]),
               file=sys.stderr)
-        adas_yaml = os.path.join(HERE, "..", "config", "adas", "adas.yaml")
-        with open(adas_yaml) as f:
-            envelope_on = "\n  envelope: true" in f.read()
-        if not envelope_on:
-            self.skipTest("the shipped config/adas/adas.yaml has envelope: false (the runtime safety "
-                          "envelope is opt-in): %d assisted drives reach a hitch limit"
-                          % assisted["hitch_limit"])
         self.assertEqual(assisted["hitch_limit"], 0)
 
 

@@ -118,6 +118,30 @@ SteadyState TrailerChain::steadyStateFromLast(double gN) const {
   return s;
 }
 
+double TrailerChain::lastCurvatureAtSteadyState(double beta_n) const {
+  const std::size_t n = lengths_.size();
+  const double l = lengths_[n - 1], lh = offsets_[n - 1], b = std::abs(beta_n);
+  if (!std::isfinite(beta_n)) return std::numeric_limits<double>::quiet_NaN();
+  if (b == 0.0) return 0.0;
+  // beta_n = atan2(Lh, R_{N-1}) + phi with phi = atan2(L, R_N) and R_{N-1}^2 = R_N^2 + L^2 - Lh^2:
+  // increasing in phi on (0, pi/2); bisection on phi.
+  // A steady state needs R_{N-1}^2 >= 0: R_N >= sqrt(Lh^2 - L^2) when the offset is the longer.
+  const double phi_max =
+      lh > l ? std::atan2(l, std::sqrt(lh * lh - l * l)) : 0.5 * M_PI * (1.0 - 1e-12);
+  auto angle = [&](double phi) {
+    const double r = l / std::tan(phi);
+    return std::atan2(lh, std::sqrt(std::max(0.0, r * r + l * l - lh * lh))) + phi;
+  };
+  double lo = 0.0, hi = phi_max;
+  if (!(angle(hi) >= b)) return std::numeric_limits<double>::quiet_NaN();
+  for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (angle(mid) < b ? lo : hi) = mid;
+  }
+  const double g = std::tan(0.5 * (lo + hi)) / l;  // 1 / R_N
+  return beta_n < 0 ? -g : g;
+}
+
 // ------------------------------------------------------------------------------------------------
 // SetpointPropagator
 // ------------------------------------------------------------------------------------------------

@@ -159,6 +159,31 @@ TEST(Kinematics, SteadyStateFromLastMatchesClosedLoopReverse) {
   }
 }
 
+TEST(Kinematics, LastCurvatureFollowsFromTheLastHitchAngleAtSteadyState) {
+  // Against the closed loop settled by integration (not the steady-state formula).
+  for (const TrailerChain& chain : {offOff(), offOn()}) {
+    for (double gN : {0.2, -0.3, 0.05}) {
+      ReverseLoop loop(chain, 2.0);
+      loop.run({-0.4, -0.4 * gN}, 80.0);
+      EXPECT_NEAR(chain.lastCurvatureAtSteadyState(loop.state.beta.back()), gN, 1e-3 * std::abs(gN))
+          << "gN " << gN;
+    }
+  }
+  // On-axle: tan(beta_N) = L_N gN.
+  const TrailerChain on({0.8}, {0.0});
+  EXPECT_NEAR(on.lastCurvatureAtSteadyState(0.5), std::tan(0.5) / 0.8, 1e-12);
+  // An offset longer than the trailer: steady states only down to R_N = sqrt(Lh^2 - L^2).
+  const TrailerChain longer({0.5}, {1.3});
+  for (double gN : {0.3, -0.8, 0.83}) {
+    const SteadyState ss = longer.steadyStateFromLast(gN);
+    ASSERT_TRUE(ss.exists) << gN;
+    EXPECT_NEAR(longer.lastCurvatureAtSteadyState(ss.beta[0]), gN, 1e-9) << gN;
+  }
+  EXPECT_TRUE(std::isnan(longer.lastCurvatureAtSteadyState(2.0)));  // past 112.6 deg
+  EXPECT_TRUE(std::isnan(offOff().lastCurvatureAtSteadyState(std::nan(""))));
+  EXPECT_EQ(offOff().lastCurvatureAtSteadyState(0.0), 0.0);
+}
+
 TEST(Kinematics, SteadyStateClosedForms) {
   // One on-axle trailer: tan(beta) = L / R_1, R_1^2 = R_0^2 - L^2.
   const TrailerChain on({0.8}, {0.0});

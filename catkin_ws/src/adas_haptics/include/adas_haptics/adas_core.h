@@ -22,10 +22,13 @@
 // slows the vehicle to stop before the predicted violation (ENVELOPE_STOP, not latched). g_m is
 // then the envelope's steady-state limit (auriga_trailers::envelopeSteadyLimit) instead of the
 // paper's lock-to-lock refinement.
-// Slip compensation (assisted): the tractor's curvature gain (delivered / commanded, 0.94 for a
-// skid-steer with 8 % yaw slip) is estimated from hitch 1's measured angle against a model of
-// it driven by the tracks' twist (odometry when fresh, else the commanded twist through the motor
-// model), and the tractor's yaw-rate command is divided by it.
+// Slip compensation (assisted, reverse): the virtual tractor's curvature is closed on the measured
+// hitch angles. In a steady state the last trailer's curvature follows from the last hitch angle
+// alone (TrailerChain::lastCurvatureAtSteadyState); while the train is settled (every hitch
+// turning less than slip_settle_rate per metre over 0.5 m windows of the last trailer's travel)
+// an integrator adapts a gain on the set-point sent to the propagation until that curvature is
+// g_s. A skid-steer that turns less than its tracks say (slip) or a mis-measured tractor leaves
+// the last trailer short of g_s without it.
 // Safety: a stale, non-finite or out-of-range input, a hitch at its limit, or a second publisher
 // on the command topic stop the vehicle (zero twist) in the same cycle, with the reason. After a
 // stop the vehicle moves again only once the fault is gone and the pedal has been released.
@@ -89,14 +92,16 @@ struct AdasParams {
   /// Safety envelope (assisted only): a reference governor keeps every hitch the vehicle file's
   /// envelope.margin inside its limit whatever the wheel does.
   bool envelope = true;
-  /// [1/m] adaptation gain of the tractor's curvature gain (slip compensation), per metre of the
-  /// tractor's travel and per rad of hitch-1 model error (0: no compensation).
-  double slip_adaptation = 0.0;
-  /// [1/m] gain of hitch 1's model towards its measurement (the estimator's observer).
-  double slip_observer_gain = 2.0;
-  /// largest |1 - estimated curvature gain| (the estimate stops there, and says so).
-  double slip_limit = 0.3;
-  /// [s] odometry older than this is not used (the commanded twist through the motor model is).
+  /// [1/m] slip compensation in reverse: adaptation of the set-point's gain per metre of the last
+  /// trailer's travel and per unit of its relative curvature error at steady state (0: none).
+  double slip_adaptation = 0.5;
+  /// largest |1 - gain| (the gain stops there, and says so).
+  double slip_limit = 0.15;
+  /// [rad/m] the train counts as settled while every hitch turns less than this per metre.
+  double slip_settle_rate = 0.0261799;  // 1.5 deg/m
+  /// [1/m] below this |g_s| the gain is not adapted (straight: the error is not observable).
+  double slip_min_curvature = 0.05;
+  /// [s] odometry older than this is not used for the travel (the motor model's speed is).
   double odom_timeout = 0.1;
 };
 
@@ -142,8 +147,8 @@ struct AdasOutput {
   double predicted_margin = 0.0;  ///< [rad] smallest predicted margin above limit - margin
   double speed_limit = std::numeric_limits<double>::infinity();  ///< [m/s] envelope's, lead
   int predictions = 0;                   ///< envelope predictions this cycle
-  double curvature_gain = 1.0;           ///< estimated delivered / commanded tractor curvature
-  bool curvature_gain_at_limit = false;  ///< the estimate sits at 1 +- slip_limit
+  double curvature_gain = 1.0;           ///< slip compensation: set-point sent = gain x g_s
+  bool curvature_gain_at_limit = false;  ///< the gain sits at 1 +- slip_limit
   bool wheel_at_limit = false;           ///< |theta| >= theta_m: the request is held at +-g_m
   bool stopped = true;
   StopReason reason = StopReason::kNoDirection;
@@ -191,7 +196,7 @@ class AdasTransform {
   double saturationFactor(const Twist2D& t) const;
   /// Runs the envelope for this cycle; false when it cannot (no direction, invalid inputs).
   void runEnvelope(double g_request, bool inputs_ok);
-  /// Advances the slip estimator by one cycle from the twist the tracks turn with.
+  /// Advances the slip compensation by one cycle (the last cycle's command and travel).
   void updateSlipEstimate(double now, bool moving);
 
   auriga_trailers::VehicleConfig vehicle_;
@@ -220,12 +225,12 @@ class AdasTransform {
   std::unique_ptr<auriga_trailers::SafetyEnvelope> envelope_;
   auriga_trailers::TractorActuator motors_;  // model of the tracks, fed with the commands sent
   OdometrySample odom_;
-  double kappa_ = 1.0;        // estimated curvature gain of the tractor
-  double beta1_model_ = 0.0;  // [rad] hitch 1 in the estimator's model
-  bool beta1_model_valid_ = false;
-  double slip_last_time_ = -1.0;  // [s]
-  double slip_prev_rate_ = 0.0;   // [rad/s] hitch 1's model rate at the last cycle
-  bool envelope_stop_ = false;    // this cycle: nothing admissible within stopping reach
+  double gain_ = 1.0;                // slip compensation: set-point sent / g_s (reverse)
+  std::vector<double> slip_anchor_;  // [rad] hitch angles at the start of the travel window
+  double slip_travel_ = 0.0;         // [m] of the last trailer since the window's start
+  int slip_settled_windows_ = 0;     // consecutive windows with every hitch settled
+  double slip_last_time_ = -1.0;     // [s]
+  bool envelope_stop_ = false;       // this cycle: nothing admissible within stopping reach
 
   int direction_ = 0;
   double zero_since_ = -1.0;  // [s] since when the command has been zero (-1: moving)

@@ -187,7 +187,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
                             o.g_request, o.g_s, o.g_lower, o.g_upper);
     last_active_ = o.envelope_active;
     if (o.curvature_gain_at_limit && !last_gain_limit_)
-      NODELET_WARN("slip compensation at its bound: estimated curvature gain %.3f",
+      NODELET_WARN("slip compensation at its bound: set-point gain %.3f (adas.slip_limit)",
                    o.curvature_gain);
     last_gain_limit_ = o.curvature_gain_at_limit;
 

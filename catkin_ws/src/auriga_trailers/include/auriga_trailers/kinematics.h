@@ -62,6 +62,10 @@ class TrailerChain {
   SteadyState steadyStateFromTractor(double g0) const;
   /// Steady state for a last-trailer curvature gN [1/m] (backward study, towards the tractor).
   SteadyState steadyStateFromLast(double gN) const;
+  /// The last trailer's curvature gN [1/m] of the steady state whose last hitch angle is
+  /// `beta_n` [rad]: in a steady state it depends on that angle alone (and L_N, Lh_{N-1}), the
+  /// inverse of steadyStateFromLast(gN).beta[N-1]. NaN when no steady state has that angle.
+  double lastCurvatureAtSteadyState(double beta_n) const;
 
  private:
   std::vector<double> lengths_;  // L_1..L_N
