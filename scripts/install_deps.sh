@@ -11,7 +11,7 @@ PACKAGES=(
   libnodelet-dev libtf2-ros-dev libtf2-geometry-msgs-dev libcv-bridge-dev topic-tools libtopic-tools-dev
   libimage-transport-dev ros-robot-state-publisher libdiagnostic-updater-dev
   # libraries
-  libmrpt-dev libmrpt-ros1bridge-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
+  libmrpt-dev libmrpt-ros1bridge-dev libopencv-dev libopencv-contrib-dev libeigen3-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev
   # analysis, plots, headless rendering
   python3-numpy python3-matplotlib python3-yaml python3-opencv python3-pyqt5 xvfb imagemagick

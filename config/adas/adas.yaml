@@ -28,3 +28,12 @@ adas:
   slip_observer_gain: 2.0      # [1/m] pull of hitch 1's model towards its measurement
   slip_limit: 0.3              # largest |1 - estimated curvature gain| (held there, and said so)
   odom_timeout: 0.1            # [s] older odometry is not used by the slip estimator
+  hitch_disagree_deg: 3.0      # [deg] cross-check of the draw-wire hitch angles against the
+                               # camera's (/camera_hitch/hitch_angles, adas_haptics/CameraHitch):
+                               # a draw-wire reading (at the camera frame's stamp) further than
+                               # this from a confident camera reading ...
+  hitch_disagree_time: 0.1     # [s] ... for this long stops the vehicle (HITCH_DISAGREE; the
+                               # detail names the hitch and both values) until they agree again;
+                               # found within 0.1 s + two camera frames + their latency. 0 deg = no cross-check
+  camera_min_confidence: 0.5   # camera readings below this confidence are not used
+  camera_timeout: 0.3          # [s] older camera readings are not used (no cross-check then)

@@ -47,6 +47,17 @@ front_camera:
   rate: 12.0                # [Hz]
 rear_camera:
   rate: 12.0
+# Hitch cameras (hitch_camera_k, k = 1..N): fixed on unit k-1 looking back at trailer k's front
+# and its marker (vehicle file: trailers[k-1].marker); rendered only while subscribed
+# (adas_haptics/CameraHitch). Mounts relative to the hitch point behind the carrying unit.
+hitch_cameras:
+  enabled: true
+  rate: 15.0                # [Hz]
+  width: 640                # [px]
+  height: 480
+  hfov: 100.0               # [deg]
+  tractor: {ahead: 0.35, y: 0.0, z: 0.55, pitch: 25.0}  # hitch 1: the tractor's rear face [m, deg]
+  trailer: {ahead: 0.30, y: 0.0, z: 0.62, pitch: 20.0}  # hitches 2..N: a mast on the trailer
 
 faults:                     # for the reliability tests
   noise_scale: 1.0          # multiplies every sensor noise std (0 = ideal sensors)

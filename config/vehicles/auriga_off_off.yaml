@@ -29,11 +29,14 @@ trailers:                   # from the tractor backwards
     hitch_offset: 0.448     # [m] axle to rear hitch (off-axle)                 [identified]
     hitch_limit: 68.0       # [deg] inter-unit collision limit of hitch 1       (paper)
     body: {front: 0.75, rear: 0.40, width: 0.70, height: 0.45}                  # [assumed]
+    marker: {id: 1, size: 0.18, x: 0.752, z: 0.29}  # [m] ArUco 4x4 on its front face, seen
+                            # by the tractor's hitch camera (adas_haptics/camera_hitch.h) [assumed]
   - name: sprayer
     length: 0.625           # [m] front hitch to axle                           [identified]
     hitch_offset: 0.0       # [m] nothing is hitched behind it
     hitch_limit: 43.6       # [deg] limit of hitch 2                            (paper)
     body: {front: 0.35, rear: 0.45, width: 0.70, height: 0.70}                  # [assumed]
+    marker: {id: 2, size: 0.20, x: 0.352, z: 0.45}  # [m] seen from trailer 1 [assumed]
 
 transient:                  # off-line transient refinement (curvature_limits.h)
   speed: 0.5                # [m/s] leading-unit speed of the lock-to-lock manoeuvre

@@ -9,7 +9,8 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs sensor_msgs nav_msgs rosgraph_msgs cv_bridge message_generation
   auriga_trailers auriga_common image_transport tf2_ros diagnostic_updater diagnostic_msgs)
 find_package(yaml-cpp REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+find_package(Eigen3 REQUIRED)
 find_package(benchmark QUIET)
 
 add_message_files(FILES DriverControls.msg DriverInput.msg AdasState.msg WheelBounds.msg)
@@ -17,7 +18,8 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES adas_haptics_core adas_haptics_diagnostics adas_haptics_dashboard_core
+  LIBRARIES adas_haptics_core adas_haptics_camera_hitch adas_haptics_diagnostics
+    adas_haptics_dashboard_core
   CATKIN_DEPENDS roscpp nodelet std_msgs geometry_msgs sensor_msgs nav_msgs message_runtime
                  auriga_trailers auriga_common image_transport tf2_ros cv_bridge diagnostic_updater
                  diagnostic_msgs
@@ -36,6 +38,10 @@ add_library(adas_haptics_core
 # ROS-free: the vehicle model, kinematics and worlds of auriga_trailers, yaml-cpp
 target_link_libraries(adas_haptics_core auriga_trailers_sim yaml-cpp)
 
+# --- ROS-free: hitch angles from a camera and the ArUco marker on the next trailer -----------------
+add_library(adas_haptics_camera_hitch src/camera_hitch.cpp)
+target_link_libraries(adas_haptics_camera_hitch auriga_trailers_core Eigen3::Eigen ${OpenCV_LIBS})
+
 # --- ROS adapter: the nodelets' /diagnostics statuses (diagnostic_updater) ---------------------------
 add_library(adas_haptics_diagnostics src/wheel_diagnostics.cpp src/adas_diagnostics.cpp)
 target_link_libraries(adas_haptics_diagnostics adas_haptics_core ${catkin_LIBRARIES})
@@ -53,7 +59,8 @@ target_link_libraries(adas_haptics_nodelets adas_haptics_core adas_haptics_diagn
   ${OpenCV_LIBS})
 add_dependencies(adas_haptics_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
-install(TARGETS adas_haptics_core adas_haptics_diagnostics adas_haptics_nodelets
+install(TARGETS adas_haptics_core adas_haptics_camera_hitch adas_haptics_diagnostics
+  adas_haptics_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -67,6 +74,13 @@ if(benchmark_FOUND)
   target_compile_definitions(bench_adas PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
   set_target_properties(bench_adas PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+  add_executable(bench_camera_hitch bench/bench_camera_hitch.cpp)
+  target_link_libraries(bench_camera_hitch adas_haptics_camera_hitch auriga_trailers_camera
+    benchmark::benchmark)
+  target_compile_definitions(bench_camera_hitch PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+  set_target_properties(bench_camera_hitch PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 # --- tests -----------------------------------------------------------------------------------------
@@ -74,6 +88,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_adas_core test/test_adas_core.cpp)
   target_link_libraries(test_adas_core adas_haptics_core)
   target_compile_definitions(test_adas_core PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
+
+  catkin_add_gtest(test_camera_hitch test/test_camera_hitch.cpp)
+  target_link_libraries(test_camera_hitch adas_haptics_camera_hitch auriga_trailers_camera
+    ${OpenCV_LIBS})
+  target_compile_definitions(test_camera_hitch PRIVATE CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../../config")
 
   catkin_add_gtest(test_wheel test/test_wheel.cpp)
   target_link_libraries(test_wheel adas_haptics_core)

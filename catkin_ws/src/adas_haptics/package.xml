@@ -25,6 +25,8 @@
   <depend>auriga_common</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
+  <depend>libopencv-contrib-dev</depend>
+  <depend>eigen</depend>
   <depend>image_transport</depend>
   <depend>tf2_ros</depend>
   <depend>diagnostic_updater</depend>

@@ -10,7 +10,7 @@ find_package(catkin REQUIRED COMPONENTS
   rosgraph_msgs image_transport tf2_msgs topic_tools diagnostic_updater diagnostic_msgs
   auriga_common)
 find_package(yaml-cpp REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs aruco)
 find_package(Eigen3 REQUIRED)
 find_package(benchmark QUIET)
 
@@ -50,12 +50,13 @@ add_library(auriga_trailers_camera
   src/camera/camera_model.cpp
   src/camera/scene.cpp
   src/camera/rasterizer.cpp
+  src/camera/fiducial.cpp
 )
 target_include_directories(auriga_trailers_camera PUBLIC include)
 target_include_directories(auriga_trailers_camera SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 # vehicleBoxes() takes the core's VehicleConfig.
 target_link_libraries(auriga_trailers_camera PUBLIC auriga_trailers_core Eigen3::Eigen
-  opencv_core opencv_imgproc)
+  opencv_core opencv_imgproc opencv_aruco)
 
 # --- ROS-free simulation core: world, plant, sensor models, ray caster, lockstep, URDF -----------
 add_library(auriga_trailers_sim

@@ -33,6 +33,7 @@
   <depend>yaml-cpp</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
+  <depend>libopencv-contrib-dev</depend>
   <build_depend>benchmark</build_depend>
   <test_depend>gtest</test_depend>
 

@@ -48,3 +48,4 @@ uint8 WAITING_PEDAL_RELEASE = 7
 uint8 NO_DIRECTION = 8
 uint8 HITCH_STUCK = 9
 uint8 ENVELOPE_STOP = 10
+uint8 HITCH_DISAGREE = 11   # draw-wire and confident camera hitch angles disagree (stop_detail: which, both values)

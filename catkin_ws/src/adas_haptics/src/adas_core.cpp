@@ -58,6 +58,8 @@ const char* toString(StopReason r) {
       return "hitch sensor stuck";
     case StopReason::kEnvelopeStop:
       return "no admissible set-point (safety envelope)";
+    case StopReason::kHitchDisagree:
+      return "draw-wire and camera hitch angles disagree";
   }
   return "unknown";
 }
@@ -96,6 +98,14 @@ void validate(const AdasParams& p, const std::string& src) {
           p.slip_observer_gain, "(0, 100] 1/m");
   require(p.slip_limit > 0 && p.slip_limit <= 0.9, src, "slip_limit", p.slip_limit, "(0, 0.9]");
   require(p.odom_timeout > 0 && p.odom_timeout <= 2, src, "odom_timeout", p.odom_timeout,
+          "(0, 2] s");
+  require(p.hitch_disagree >= 0 && p.hitch_disagree <= 0.5, src, "hitch_disagree_deg",
+          p.hitch_disagree / kDeg, "[0, 28.6] deg (0 = no cross-check)");
+  require(p.hitch_disagree_time >= 0 && p.hitch_disagree_time <= 5, src, "hitch_disagree_time",
+          p.hitch_disagree_time, "[0, 5] s");
+  require(p.camera_min_confidence > 0 && p.camera_min_confidence <= 1, src, "camera_min_confidence",
+          p.camera_min_confidence, "(0, 1]");
+  require(p.camera_timeout > 0 && p.camera_timeout <= 2, src, "camera_timeout", p.camera_timeout,
           "(0, 2] s");
 }
 
@@ -139,6 +149,10 @@ AdasParams parseAdasParams(const std::string& text, const std::string& src) {
       {"slip_observer_gain", &p.slip_observer_gain, 1},
       {"slip_limit", &p.slip_limit, 1},
       {"odom_timeout", &p.odom_timeout, 1},
+      {"hitch_disagree_deg", &p.hitch_disagree, kDeg},
+      {"hitch_disagree_time", &p.hitch_disagree_time, 1},
+      {"camera_min_confidence", &p.camera_min_confidence, 1},
+      {"camera_timeout", &p.camera_timeout, 1},
   };
   for (const auto& kv : n) {
     if (kv.first.IsSequence() || kv.first.IsMap())
@@ -215,6 +229,12 @@ AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
   beta_dot_.assign(limits_.size(), 0.0);
   out_.margins.assign(limits_.size(), 0.0);
   out_.detail.reserve(128);
+  hist_stamp_.assign(kHistory, 0.0);
+  hist_beta_.assign(kHistory * limits_.size(), 0.0);
+  disagree_since_.assign(limits_.size(), -1.0);
+  disagree_wire_.assign(limits_.size(), 0.0);
+  disagree_camera_.assign(limits_.size(), 0.0);
+  disagree_found_.assign(limits_.size(), false);
 }
 
 auriga_trailers::Twist2D AdasTransform::deliveredEstimate() const {
@@ -231,7 +251,56 @@ void AdasTransform::setHitchAngles(double stamp, const std::vector<double>& beta
   hitch_stamp_ = stamp;
   ++hitch_messages_;
   hitch_count_received_ = beta.size();
-  if (beta.size() == beta_.size()) std::copy(beta.begin(), beta.end(), beta_.begin());
+  if (beta.size() == beta_.size()) {
+    std::copy(beta.begin(), beta.end(), beta_.begin());
+    // History for the cross-check, in stamp order (an older stamp restarts it).
+    if (hist_size_ > 0 && !(stamp > hist_stamp_[(hist_next_ + kHistory - 1) % kHistory]))
+      hist_size_ = 0;
+    hist_stamp_[hist_next_] = stamp;
+    std::copy(beta.begin(), beta.end(), hist_beta_.begin() + hist_next_ * beta_.size());
+    hist_next_ = (hist_next_ + 1) % kHistory;
+    hist_size_ = std::min(hist_size_ + 1, kHistory);
+  }
+}
+
+double AdasTransform::drawWireAt(std::size_t i, double t) const {
+  const std::size_t n = beta_.size();
+  // Newest to oldest: the first entry at or before t and the one after it.
+  for (std::size_t k = 0; k < hist_size_; ++k) {
+    const std::size_t j = (hist_next_ + kHistory - 1 - k) % kHistory;
+    if (hist_stamp_[j] > t) continue;
+    if (k == 0) {  // t after the newest reading: it may be at most one period ahead
+      return t - hist_stamp_[j] <= 2.0 * params_.control_period + params_.hitch_timeout
+                 ? hist_beta_[j * n + i]
+                 : std::numeric_limits<double>::quiet_NaN();
+    }
+    const std::size_t a = (j + 1) % kHistory;
+    const double u = (t - hist_stamp_[j]) / (hist_stamp_[a] - hist_stamp_[j]);
+    return hist_beta_[j * n + i] + u * (hist_beta_[a * n + i] - hist_beta_[j * n + i]);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+void AdasTransform::setCameraHitchAngles(double stamp, const std::vector<double>& beta,
+                                         const std::vector<double>& confidence) {
+  if (params_.hitch_disagree <= 0) return;
+  camera_stamp_ = stamp;
+  for (std::size_t i = 0; i < beta_.size(); ++i) {
+    const bool usable = i < beta.size() && i < confidence.size() && std::isfinite(beta[i]) &&
+                        confidence[i] >= params_.camera_min_confidence;
+    if (!usable) continue;  // no opinion: the disagreement neither grows nor clears
+    const double wire = drawWireAt(i, stamp);
+    if (!std::isfinite(wire)) continue;
+    disagree_wire_[i] = wire;
+    disagree_camera_[i] = beta[i];
+    if (std::abs(wire - beta[i]) > params_.hitch_disagree) {
+      if (disagree_since_[i] < 0) disagree_since_[i] = stamp;
+      if (stamp - disagree_since_[i] >= params_.hitch_disagree_time) disagree_found_[i] = true;
+    } else {
+      disagree_since_[i] = -1.0;
+      disagree_found_[i] = false;
+    }
+  }
 }
 
 void AdasTransform::setSecondPublisher(bool present, const std::string& who) {
@@ -307,6 +376,14 @@ StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
                 " deg unchanged while the kinematics predicted " + str(stuck_found_[i] / kDeg) +
                 " deg of change";
       return StopReason::kHitchStuck;
+    }
+  }
+  for (std::size_t i = 0; p.hitch_disagree > 0 && i < beta_.size(); ++i) {
+    if (disagree_found_[i]) {
+      *detail = hitch_names_[i] + ": draw-wire " + str(disagree_wire_[i] / kDeg) + " deg, camera " +
+                str(disagree_camera_[i] / kDeg) + " deg (differ by more than " +
+                str(p.hitch_disagree / kDeg) + " deg for " + str(p.hitch_disagree_time) + " s)";
+      return StopReason::kHitchDisagree;
     }
   }
   if (params_.assist) {

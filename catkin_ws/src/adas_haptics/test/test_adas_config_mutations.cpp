@@ -75,6 +75,14 @@ TEST(AdasConfigMutations, Adas) {
        {"adas.pedal_release", "1", ""},
        {"adas.hitch_stuck_deg", "-1", ""},
        {"adas.hitch_stuck_deg", "29", ""},
+       {"adas.hitch_disagree_deg", "-1", ""},
+       {"adas.hitch_disagree_deg", "29", ""},
+       {"adas.hitch_disagree_time", "-0.1", ""},
+       {"adas.hitch_disagree_time", "5.1", ""},
+       {"adas.camera_min_confidence", "0", ""},
+       {"adas.camera_min_confidence", "1.1", ""},
+       {"adas.camera_timeout", "0", ""},
+       {"adas.camera_timeout", "2.1", ""},
        {"adas.assist", "maybe", ""}},
       {}, 15);
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -494,4 +495,130 @@ TEST(AdasEnvelope, AggressiveWheelNeverBringsAHitchIntoTheMargin) {
     EXPECT_GT(active, 0) << name;
     EXPECT_GT(narrowed, 0) << name;
   }
+}
+
+namespace {
+
+/// Closed loop with both sensors: draw-wire readings every cycle (noise 0.1 deg), camera readings
+/// of the true angles at 15 Hz (noise 0.3 deg, confidence 0.9), arriving `camera_delay` after the
+/// image was taken, stamped with the time it was taken. From `t_fault` on, hitch `stuck`'s
+/// draw-wire reading stays where it was (0: none). Returns the time HITCH_DISAGREE was first
+/// given (-1: never), and in `exceeded` the first time the frozen reading was more than the
+/// threshold away from the truth.
+struct CrossCheckRun {
+  double found = -1.0, exceeded = -1.0;
+  int stops = 0;
+  std::string detail;
+};
+
+CrossCheckRun crossCheck(const char* name, double duration, double t_fault, int stuck,
+                         double camera_delay, unsigned seed) {
+  const VehicleConfig v = vehicle(name);
+  AdasParams p = fastParams();
+  p.hitch_stuck_change = 0.0;  // the cross-check alone
+  AdasTransform a(v, p);
+  Plant plant(v);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> wire_noise(0.0, 0.1 * kDeg), cam_noise(0.0, 0.3 * kDeg);
+  double t = start(a, -1);
+  struct Frame {
+    double stamp;
+    std::vector<double> beta;
+  };
+  std::vector<Frame> pending;
+  double next_frame = t;
+  std::vector<double> frozen;
+  CrossCheckRun r;
+  const double t_end = t + duration;
+  for (; t < t_end; t += 0.01) {
+    // The driver sweeps the wheel slowly while reversing, then forwards.
+    const double wheel = 35 * kDeg * std::sin(0.25 * t);
+    std::vector<double> wire = plant.s.beta;
+    for (double& b : wire) b += wire_noise(rng);
+    if (stuck > 0 && t >= t_fault) {
+      if (frozen.empty()) frozen = wire;
+      wire[stuck - 1] = frozen[stuck - 1];
+      if (r.exceeded < 0 &&
+          std::abs(frozen[stuck - 1] - plant.s.beta[stuck - 1]) > p.hitch_disagree)
+        r.exceeded = t;
+    }
+    a.setControls({t, wheel, 0.6, -1});
+    a.setHitchAngles(t, wire);
+    if (t >= next_frame) {
+      Frame f{t, plant.s.beta};
+      for (double& b : f.beta) b += cam_noise(rng);
+      pending.push_back(f);
+      next_frame += 1.0 / 15.0;
+    }
+    while (!pending.empty() && pending.front().stamp + camera_delay <= t) {
+      a.setCameraHitchAngles(pending.front().stamp, pending.front().beta,
+                             std::vector<double>(v.numTrailers(), 0.9));
+      pending.erase(pending.begin());
+    }
+    const AdasOutput& o = a.step(t);
+    if (o.reason == StopReason::kHitchDisagree) {
+      ++r.stops;
+      if (r.found < 0) {
+        r.found = t;
+        r.detail = o.detail;
+      }
+    }
+    plant.drive(o);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(AdasCore, AStuckDrawWireSensorDisagreesWithTheCameraAndStops) {
+  for (const char* name : {"auriga_off_off", "auriga_off_on"}) {
+    for (int stuck = 1; stuck <= 2; ++stuck) {
+      const CrossCheckRun r = crossCheck(name, 12.0, 4.0, stuck, 0.08, 7u + stuck);
+      ASSERT_GT(r.exceeded, 0.0) << name << ": the frozen hitch_" << stuck << " never drifted";
+      ASSERT_GT(r.found, 0.0) << name << ": stuck hitch_" << stuck << " not found";
+      std::printf("%s: stuck hitch_%d found %.2f s after it was off by more than 3 deg: %s\n", name,
+                  stuck, r.found - r.exceeded, r.detail.c_str());
+      EXPECT_LT(r.found - r.exceeded, 0.5) << name;
+      EXPECT_GE(r.found, r.exceeded) << name;
+      EXPECT_NE(r.detail.find("hitch_" + std::to_string(stuck)), std::string::npos) << r.detail;
+      EXPECT_NE(r.detail.find("camera"), std::string::npos) << r.detail;
+    }
+  }
+}
+
+TEST(AdasCore, AgreeingNoisyDelayedReadingsGiveNoDisagreement) {
+  for (const char* name : {"auriga_off_off", "auriga_off_on"})
+    for (double delay : {0.0, 0.07, 0.2}) {
+      const CrossCheckRun r = crossCheck(name, 60.0, 0.0, 0, delay, 3u);
+      EXPECT_EQ(r.stops, 0) << name << ", camera " << delay << " s late: " << r.detail;
+    }
+}
+
+TEST(AdasCore, CameraReadingsOfLowConfidenceOrTooLateAreNotUsed) {
+  const VehicleConfig v = vehicle("auriga_off_on");
+  AdasParams p = fastParams();
+  p.hitch_stuck_change = 0.0;
+  AdasTransform a(v, p);
+  double t = start(a, -1);
+  for (; t < 3.0; t += 0.01) {
+    feed(a, t, 0.0, 0.0, -1, {0.0, 0.0});
+    // 20 deg away, but not confident: no opinion.
+    a.setCameraHitchAngles(t, {0.35, 0.35}, {0.3, 0.1});
+    // Confident, but of an image older than the draw-wire history: nothing to compare with.
+    a.setCameraHitchAngles(t - 5.0, {0.35, 0.35}, {1.0, 1.0});
+    // NaN where the camera saw nothing.
+    a.setCameraHitchAngles(t, {std::nan(""), std::nan("")}, {1.0, 1.0});
+    ASSERT_NE(a.step(t).reason, StopReason::kHitchDisagree) << a.output().detail;
+  }
+  // A confident disagreement for 0.3 s stops; agreeing again clears it (pedal released).
+  for (double t0 = t; t < t0 + 0.3; t += 0.01) {
+    feed(a, t, 0.0, 0.0, -1, {0.0, 0.0});
+    a.setCameraHitchAngles(t, {0.0, 0.35}, {1.0, 1.0});
+    a.step(t);
+  }
+  EXPECT_EQ(a.output().reason, StopReason::kHitchDisagree);
+  EXPECT_NE(a.output().detail.find("hitch_2"), std::string::npos) << a.output().detail;
+  feed(a, t, 0.0, 0.0, -1, {0.0, 0.0});
+  a.setCameraHitchAngles(t, {0.0, 0.01}, {1.0, 1.0});
+  EXPECT_NE(a.step(t).reason, StopReason::kHitchDisagree) << a.output().detail;
 }

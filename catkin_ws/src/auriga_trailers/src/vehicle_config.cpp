@@ -32,6 +32,25 @@ BodyBox readBody(YamlSection& parent, const std::string& k, const BodyBox& def) 
   return b;
 }
 
+MarkerConfig readMarker(YamlSection& parent, const std::string& k) {
+  MarkerConfig m;
+  YamlSection s = parent.section(k);
+  if (!s.exists()) return m;
+  m.present = true;
+  m.id = static_cast<int>(s.integer("id", m.id, 0, 49));
+  m.size = s.required("size", {"m", Range::closed(0.02, 2)});
+  m.x = s.required("x", {"m (in the trailer's frame, positive ahead)", Range::closed(-20, 20)});
+  m.y = s.number("y", m.y, {"m (positive left)", Range::closed(-10, 10)});
+  m.z = s.required("z", {"m (above the ground)", Range::closed(0, 10)});
+  m.yaw = s.number("yaw", m.yaw, {"deg (0: facing forwards)", Range::closed(-180, 180), kDeg});
+  s.rejectUnknown();
+  if (m.z < 0.5 * m.size)
+    parent.fail(s.key("z"), "= " + formatNumber(m.z) + " m is below half the marker's size (" +
+                                formatNumber(0.5 * m.size) +
+                                " m): the marker would cut the ground");
+  return m;
+}
+
 }  // namespace
 
 void validateVehicleConfig(const VehicleConfig& c, const std::string& source) {
@@ -57,6 +76,17 @@ void validateVehicleConfig(const VehicleConfig& c, const std::string& source) {
     if (!(tr.hitch_limit > 0 && tr.hitch_limit < M_PI / 2))
       fail(k + ".hitch_limit", "must be in (0, 90) deg");
     if (!(tr.hitch_offset >= 0)) fail(k + ".hitch_offset", "must be >= 0 m");
+    if (tr.marker.present) {
+      if (tr.marker.id < 0 || tr.marker.id > 49)
+        fail(k + ".marker.id", "= " + std::to_string(tr.marker.id) + " must be in [0, 49]");
+      if (!(tr.marker.size >= 0.02 && tr.marker.size <= 2))
+        fail(k + ".marker.size", "= " + formatNumber(tr.marker.size) + " must be in [0.02, 2] m");
+      for (std::size_t j = 0; j < i; ++j)
+        if (c.trailers[j].marker.present && c.trailers[j].marker.id == tr.marker.id)
+          fail(k + ".marker.id", "= " + std::to_string(tr.marker.id) +
+                                     " is already the marker of trailers[" + std::to_string(j) +
+                                     "]: each hitch needs its own id");
+    }
   }
   if (!(c.reverse.on_axle_gain > 1.0))
     fail("reverse.on_axle_gain", "= " + formatNumber(c.reverse.on_axle_gain) +
@@ -113,6 +143,7 @@ VehicleConfig parseVehicleConfig(const std::string& yaml_text, const std::string
     tc.hitch_limit = s.required("hitch_limit", {"deg", Range::leftOpen(0, 89.9), kDeg});
     const BodyBox def{tc.length * 0.75, std::max(tc.hitch_offset, 0.25 * tc.length), 0.6, 0.5};
     tc.body = readBody(s, "body", def);
+    tc.marker = readMarker(s, "marker");
     s.rejectUnknown();
     c.trailers.push_back(tc);
   }

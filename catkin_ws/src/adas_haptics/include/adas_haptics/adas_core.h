@@ -61,7 +61,8 @@ enum class StopReason : std::uint8_t {  // values match AdasState.msg
   kWaitingPedalRelease = 7,
   kNoDirection = 8,
   kHitchStuck = 9,
-  kEnvelopeStop = 10,  ///< no admissible set-point: stopped before the predicted violation
+  kEnvelopeStop = 10,   ///< no admissible set-point: stopped before the predicted violation
+  kHitchDisagree = 11,  ///< a draw-wire reading and a confident camera reading disagree
 };
 const char* toString(StopReason r);
 
@@ -98,6 +99,14 @@ struct AdasParams {
   double slip_limit = 0.3;
   /// [s] odometry older than this is not used (the commanded twist through the motor model is).
   double odom_timeout = 0.1;
+  /// Cross-check of the draw-wire hitch angles against the camera's (setCameraHitchAngles): a
+  /// hitch whose draw-wire reading, taken at the camera frame's stamp, differs from a confident
+  /// camera reading by more than `hitch_disagree` for `hitch_disagree_time` stops the vehicle
+  /// (HITCH_DISAGREE) until they agree again. 0: no cross-check.
+  double hitch_disagree = 3.0 * M_PI / 180.0;  ///< [rad]
+  double hitch_disagree_time = 0.1;            ///< [s] of continued disagreement
+  double camera_min_confidence = 0.5;          ///< camera readings below it are not used
+  double camera_timeout = 0.3;  ///< [s] older camera readings are not used (no cross-check)
 };
 
 /// Checks every field; throws auriga_trailers::ConfigError naming the field, value and range.
@@ -160,6 +169,10 @@ class AdasTransform {
   void setControls(const ControlsSample& c) { controls_ = c; }
   /// `beta` has one entry per hitch; a different count is an out-of-range input.
   void setHitchAngles(double stamp, const std::vector<double>& beta);
+  /// The camera's hitch angles (one entry per hitch; NaN or confidence 0 where it has none) of
+  /// the image taken at `stamp` [s]. Optional: without them there is no cross-check.
+  void setCameraHitchAngles(double stamp, const std::vector<double>& beta,
+                            const std::vector<double>& confidence);
   /// The tractor's odometry (optional: the slip estimator uses it while fresh).
   void setOdometry(const OdometrySample& o) { odom_ = o; }
   /// The adapter counts the publishers on the command topic; more than one stops the vehicle.
@@ -188,6 +201,9 @@ class AdasTransform {
   StopReason checkInputs(double now, std::string* detail) const;
   /// Accumulates the predicted change of every hitch whose reading has not changed.
   void updateStuckCheck(double now);
+  /// The draw-wire reading of hitch i at time t, interpolated in the recent history (NaN when
+  /// t is outside it).
+  double drawWireAt(std::size_t i, double t) const;
   double saturationFactor(const Twist2D& t) const;
   /// Runs the envelope for this cycle; false when it cannot (no direction, invalid inputs).
   void runEnvelope(double g_request, bool inputs_ok);
@@ -214,6 +230,14 @@ class AdasTransform {
   std::vector<double> stuck_model_;  // [rad] reading + predicted change (scratch)
   std::vector<double> beta_dot_;     // [rad/s] scratch
   double stuck_last_time_ = -1.0;    // [s]
+  // Draw-wire history for the cross-check: a ring of (stamp, beta_1..beta_N).
+  static constexpr std::size_t kHistory = 64;
+  std::vector<double> hist_stamp_, hist_beta_;  // kHistory, kHistory * N
+  std::size_t hist_next_ = 0, hist_size_ = 0;
+  std::vector<double> disagree_since_;  // [s] camera stamp when hitch i began to disagree; -1
+  std::vector<double> disagree_wire_, disagree_camera_;  // [rad] values of the last comparison
+  std::vector<bool> disagree_found_;
+  double camera_stamp_ = -1.0;  // [s]
   bool second_publisher_ = false;
   std::string second_publisher_name_;
 

@@ -39,12 +39,26 @@ struct TractorConfig {
   BodyBox body{0.62, 0.62, 0.75, 0.84};
 };
 
+/// A square fiducial (ArUco, dictionary DICT_4X4_50) printed on a trailer's front, seen by the
+/// hitch camera of the unit in front of it (adas_haptics/camera_hitch.h). Optional: a trailer
+/// without `marker` in its YAML has no camera measurement of its front hitch.
+struct MarkerConfig {
+  bool present = false;  ///< false when the YAML has no `marker` section
+  int id = 0;            ///< ArUco id in DICT_4X4_50, 0..49
+  double size = 0.2;     ///< [m] side of the black square (the 6 x 6 cells, border included)
+  double x = 0.0;        ///< [m] centre in the trailer's frame (axle midpoint), positive ahead
+  double y = 0.0;        ///< [m] positive left
+  double z = 0.3;        ///< [m] above the ground
+  double yaw = 0.0;      ///< [rad] direction the printed side faces, about z (0: forwards, +x)
+};
+
 struct TrailerConfig {
   std::string name;
   double length = 0.0;        ///< [m] L_i: front hitch to this trailer's axle
   double hitch_offset = 0.0;  ///< [m] Lh_i: axle to the rear hitch; 0 = next trailer on-axle
   double hitch_limit = 0.0;   ///< [rad] beta_i_max, limit of the hitch in front of this trailer
   BodyBox body;               ///< defaults derived from length and hitch_offset when absent
+  MarkerConfig marker;        ///< fiducial on its front (optional)
 };
 
 /// Settings of the off-line transient refinement of the curvature limits (curvature_limits.h).

@@ -303,6 +303,52 @@ struct CameraRenderer::Scratch {
       for (int j = 0; j < 4; ++j) face[j] = corner[f[j]];
       solidFace(face.data(), 4, inside, bx.color);
     }
+    if (bx.decal) drawDecal(bx, *bx.decal);
+  }
+
+  /// The decal printed on box `bx`: skipped when its printed side faces away from the camera;
+  /// otherwise the quiet zone, the black grid, then each row's runs of white cells, shaded like a
+  /// face with the decal's normal.
+  void drawDecal(const Box& bx, const Decal& d) {
+    const int n = d.cells_per_side;
+    if (n < 1 || d.cells.size() != static_cast<std::size_t>(n) * n) return;
+    const double c = std::cos(bx.yaw), s = std::sin(bx.yaw);
+    const V3 centre(bx.x + c * d.x - s * d.y, bx.y + s * d.x + c * d.y, d.z);
+    const double a = bx.yaw + d.yaw;
+    const V3 normal(std::cos(a), std::sin(a), 0.0);
+    const V3 right(-std::sin(a), std::cos(a), 0.0);  // seen from the front, to the viewer's right
+    const V3 up(0.0, 0.0, 1.0);
+    if (!finite(centre)) return;
+    const V3 centre_c = r_cw * centre + t_cw;
+    const V3 normal_c = r_cw * normal;
+    if (normal_c.dot(centre_c) >= 0.0) return;  // printed side faces away
+    const double f = kAmbient + (1.0 - kAmbient) * std::max(0.0, normal_c.dot(sun_c));
+    const double lift = 1e-3;  // [m] in front of the face it is printed on
+    // Quad spanning [u0, u1] x [v0, v1] of the decal's plane (u right, v up, from the centre).
+    auto quad = [&](double u0, double u1, double v0, double v1, const Rgb& col) {
+      const V3 o = centre + lift * normal;
+      face[0] = o + u0 * right + v1 * up;
+      face[1] = o + u1 * right + v1 * up;
+      face[2] = o + u1 * right + v0 * up;
+      face[3] = o + u0 * right + v0 * up;
+      fillWorld(face.data(), 4, shaded(col, f), true);
+    };
+    const double h = 0.5 * d.size, m = d.margin, cell = d.size / n;
+    if (m > 0.0) quad(-h - m, h + m, -h - m, h + m, d.white);
+    quad(-h, h, -h, h, d.black);
+    for (int r = 0; r < n; ++r) {
+      const double v1 = h - r * cell, v0 = v1 - cell;
+      for (int k = 0; k < n;) {
+        if (d.cells[r * n + k] == 0) {
+          ++k;
+          continue;
+        }
+        int e = k;
+        while (e < n && d.cells[r * n + e] != 0) ++e;
+        quad(-h + k * cell, -h + e * cell, v0, v1, d.white);
+        k = e;
+      }
+    }
   }
 
   /// Frustum of revolution (cone band) between heights z0 and z1, radii r0 and r1 (r1 may be 0).

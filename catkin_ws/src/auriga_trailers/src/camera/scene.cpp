@@ -13,6 +13,19 @@ using detail::requireFinite;
 using detail::requireNonNegative;
 using detail::requirePositive;
 
+void validateDecal(const Decal& d, const std::string& n) {
+  if (d.cells_per_side < 1) fail(n + ".cells_per_side", d.cells_per_side, ">= 1");
+  const double want = static_cast<double>(d.cells_per_side) * d.cells_per_side;
+  if (static_cast<double>(d.cells.size()) != want)
+    fail(n + ".cells size", static_cast<double>(d.cells.size()), "cells_per_side^2");
+  requirePositive(n + ".size", d.size);
+  requireNonNegative(n + ".margin", d.margin);
+  requireFinite(n + ".x", d.x);
+  requireFinite(n + ".y", d.y);
+  requireFinite(n + ".z", d.z);
+  requireFinite(n + ".yaw", d.yaw);
+}
+
 void validateScene(const Scene& scene) {
   for (std::size_t i = 0; i < scene.zones.size(); ++i) {
     const auto& z = scene.zones[i];
@@ -75,11 +88,23 @@ void validateScene(const Scene& scene) {
     requirePositive(n + ".width", b.width);
     requirePositive(n + ".height", b.height);
     requireNonNegative(n + ".base", b.base);
+    if (b.decal) validateDecal(*b.decal, n + ".decal");
   }
 }
 
 std::vector<Box> vehicleBoxes(const VehicleConfig& config, const std::vector<Pose2D>& unit_poses,
                               Rgb tractor, Rgb trailer) {
+  return vehicleBoxes(config, unit_poses, {}, tractor, trailer);
+}
+
+std::vector<Box> vehicleBoxes(const VehicleConfig& config, const std::vector<Pose2D>& unit_poses,
+                              const std::vector<std::shared_ptr<const Decal>>& decals) {
+  return vehicleBoxes(config, unit_poses, decals, {200, 60, 40}, {70, 110, 170});
+}
+
+std::vector<Box> vehicleBoxes(const VehicleConfig& config, const std::vector<Pose2D>& unit_poses,
+                              const std::vector<std::shared_ptr<const Decal>>& decals, Rgb tractor,
+                              Rgb trailer) {
   if (unit_poses.size() != config.numTrailers() + 1)
     fail("unit_poses size", static_cast<double>(unit_poses.size()),
          std::to_string(config.numTrailers() + 1) + " (tractor + trailers)");
@@ -99,6 +124,7 @@ std::vector<Box> vehicleBoxes(const VehicleConfig& config, const std::vector<Pos
     b.base = u == 0 ? 0.0 : std::min(0.2, 0.3 * body.height);
     b.height = body.height - b.base;
     b.color = u == 0 ? tractor : trailer;
+    if (u < decals.size()) b.decal = decals[u];
     if (b.height <= 0.0 || b.front + b.rear <= 0.0 || b.width <= 0.0) continue;
     boxes.push_back(b);
     if (u == 0) continue;

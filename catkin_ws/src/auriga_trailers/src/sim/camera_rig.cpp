@@ -28,10 +28,47 @@ camera::PtzState CameraRig::ptz(int c) const {
 const cv::Mat& CameraRig::render(int c, const VehicleConfig& vehicle,
                                  const std::vector<Pose2D>& poses, camera::Intrinsics* k) {
   const camera::PtzState s = ptz(c);
-  const auto boxes = camera::vehicleBoxes(vehicle, poses);
+  if (decals_.size() != vehicle.numTrailers() + 1) decals_ = camera::vehicleDecals(vehicle);
+  const auto boxes = camera::vehicleBoxes(vehicle, poses, decals_);
   renderers_[c].render(scene_, boxes, poses[unitOf(c, poses.size())], s, images_[c]);
   if (k) *k = camera::intrinsicsFor(renderers_[c].params(), s.zoom);
   return images_[c];
+}
+
+HitchCameras::HitchCameras(const camera::Scene& scene, const HitchCameraParams& params,
+                           const VehicleConfig& vehicle)
+    : scene_(scene), decals_(camera::vehicleDecals(vehicle)) {
+  for (std::size_t k = 1; k <= vehicle.numTrailers(); ++k)
+    renderers_.emplace_back(rendererParams(params, vehicle, k));
+  images_.resize(renderers_.size());
+}
+
+std::string HitchCameras::name(std::size_t k) { return "hitch_camera_" + std::to_string(k); }
+
+camera::CameraParams HitchCameras::rendererParams(const HitchCameraParams& params,
+                                                  const VehicleConfig& vehicle, std::size_t k) {
+  const HitchCameraMount& m = params.mount(k);
+  camera::CameraParams p;
+  p.width = params.width;
+  p.height = params.height;
+  p.hfov = params.hfov;
+  p.near_clip = 0.02;
+  p.far_clip = 60.0;
+  p.mount.x = -vehicle.hitchOffset(k - 1) + m.ahead;
+  p.mount.y = m.y;
+  p.mount.z = m.z;
+  p.mount.yaw = M_PI;
+  p.mount.pitch = m.pitch;
+  return p;
+}
+
+const cv::Mat& HitchCameras::render(std::size_t k, const VehicleConfig& vehicle,
+                                    const std::vector<Pose2D>& poses, camera::Intrinsics* intr) {
+  camera::CameraRenderer& r = renderers_.at(k - 1);
+  const auto boxes = camera::vehicleBoxes(vehicle, poses, decals_);
+  r.render(scene_, boxes, poses[k - 1], camera::PtzState{}, images_[k - 1]);
+  if (intr) *intr = camera::intrinsicsFor(r.params(), 1.0);
+  return images_[k - 1];
 }
 
 }  // namespace sim

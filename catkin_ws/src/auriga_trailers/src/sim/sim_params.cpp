@@ -82,6 +82,27 @@ void readCamera(YamlSection& top, const std::string& k, CameraParams& c) {
   s.rejectUnknown();
 }
 
+void readHitchMount(YamlSection& parent, const std::string& k, HitchCameraMount& m) {
+  YamlSection s = parent.section(k);
+  m.ahead = s.number("ahead", m.ahead, {"m (ahead of the hitch point)", Range::closed(-5, 20)});
+  m.y = s.number("y", m.y, {"m", Range::closed(-5, 5)});
+  m.z = s.number("z", m.z, {"m", Range::leftOpen(0, 10)});
+  m.pitch = s.number("pitch", m.pitch, degrees(-90, 90));
+  s.rejectUnknown();
+}
+
+void readHitchCameras(YamlSection& top, HitchCameraParams& c) {
+  YamlSection s = top.section("hitch_cameras");
+  c.enabled = s.flag("enabled", c.enabled);
+  c.rate = s.number("rate", c.rate, {"Hz", Range::leftOpen(0, 60)});
+  c.width = static_cast<int>(s.integer("width", c.width, 16, 4096));
+  c.height = static_cast<int>(s.integer("height", c.height, 16, 4096));
+  c.hfov = s.number("hfov", c.hfov, degrees(1, 170));
+  readHitchMount(s, "tractor", c.tractor);
+  readHitchMount(s, "trailer", c.trailer);
+  s.rejectUnknown();
+}
+
 // Allowed ranges of the perturbation fields (YAML units).
 constexpr double kScaleLo = 0.5, kScaleHi = 2.0;     // length / hitch-offset factors
 constexpr double kOffsetLo = -1.0, kOffsetHi = 1.0;  // [m]
@@ -345,6 +366,8 @@ void validateSimParams(const SimParams& p, const VehicleConfig& v, const std::st
   if (!(l.mount_height > 0 && l.mount_height <= 5))
     fail("laser.mount_height", l.mount_height, "allowed (0, 5] m");
 
+  if (!(1.0 / p.hitch_cameras.rate >= s.step))
+    fail("hitch_cameras.rate", p.hitch_cameras.rate, "its period must be >= the step");
   for (const auto* cam : {&p.front_camera, &p.rear_camera}) {
     const std::string n = cam == &p.front_camera ? "front_camera" : "rear_camera";
     if (!(cam->tilt_min <= cam->tilt && cam->tilt <= cam->tilt_max))
@@ -440,6 +463,7 @@ SimParams parseSimParams(const std::string& text, const VehicleConfig& v,
   }
   readCamera(top, "front_camera", p.front_camera);
   readCamera(top, "rear_camera", p.rear_camera);
+  readHitchCameras(top, p.hitch_cameras);
   {
     YamlSection s = top.section("faults");
     auto& f = p.faults;

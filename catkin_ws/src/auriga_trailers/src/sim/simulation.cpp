@@ -55,6 +55,7 @@ Simulation::Simulation(const VehicleConfig& believed, const VehicleConfig& plant
       gt_s_(params.simulation.ground_truth_period),
       front_s_(1.0 / params.front_camera.rate),
       rear_s_(1.0 / params.rear_camera.rate),
+      hitch_cam_s_(1.0 / params.hitch_cameras.rate),
       drop_rng_(stream(params.simulation.seed, 4)) {
   plant_.reset(world_.start, params.simulation.initial_hitch_angles);
   // Readings at t = 0 so that every accessor is valid before the first step.
@@ -129,6 +130,8 @@ const StepEvents& Simulation::step() {
     events_.front_camera = cameras && kept(f.dropout_camera);
   if (params_.rear_camera.enabled && rear_s_.due(t))
     events_.rear_camera = cameras && kept(f.dropout_camera);
+  if (params_.hitch_cameras.enabled && hitch_cam_s_.due(t))
+    events_.hitch_cameras = cameras && kept(f.dropout_camera);
   return events_;
 }
 

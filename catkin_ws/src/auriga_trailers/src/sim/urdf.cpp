@@ -90,6 +90,23 @@ std::string makeUrdf(const VehicleConfig& v, const SimParams& p) {
              xyz(v.tractor.body.front + p.laser.mount_forward, 0, p.laser.mount_height), "0 0 0");
   camera(o, "front_camera", "base_link", p.front_camera);
   camera(o, "rear_camera", "trailer_" + std::to_string(v.numTrailers()), p.rear_camera);
+  if (p.hitch_cameras.enabled) {
+    for (std::size_t k = 1; k <= v.numTrailers(); ++k) {
+      // Same pose as the renderer's (HitchCameras::rendererParams): yaw pi, then pitch down.
+      const HitchCameraMount& m = p.hitch_cameras.mount(k);
+      const std::string n = "hitch_camera_" + std::to_string(k);
+      const std::string parent_link = k == 1 ? "base_link" : "trailer_" + std::to_string(k - 1);
+      o << "  <link name=\"" << n
+        << "_link\">\n    <visual>\n      <geometry><box size=\"0.05 "
+           "0.06 0.05\"/></geometry>\n      <material name=\"black\"/>\n    </visual>\n"
+           "  </link>\n  <link name=\""
+        << n << "_optical\"/>\n";
+      fixedJoint(o, n + "_joint", parent_link, n + "_link",
+                 xyz(-v.hitchOffset(k - 1) + m.ahead, m.y, m.z), xyz(0, m.pitch, M_PI));
+      fixedJoint(o, n + "_optical_joint", n + "_link", n + "_optical", xyz(0, 0, 0),
+                 xyz(-M_PI / 2, 0, -M_PI / 2));
+    }
+  }
   o << "</robot>\n";
   return o.str();
 }

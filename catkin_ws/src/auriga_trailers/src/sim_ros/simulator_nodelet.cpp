@@ -45,8 +45,10 @@
 //   lockstep's other topics (any type).
 // Publishes: /clock, /odom + TF odom->base_link, /hitch_angles, /scan, /ground_truth/<unit>,
 //   /ground_truth/path (tractor trail, 1 Hz), /world_markers (latched), static TF world->map, PTZ
-//   joint TF, camera images + camera_info, /diagnostics (status "<node>: simulator", once a
-//   second of wall time).
+//   joint TF, camera images + camera_info (front_camera, rear_camera, and hitch_camera_1..N:
+//   /hitch_camera_k/image_raw bgr8 + camera_info at hitch_cameras.rate, frame
+//   hitch_camera_k_optical from the URDF, each rendered only while subscribed), /diagnostics
+//   (status "<node>: simulator", once a second of wall time).
 // Threads: the simulation thread owns the Simulation and the publishers of its outputs; ROS
 //   callbacks only record arrivals (SharedLockstep), the latest command (mutex_) and PTZ
 //   requests (CameraRig); the diagnostics timer reads the health snapshot (SimulatorDiagnostics)
@@ -112,6 +114,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
       sim_ = std::make_unique<sim::Simulation>(setup.believed, setup.vehicle, setup.world,
                                                setup.params);
       cameras_ = std::make_unique<sim::CameraRig>(setup.world, setup.params);
+      if (setup.params.hitch_cameras.enabled)
+        hitch_cams_ = std::make_unique<sim::HitchCameras>(
+            cameras_->scene(), setup.params.hitch_cameras, sim_->vehicle());
       const auto& q = setup.params.simulation;
       NODELET_INFO_STREAM("simulator: vehicle '"
                           << setup.vehicle.name << "' ("
@@ -161,6 +166,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     image_transport::ImageTransport it(nh);
     for (int c = 0; c < sim::CameraRig::kCount; ++c)
       camera_pubs_[c] = it.advertiseCamera(sim::CameraRig::name(c) + "/image_raw", 24);
+    for (std::size_t k = 1; hitch_cams_ && k <= hitch_cams_->count(); ++k)
+      hitch_cam_pubs_.push_back(it.advertiseCamera(sim::HitchCameras::name(k) + "/image_raw", 30));
   }
 
   void subscribe(ros::NodeHandle& nh) {
@@ -202,6 +209,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
       published.insert(pub->getTopic());
     for (const auto& pub : gt_pubs_) published.insert(pub.getTopic());
     for (const auto& pub : camera_pubs_) published.insert({pub.getTopic(), pub.getInfoTopic()});
+    for (const auto& pub : hitch_cam_pubs_) published.insert({pub.getTopic(), pub.getInfoTopic()});
     for (const auto& topic : params_.wait_for_subscribers) {
       if (!published.count(topic)) {
         NODELET_FATAL_STREAM("simulator refused to start: '"
@@ -320,6 +328,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
     if (e.front_camera) publishCamera(sim::CameraRig::kFront, stamp);
     if (e.rear_camera) publishCamera(sim::CameraRig::kRear, stamp);
+    if (e.hitch_cameras)
+      for (std::size_t k = 1; k <= hitch_cam_pubs_.size(); ++k) publishHitchCamera(k, stamp);
   }
 
   /// `duration` reached. Standalone (simulator_node passes --standalone): the process ends, and a
@@ -364,6 +374,22 @@ class SimulatorNodelet : public nodelet::Nodelet {
     const cv::Mat& image = cameras_->render(c, sim_->vehicle(), sim_->plant().poses(), &k);
     const auto img = sim_ros::toImage(image, stamp, sim::CameraRig::name(c) + "_optical");
     pub.publish(img, sim_ros::toCameraInfo(k, img->header));
+    ++frames_rendered_;
+    stats_.add(pub.getTopic());
+    stats_.add(pub.getInfoTopic());
+  }
+
+  /// Renders hitch camera k only for someone watching.
+  void publishHitchCamera(std::size_t k, const ros::Time& stamp) {
+    auto& pub = hitch_cam_pubs_[k - 1];
+    if (pub.getNumSubscribers() == 0) {
+      ++frames_unwatched_;
+      return;
+    }
+    camera::Intrinsics intr;
+    const cv::Mat& image = hitch_cams_->render(k, sim_->vehicle(), sim_->plant().poses(), &intr);
+    const auto img = sim_ros::toImage(image, stamp, sim::HitchCameras::name(k) + "_optical");
+    pub.publish(img, sim_ros::toCameraInfo(intr, img->header));
     ++frames_rendered_;
     stats_.add(pub.getTopic());
     stats_.add(pub.getInfoTopic());
@@ -425,16 +451,19 @@ class SimulatorNodelet : public nodelet::Nodelet {
       h.subscribers[pub->getTopic()] = pub->getNumSubscribers();
     for (const auto& pub : gt_pubs_) h.subscribers[pub.getTopic()] = pub.getNumSubscribers();
     for (const auto& pub : camera_pubs_) h.subscribers[pub.getTopic()] = pub.getNumSubscribers();
+    for (const auto& pub : hitch_cam_pubs_) h.subscribers[pub.getTopic()] = pub.getNumSubscribers();
   }
 
   sim_ros::SimulatorRosParams params_;
   std::unique_ptr<sim::Simulation> sim_;
   std::unique_ptr<sim::CameraRig> cameras_;
+  std::unique_ptr<sim::HitchCameras> hitch_cams_;  // null when hitch_cameras.enabled is false
   std::unique_ptr<sim::SharedLockstep> lockstep_;  // null when ~cmd_sync is 0
   ros::Publisher clock_pub_, odom_pub_, hitch_pub_, scan_pub_, markers_pub_, path_pub_;
   ros::Publisher tf_pub_;  // /tf, counted (tf2_ros::TransformBroadcaster does not say)
   std::vector<ros::Publisher> gt_pubs_;
   image_transport::CameraPublisher camera_pubs_[sim::CameraRig::kCount];
+  std::vector<image_transport::CameraPublisher> hitch_cam_pubs_;  // hitch_camera_1.. N
   tf2_ros::StaticTransformBroadcaster static_tf_;
   sim_ros::PathTrail path_;
   ros::Subscriber cmd_sub_, ptz_subs_[sim::CameraRig::kCount];

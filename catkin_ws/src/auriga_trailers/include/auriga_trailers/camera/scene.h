@@ -5,6 +5,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,6 +58,21 @@ struct Tree {
   Rgb crown_color{50, 110, 45};
 };
 
+/// A flat printed pattern on a face of a box (a fiducial marker): a grid of square black and
+/// white cells inside a white quiet zone, drawn right after the box's faces (so never hidden by
+/// the box it is printed on) and only when its printed side faces the camera.
+/// Frame: the box's frame (its reference point on the ground, x along the box's yaw, z up).
+struct Decal {
+  int cells_per_side = 0;            ///< n: the grid is n x n cells
+  std::vector<std::uint8_t> cells;   ///< n * n, row-major, row 0 at the top; 0 black, else white
+  double size = 0.2;                 ///< [m] side of the grid, > 0
+  double margin = 0.0;               ///< [m] white quiet zone around the grid, >= 0
+  double x = 0.0, y = 0.0, z = 0.5;  ///< [m] centre of the grid in the box's frame
+  double yaw = 0.0;  ///< [rad] direction the printed side faces, about z (0: along the box's x)
+  Rgb black{20, 20, 20};
+  Rgb white{235, 235, 235};
+};
+
 /// Oriented box standing on (or above) the ground: vehicle bodies, crates.
 /// Same convention as the vehicle YAML's `body`: extents measured from a reference point
 /// (a unit's axle midpoint), `front` ahead of it and `rear` behind it along the box's x axis.
@@ -68,6 +85,7 @@ struct Box {
   double height = 1.0;      ///< [m] > 0
   double base = 0.0;        ///< [m] height of the bottom face above the ground (>= 0)
   Rgb color{60, 90, 160};
+  std::shared_ptr<const Decal> decal;  ///< printed on it (optional; shared, never modified)
 };
 
 struct Scene {
@@ -82,6 +100,10 @@ struct Scene {
   std::vector<Box> boxes;  ///< static boxes; vehicle bodies are passed to render() separately
 };
 
+/// Checks a decal: n >= 1, n * n cells, size > 0, margin >= 0, finite pose. Throws CameraError
+/// naming `name`'s field.
+void validateDecal(const Decal& decal, const std::string& name = "decal");
+
 /// Checks every item (finite numbers, positive sizes, enough vertices). Throws CameraError naming
 /// the item, e.g. "cones[3].height = -0.5: must be > 0".
 void validateScene(const Scene& scene);
@@ -91,6 +113,22 @@ void validateScene(const Scene& scene);
 /// unit 0, `trailer` for the others.
 std::vector<Box> vehicleBoxes(const VehicleConfig& config, const std::vector<Pose2D>& unit_poses,
                               Rgb tractor = {200, 60, 40}, Rgb trailer = {70, 110, 170});
+
+/// The same boxes with unit u's body carrying `decals[u]` (may be null; `decals` may be shorter
+/// than the unit count).
+std::vector<Box> vehicleBoxes(const VehicleConfig& config, const std::vector<Pose2D>& unit_poses,
+                              const std::vector<std::shared_ptr<const Decal>>& decals);
+std::vector<Box> vehicleBoxes(const VehicleConfig& config, const std::vector<Pose2D>& unit_poses,
+                              const std::vector<std::shared_ptr<const Decal>>& decals, Rgb tractor,
+                              Rgb trailer);
+
+/// The decal of a trailer's fiducial (MarkerConfig, ArUco DICT_4X4_50 drawn by OpenCV): 6 x 6
+/// cells (4 x 4 bits and a black border), a white quiet zone of one cell, placed as the config
+/// says in the trailer's frame. Throws CameraError when the marker is absent or its id invalid.
+std::shared_ptr<const Decal> markerDecal(const MarkerConfig& marker);
+
+/// The decals of every unit of a vehicle: null for the tractor and for trailers without marker.
+std::vector<std::shared_ptr<const Decal>> vehicleDecals(const VehicleConfig& config);
 
 }  // namespace camera
 }  // namespace auriga_trailers

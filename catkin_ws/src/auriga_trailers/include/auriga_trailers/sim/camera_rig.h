@@ -45,10 +45,38 @@ class CameraRig {
 
  private:
   camera::Scene scene_;
+  std::vector<std::shared_ptr<const camera::Decal>> decals_;  // the vehicle's markers, on demand
   std::array<camera::CameraRenderer, kCount> renderers_;
   std::array<cv::Mat, kCount> images_;
   mutable std::mutex mutex_;  // guards ptz_
   std::array<camera::PtzState, kCount> ptz_;
+};
+
+/// The fixed hitch cameras (sim_params.h HitchCameraParams): camera k = 1..N on unit k-1 looking at
+/// trailer k's front. ROS-free; rendered by the stepping thread only.
+class HitchCameras {
+ public:
+  /// Throws camera::CameraError on invalid camera parameters.
+  HitchCameras(const camera::Scene& scene, const HitchCameraParams& params,
+               const VehicleConfig& vehicle);
+
+  std::size_t count() const { return renderers_.size(); }
+  /// "hitch_camera_k" (k = 1..count()): the prefix of its topics and frames.
+  static std::string name(std::size_t k);
+  /// The renderer's parameters of camera k: mount in the frame of unit k-1.
+  static camera::CameraParams rendererParams(const HitchCameraParams& params,
+                                             const VehicleConfig& vehicle, std::size_t k);
+  const camera::CameraParams& params(std::size_t k) const { return renderers_[k - 1].params(); }
+
+  /// Renders camera k for the unit poses (world frame); valid until camera k renders again.
+  const cv::Mat& render(std::size_t k, const VehicleConfig& vehicle,
+                        const std::vector<Pose2D>& poses, camera::Intrinsics* intrinsics = nullptr);
+
+ private:
+  const camera::Scene& scene_;
+  std::vector<camera::CameraRenderer> renderers_;
+  std::vector<cv::Mat> images_;
+  std::vector<std::shared_ptr<const camera::Decal>> decals_;
 };
 
 }  // namespace sim

@@ -92,6 +92,28 @@ struct CameraParams {
   double rate = 12.0;                      ///< [Hz] 10-15 Hz like the IP cameras
 };
 
+/// Mount of a hitch camera on the unit in front of the hitch, relative to that hitch point.
+struct HitchCameraMount {
+  double ahead = 0.35;                ///< [m] ahead of the hitch point, along the carrying unit's x
+  double y = 0.0;                     ///< [m] left of the unit's centre line
+  double z = 0.55;                    ///< [m] above the ground
+  double pitch = 0.4363323129985824;  ///< [rad] down from the horizontal (25 deg)
+};
+
+/// The hitch cameras (section `hitch_cameras`): camera k (1..N, topics hitch_camera_k/...) is fixed
+/// on unit k-1 (the tractor for k = 1) looking backwards at trailer k's front and its marker (the
+/// vehicle file's trailers[k-1].marker). Same renderer and camera model as the PTZ cameras, fixed
+/// head, rendered only while someone subscribes.
+struct HitchCameraParams {
+  bool enabled = true;
+  double rate = 15.0;                ///< [Hz]
+  int width = 640, height = 480;     ///< [px]
+  double hfov = 1.7453292519943295;  ///< [rad] horizontal field of view (100 deg)
+  HitchCameraMount tractor;          ///< camera of hitch 1, on the tractor
+  HitchCameraMount trailer{0.30, 0.0, 0.62, 0.3490658503988659};  ///< hitches 2..N, on trailers
+  const HitchCameraMount& mount(std::size_t hitch) const { return hitch == 1 ? tractor : trailer; }
+};
+
 enum class HitchFaultMode { kStuck, kNan, kOutOfRange };
 
 /// A hitch sensor that fails from `start` on: stuck at its last value, NaN, or reading `value`
@@ -171,6 +193,7 @@ struct SimParams {
   LaserParams laser;
   CameraParams front_camera;
   CameraParams rear_camera;
+  HitchCameraParams hitch_cameras;
   FaultParams faults;
   PlantParams plant;
 };

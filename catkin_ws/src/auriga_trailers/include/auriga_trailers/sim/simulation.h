@@ -45,6 +45,7 @@ struct StepEvents {
   bool ground_truth = false;
   bool front_camera = false;  ///< time to render and publish a frame (renderer lives outside)
   bool rear_camera = false;
+  bool hitch_cameras = false;  ///< time for a frame of every hitch camera
 };
 
 class Simulation {
@@ -102,7 +103,7 @@ class Simulation {
   OdometrySensor odom_;
   HitchSensors hitch_;
   Lms200 laser_;
-  Schedule clock_s_, odom_s_, hitch_s_, scan_s_, gt_s_, front_s_, rear_s_;
+  Schedule clock_s_, odom_s_, hitch_s_, scan_s_, gt_s_, front_s_, rear_s_, hitch_cam_s_;
   std::mt19937_64 drop_rng_;
   std::uniform_real_distribution<double> u_{0.0, 1.0};
   Twist2D command_;

@@ -9,6 +9,8 @@
 //     -> front_camera_tilt (revolute y, down positive) -> front_camera_link
 //     -> front_camera_optical (fixed, z forward, x right, y down)
 //   trailer_N -> rear_camera_mount -> ... -> rear_camera_optical (same structure)
+//   base_link (k = 1) or trailer_{k-1} -> hitch_camera_k_link (fixed: looking back, pitched down)
+//     -> hitch_camera_k_optical (fixed, z forward, x right, y down)
 // The PTZ joints are published as TF by the simulator (they are not hitch angles).
 #pragma once
 
