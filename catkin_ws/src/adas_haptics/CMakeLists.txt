@@ -54,8 +54,10 @@ add_library(adas_haptics_nodelets
   src/nodelets/image_compressor_nodelet.cpp
   src/nodelets/image_decompressor_nodelet.cpp
   src/nodelets/latency_probe_nodelet.cpp
+  src/nodelets/camera_hitch_nodelet.cpp
 )
-target_link_libraries(adas_haptics_nodelets adas_haptics_core adas_haptics_diagnostics ${catkin_LIBRARIES}
+target_link_libraries(adas_haptics_nodelets adas_haptics_core adas_haptics_diagnostics
+  adas_haptics_camera_hitch ${catkin_LIBRARIES}
   ${OpenCV_LIBS})
 add_dependencies(adas_haptics_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 

@@ -2,6 +2,9 @@
   <class name="adas_haptics/AdasTransform" type="adas_haptics::AdasTransformNodelet" base_class_type="nodelet::Nodelet">
     <description>Driver controls + hitch angles -> /cmd_vel: curvature limits, virtual tractor, safety stops.</description>
   </class>
+  <class name="adas_haptics/CameraHitch" type="adas_haptics::CameraHitchNodelet" base_class_type="nodelet::Nodelet">
+    <description>Hitch angles from the hitch cameras' images (ArUco marker on each trailer) -> camera_hitch/hitch_angles, confidence in effort.</description>
+  </class>
   <class name="adas_haptics/HapticWheel" type="adas_haptics::HapticWheelNodelet" base_class_type="nodelet::Nodelet">
     <description>Haptic steering wheel: simulated (1 kHz dynamics) or Linux evdev force feedback.</description>
   </class>

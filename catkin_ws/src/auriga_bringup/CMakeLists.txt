@@ -88,6 +88,9 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_constant_reverse ${catkin_EXPORTED_TARGETS})
   add_rostest(test/sim_constant_reverse_off_on.test DEPENDENCIES test_constant_reverse)
   add_rostest(test/bad_config.test)
+  # hitch angles from the hitch cameras vs the true angles; a stuck draw-wire sensor found by the
+  # ADAS's camera cross-check
+  add_rostest(test/camera_hitch.test)
   # the controls say 70 deg on a 60 deg force-feedback bound (a driver leaning on it): the
   # vehicle keeps moving at g_m; past the wheel's range it stops
   add_rostest_gtest(test_wheel_past_bound test/wheel_past_bound.test test/test_wheel_past_bound.cpp)

@@ -284,6 +284,10 @@ double AdasTransform::drawWireAt(std::size_t i, double t) const {
 void AdasTransform::setCameraHitchAngles(double stamp, const std::vector<double>& beta,
                                          const std::vector<double>& confidence) {
   if (params_.hitch_disagree <= 0) return;
+  // An image older than camera_timeout behind the newest draw-wire reading is not compared.
+  if (hist_size_ == 0 ||
+      hist_stamp_[(hist_next_ + kHistory - 1) % kHistory] - stamp > params_.camera_timeout)
+    return;
   camera_stamp_ = stamp;
   for (std::size_t i = 0; i < beta_.size(); ++i) {
     const bool usable = i < beta.size() && i < confidence.size() && std::isfinite(beta[i]) &&

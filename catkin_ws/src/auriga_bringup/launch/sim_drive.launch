@@ -38,6 +38,8 @@
   <arg name="lead_topic" default="$(eval 'ground_truth/trailer_' + str(trailers) if direction == 'reverse' else 'ground_truth/base_link')" doc="the leading unit as the driver sees it (default: the last trailer in reverse)"/>
   <arg name="driver_file" default="$(find auriga_bringup)/config/adas/driver.yaml" doc="simulated driver's parameters"/>
   <arg name="plant_vehicle_file" value="$(eval plant_vehicle if '/' in plant_vehicle else find('auriga_bringup') + '/config/vehicles/' + plant_vehicle + '.yaml')"/>
+  <arg name="camera_hitch" default="false"
+       doc="true: hitch angles from the hitch cameras too (adas_haptics/CameraHitch: /hitch_camera_k/image_raw -> /camera_hitch/hitch_angles), cross-checked by the ADAS against the draw-wire sensors (HITCH_DISAGREE); the simulator renders the hitch cameras only then"/>
 
   <node pkg="nodelet" type="nodelet" name="sim_manager" args="manager" output="screen" required="true">
     <param name="num_worker_threads" value="4"/>
@@ -60,6 +62,11 @@
     <arg name="map_odom" value="$(arg map_odom)"/>
     <arg name="start" value="$(arg start)"/>
   </include>
+
+  <node if="$(arg camera_hitch)" pkg="nodelet" type="nodelet" name="camera_hitch"
+        args="load adas_haptics/CameraHitch sim_manager --no-bond" output="screen" required="true">
+    <param name="vehicle_file" value="$(eval vehicle if '/' in vehicle else find('auriga_bringup') + '/config/vehicles/' + vehicle + '.yaml')"/>
+  </node>
 
   <include file="$(find auriga_bringup)/launch/vehicle.launch">
     <arg name="vehicle" value="$(arg vehicle)"/>

@@ -2,7 +2,9 @@
 //
 // Subscribes  wheel/controls (adas_haptics/DriverControls), hitch_angles (sensor_msgs/JointState),
 //             cmd_vel (to detect a second publisher), odom (nav_msgs/Odometry: the track
-//             encoders' twist, for the slip compensation; optional)
+//             encoders' twist, for the slip compensation; optional), camera_hitch/hitch_angles
+//             (sensor_msgs/JointState from adas_haptics/CameraHitch: position = angle, effort =
+//             confidence, the image's stamp; optional: the draw-wire cross-check, HITCH_DISAGREE)
 // Publishes   cmd_vel (geometry_msgs/Twist) every control period, adas/state (AdasState),
 //             adas/wheel_bounds (WheelBounds, every control period: the end stops the wheel must
 //             render, the safety envelope's admissible interval), adas/wheel_limit
@@ -73,6 +75,9 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &AdasTransformNodelet::onCommandSeen, this);
     odom_sub_ = nh.subscribe("odom", 10, &AdasTransformNodelet::onOdom, this,
                              ros::TransportHints().tcpNoDelay());
+    camera_sub_ =
+        nh.subscribe("camera_hitch/hitch_angles", 10, &AdasTransformNodelet::onCameraHitch, this,
+                     ros::TransportHints().tcpNoDelay());
     state_.hitch_limits = adas_->hitchLimits();
     state_.wheel_limit = p.wheel_limit;
     state_.assist = p.assist;
@@ -124,6 +129,20 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     }
     if (found != hitch_names_.size()) beta_.resize(found);  // reported as a count mismatch
     adas_->setHitchAngles(sampleTime(m->header.stamp), beta_);
+  }
+
+  /// Camera readings by name (a message may carry only some hitches: the others have no opinion).
+  void onCameraHitch(const sensor_msgs::JointState::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cam_beta_.assign(hitch_names_.size(), std::numeric_limits<double>::quiet_NaN());
+    cam_conf_.assign(hitch_names_.size(), 0.0);
+    for (std::size_t i = 0; i < m->name.size() && i < m->position.size(); ++i)
+      for (std::size_t j = 0; j < hitch_names_.size(); ++j)
+        if (m->name[i] == hitch_names_[j]) {
+          cam_beta_[j] = m->position[i];
+          cam_conf_[j] = i < m->effort.size() ? m->effort[i] : 0.0;
+        }
+    adas_->setCameraHitchAngles(m->header.stamp.toSec(), cam_beta_, cam_conf_);
   }
 
   void onOdom(const nav_msgs::Odometry::ConstPtr& m) {
@@ -232,7 +251,8 @@ class AdasTransformNodelet : public nodelet::Nodelet {
   std::vector<std::string> hitch_names_;
   std::vector<double> beta_;
   ros::Publisher cmd_pub_, state_pub_, limit_pub_, bounds_pub_;
-  ros::Subscriber controls_sub_, hitch_sub_, cmd_sub_, odom_sub_;
+  ros::Subscriber controls_sub_, hitch_sub_, cmd_sub_, odom_sub_, camera_sub_;
+  std::vector<double> cam_beta_, cam_conf_;  // scratch of onCameraHitch
   WheelBounds bounds_;
   bool last_active_ = false, last_gain_limit_ = false;
   ros::Timer timer_;

@@ -1,0 +1,133 @@
+#!/usr/bin/python3
+"""Rostest node of camera_hitch.test: /camera_hitch/hitch_angles against the true hitch angles
+(from /ground_truth/<unit> headings: beta_i = theta_{i-1} - theta_i) before the fault (RMS, worst,
+latency = arrival - image stamp, simulated time), then the draw-wire sensor of hitch 2 stuck at
+fault_time: the ADAS must stop with HITCH_DISAGREE (11) within max_time_to_find of the stuck
+reading being disagree_deg off the truth."""
+import bisect
+import math
+import sys
+import unittest
+
+import rospy
+import rostest
+from adas_haptics.msg import AdasState
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import JointState
+
+HITCH_DISAGREE = 11
+
+
+def yaw(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def wrap(a):
+    return math.atan2(math.sin(a), math.cos(a))
+
+
+class CameraHitchTest(unittest.TestCase):
+    def test_camera_hitch(self):
+        fault_time = rospy.get_param("~fault_time")
+        observe = rospy.get_param("~observe")
+        units = ["base_link", "trailer_1", "trailer_2"]
+        truth = {u: ([], []) for u in units}  # stamps, headings
+        camera = []  # (stamp, arrival, name, angle, confidence)
+        states = []  # (time, reason, detail)
+        wire = []  # (stamp, beta_2) draw-wire
+
+        def gt(u):
+            def cb(m):
+                truth[u][0].append(m.header.stamp.to_sec())
+                truth[u][1].append(yaw(m.pose.pose.orientation))
+            return cb
+
+        subs = [rospy.Subscriber("/ground_truth/" + u, Odometry, gt(u), queue_size=500) for u in units]
+
+        def on_cam(m):
+            now = rospy.Time.now().to_sec()
+            for i, n in enumerate(m.name):
+                camera.append((m.header.stamp.to_sec(), now, n, m.position[i], m.effort[i]))
+
+        def on_state(m):
+            states.append((m.header.stamp.to_sec(), m.stop_reason, m.stop_detail))
+
+        def on_wire(m):
+            if len(m.position) >= 2:
+                wire.append((m.header.stamp.to_sec(), m.position[1]))
+
+        subs.append(rospy.Subscriber("/camera_hitch/hitch_angles", JointState, on_cam, queue_size=100))
+        subs.append(rospy.Subscriber("/adas/state", AdasState, on_state, queue_size=2000))
+        subs.append(rospy.Subscriber("/hitch_angles", JointState, on_wire, queue_size=2000))
+        end = fault_time + observe
+        wall_limit = rospy.Time.now()
+        while not rospy.is_shutdown() and (rospy.Time.now().to_sec() < end or not camera):
+            rospy.sleep(0.1)
+        self.assertTrue(camera, "no /camera_hitch/hitch_angles message")
+
+        def heading(u, t):
+            s, h = truth[u]
+            k = bisect.bisect_left(s, t)
+            if k >= len(s) or (k > 0 and abs(s[k - 1] - t) < abs(s[k] - t)):
+                k -= 1
+            return h[k] if abs(s[k] - t) <= 0.011 else None
+
+        def true_beta(i, t):
+            a, b = heading(units[i - 1], t), heading(units[i], t)
+            return None if a is None or b is None else wrap(a - b)
+
+        # Accuracy and latency over the whole run (the cameras are not affected by the fault).
+        for name in ("hitch_1", "hitch_2"):
+            i = int(name[-1])
+            errs, lat, frames, valid = [], [], 0, 0
+            for stamp, arrival, n, angle, conf in camera:
+                if n != name or stamp < 1.0:
+                    continue
+                frames += 1
+                if not (conf > 0 and math.isfinite(angle)):
+                    continue
+                valid += 1
+                b = true_beta(i, stamp)
+                if b is not None:
+                    errs.append(angle - b)
+                    lat.append(arrival - stamp)
+            self.assertGreater(frames, 0, name)
+            self.assertGreater(len(errs), 0.9 * frames, "%s: %d of %d frames with a reading" % (name, len(errs), frames))
+            rms = math.sqrt(sum(e * e for e in errs) / len(errs))
+            worst = max(abs(e) for e in errs)
+            lat.sort()
+            print("[camera_hitch] %s: %d frames, %d readings, RMS %.3f deg, worst %.3f deg, latency "
+                  "median %.3f s, max %.3f s (simulated time)" % (
+                      name, frames, valid, math.degrees(rms), math.degrees(worst),
+                      lat[len(lat) // 2], lat[-1]))
+            self.assertLess(math.degrees(rms), rospy.get_param("~max_rms_deg"), name)
+            self.assertLess(math.degrees(worst), rospy.get_param("~max_worst_deg"), name)
+
+        # No HITCH_DISAGREE before the fault; found soon after the stuck reading is off.
+        before = [s for s in states if s[0] < fault_time and s[1] == HITCH_DISAGREE]
+        self.assertFalse(before, "HITCH_DISAGREE before the fault: %s" % (before[:1],))
+        frozen = [w for w in wire if w[0] >= fault_time + 0.05]
+        self.assertTrue(frozen, "no draw-wire reading after the fault")
+        stuck_value = frozen[0][1]
+        exceeded = None
+        for t in truth["trailer_2"][0]:
+            if t < fault_time:
+                continue
+            b = true_beta(2, t)
+            if b is not None and abs(b - stuck_value) > math.radians(rospy.get_param("~disagree_deg")):
+                exceeded = t
+                break
+        self.assertIsNotNone(exceeded, "the true hitch 2 never left the stuck reading by the threshold")
+        found = [s for s in states if s[0] >= fault_time and s[1] == HITCH_DISAGREE]
+        self.assertTrue(found, "no HITCH_DISAGREE after the stuck hitch_2 (last state: %s)" % (states[-1:],))
+        print("[camera_hitch] stuck hitch_2 at %.2f s, %.1f deg off at %.2f s, HITCH_DISAGREE at "
+              "%.2f s (%.2f s later): %s" % (fault_time, rospy.get_param("~disagree_deg"), exceeded,
+                                             found[0][0], found[0][0] - exceeded, found[0][2]))
+        self.assertLess(found[0][0] - exceeded, rospy.get_param("~max_time_to_find"))
+        self.assertIn("hitch_2", found[0][2])
+        del subs, wall_limit
+
+
+if __name__ == "__main__":
+    rospy.init_node("camera_hitch_check")
+    rostest.rosrun("auriga_bringup", "camera_hitch_check", CameraHitchTest, sys.argv)
