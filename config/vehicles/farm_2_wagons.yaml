@@ -40,8 +40,9 @@ transient:
 
 envelope:
   margin: 2.0
-  allowance: 1.5
-  lock_slack: 3.0           # [deg] the Ackermann bound makes the train swing deeper before it unwinds
+  allowance: 0.5           # [deg] 4 m wagons turn a quarter as fast as the Auriga's trailers: less
+                            # of the loop's timing to absorb (not measured through the stack)
+  lock_slack: 2.5           # [deg] the Ackermann bound makes the train swing deeper before it unwinds
   recovery_depth: 0.5
   wheel_rate: 600.0
   horizon: 80.0             # [m] 4 m units settle over tens of metres
