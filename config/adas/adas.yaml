@@ -39,3 +39,13 @@ adas:
                                # found within 0.1 s + two camera frames + their latency. 0 deg = no cross-check
   camera_min_confidence: 0.5   # camera readings below this confidence are not used
   camera_timeout: 0.3          # [s] older camera readings are not used (no cross-check then)
+  hitch_disagree_action: stop  # stop | camera | draw_wire. stop: any disagreement, and any
+                               # draw-wire fault, stops the vehicle. camera: a draw-wire sensor
+                               # shown faulty (non-finite, beyond its range, stuck, or frozen while
+                               # the camera's reading moves more than hitch_disagree_deg) is
+                               # replaced by its camera while that is confident and fresh; a
+                               # disagreement with nothing against the draw-wire still stops (two
+                               # readings alone do not say which is wrong). draw_wire: such a
+                               # disagreement sets the camera aside until they agree again; a
+                               # draw-wire shown faulty still stops
+  degraded_speed_factor: 0.3   # while a source is set aside: this fraction of the pedal's speed

@@ -43,7 +43,8 @@ add_library(adas_haptics_camera_hitch src/camera_hitch.cpp)
 target_link_libraries(adas_haptics_camera_hitch auriga_trailers_core Eigen3::Eigen ${OpenCV_LIBS})
 
 # --- ROS adapter: the nodelets' /diagnostics statuses (diagnostic_updater) ---------------------------
-add_library(adas_haptics_diagnostics src/wheel_diagnostics.cpp src/adas_diagnostics.cpp)
+add_library(adas_haptics_diagnostics src/wheel_diagnostics.cpp src/adas_diagnostics.cpp
+  src/camera_hitch_diagnostics.cpp)
 target_link_libraries(adas_haptics_diagnostics adas_haptics_core ${catkin_LIBRARIES})
 
 # --- nodelets --------------------------------------------------------------------------------------
@@ -105,6 +106,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_adas_diagnostics adas_haptics_diagnostics adas_haptics_core)
   catkin_add_gtest(test_wheel_diagnostics test/test_wheel_diagnostics.cpp)
   target_link_libraries(test_wheel_diagnostics adas_haptics_diagnostics adas_haptics_core)
+  catkin_add_gtest(test_camera_hitch_diagnostics test/test_camera_hitch_diagnostics.cpp)
+  target_link_libraries(test_camera_hitch_diagnostics adas_haptics_diagnostics)
 
   catkin_add_gtest(test_driver_model test/test_driver_model.cpp)
   target_link_libraries(test_driver_model adas_haptics_core)

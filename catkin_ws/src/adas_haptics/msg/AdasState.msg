@@ -15,7 +15,14 @@ float64 g_s              # [1/m] curvature set-point of the leading unit applied
 float64 cmd_v            # [m/s] tractor speed sent on /cmd_vel
 float64 cmd_w            # [rad/s] tractor yaw rate sent on /cmd_vel
 float64 saturation       # [0..1] factor applied to keep every track within its speed
-float64[] hitch_angles   # [rad] measured beta_1..beta_N
+float64[] hitch_angles   # [rad] beta_1..beta_N in use (the draw-wire's; the camera's for a hitch
+                         # on the camera in degraded mode)
+string hitch_source      # where they come from: "draw_wire", "camera" (at least one hitch on its
+                         # camera, adas.hitch_disagree_action camera) or "none" (stopped for a
+                         # hitch-sensing fault: stale, non-finite, out of range, stuck, disagreeing)
+bool hitch_degraded      # one source set aside (adas.hitch_disagree_action): the speed is
+                         # adas.degraded_speed_factor of the pedal's
+string hitch_degraded_detail  # which hitch, which source set aside and why
 float64[] hitch_limits   # [rad]
 float64[] hitch_margins  # [rad] limit - |beta|
 bool stopped             # a safety stop is in force (zero speed)

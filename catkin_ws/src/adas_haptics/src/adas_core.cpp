@@ -64,6 +64,37 @@ const char* toString(StopReason r) {
   return "unknown";
 }
 
+const char* toString(DisagreeAction a) {
+  switch (a) {
+    case DisagreeAction::kStop:
+      return "stop";
+    case DisagreeAction::kCamera:
+      return "camera";
+    case DisagreeAction::kDrawWire:
+      return "draw_wire";
+  }
+  return "unknown";
+}
+
+DisagreeAction parseDisagreeAction(const std::string& name, const std::string& src) {
+  for (auto a : {DisagreeAction::kStop, DisagreeAction::kCamera, DisagreeAction::kDrawWire})
+    if (name == toString(a)) return a;
+  throw ConfigError(src + ": 'adas.hitch_disagree_action' = '" + name +
+                    "' is not one of: stop, camera, draw_wire");
+}
+
+const char* toString(HitchSource s) {
+  switch (s) {
+    case HitchSource::kDrawWire:
+      return "draw_wire";
+    case HitchSource::kCamera:
+      return "camera";
+    case HitchSource::kNone:
+      return "none";
+  }
+  return "unknown";
+}
+
 void validate(const AdasParams& p, const std::string& src) {
   require(p.control_period > 0 && p.control_period <= 0.1, src, "control_period", p.control_period,
           "(0, 0.1] s");
@@ -109,6 +140,12 @@ void validate(const AdasParams& p, const std::string& src) {
           p.camera_min_confidence, "(0, 1]");
   require(p.camera_timeout > 0 && p.camera_timeout <= 2, src, "camera_timeout", p.camera_timeout,
           "(0, 2] s");
+  require(p.degraded_speed_factor > 0 && p.degraded_speed_factor <= 1, src, "degraded_speed_factor",
+          p.degraded_speed_factor, "(0, 1]");
+  if (p.hitch_disagree_action != DisagreeAction::kStop && p.hitch_disagree <= 0)
+    throw ConfigError(src + ": 'adas.hitch_disagree_action' = '" +
+                      toString(p.hitch_disagree_action) +
+                      "' needs the cross-check ('adas.hitch_disagree_deg' > 0)");
 }
 
 AdasParams parseAdasParams(const std::string& text, const std::string& src) {
@@ -156,6 +193,7 @@ AdasParams parseAdasParams(const std::string& text, const std::string& src) {
       {"hitch_disagree_time", &p.hitch_disagree_time, 1},
       {"camera_min_confidence", &p.camera_min_confidence, 1},
       {"camera_timeout", &p.camera_timeout, 1},
+      {"degraded_speed_factor", &p.degraded_speed_factor, 1},
   };
   for (const auto& kv : n) {
     if (kv.first.IsSequence() || kv.first.IsMap())
@@ -169,11 +207,19 @@ AdasParams parseAdasParams(const std::string& text, const std::string& src) {
       }
       continue;
     }
+    if (k == "hitch_disagree_action") {
+      if (!kv.second.IsScalar())
+        throw ConfigError(src +
+                          ": 'adas.hitch_disagree_action' must be one of: stop, camera, "
+                          "draw_wire");
+      p.hitch_disagree_action = parseDisagreeAction(kv.second.Scalar(), src);
+      continue;
+    }
     const Key* key = nullptr;
     for (const auto& c : keys)
       if (k == c.name) key = &c;
     if (!key) {
-      std::string known = "assist, envelope";
+      std::string known = "assist, envelope, hitch_disagree_action";
       for (const auto& c : keys) known += std::string(", ") + c.name;
       throw ConfigError(src + ": 'adas." + k + "' is not a known key (known: " + known + ")");
     }
@@ -239,6 +285,16 @@ AdasTransform::AdasTransform(const auriga_trailers::VehicleConfig& vehicle,
   disagree_wire_.assign(limits_.size(), 0.0);
   disagree_camera_.assign(limits_.size(), 0.0);
   disagree_found_.assign(limits_.size(), false);
+  cam_beta_.assign(limits_.size(), 0.0);
+  cam_stamp_.assign(limits_.size(), -1.0);
+  frozen_value_.assign(limits_.size(), std::numeric_limits<double>::quiet_NaN());
+  frozen_cam_min_.assign(limits_.size(), std::numeric_limits<double>::infinity());
+  frozen_cam_max_.assign(limits_.size(), -std::numeric_limits<double>::infinity());
+  wire_frozen_.assign(limits_.size(), false);
+  on_camera_.assign(limits_.size(), false);
+  camera_ignored_.assign(limits_.size(), false);
+  used_.assign(limits_.size(), 0.0);
+  out_.degraded_detail.reserve(128);
 }
 
 auriga_trailers::Twist2D AdasTransform::deliveredEstimate() const { return motors_.output(); }
@@ -254,6 +310,14 @@ void AdasTransform::setHitchAngles(double stamp, const std::vector<double>& beta
   hitch_count_received_ = beta.size();
   if (beta.size() == beta_.size()) {
     std::copy(beta.begin(), beta.end(), beta_.begin());
+    // A reading that changed (bit for bit) restarts the frozen-while-the-camera-moves evidence.
+    for (std::size_t i = 0; i < beta_.size(); ++i) {
+      if (beta_[i] == frozen_value_[i]) continue;
+      frozen_value_[i] = beta_[i];
+      frozen_cam_min_[i] = std::numeric_limits<double>::infinity();
+      frozen_cam_max_[i] = -std::numeric_limits<double>::infinity();
+      wire_frozen_[i] = false;
+    }
     // History for the cross-check, in stamp order (an older stamp restarts it).
     if (hist_size_ > 0 && !(stamp > hist_stamp_[(hist_next_ + kHistory - 1) % kHistory]))
       hist_size_ = 0;
@@ -294,6 +358,10 @@ void AdasTransform::setCameraHitchAngles(double stamp, const std::vector<double>
     const bool usable = i < beta.size() && i < confidence.size() && std::isfinite(beta[i]) &&
                         confidence[i] >= params_.camera_min_confidence;
     if (!usable) continue;  // no opinion: the disagreement neither grows nor clears
+    cam_beta_[i] = beta[i];
+    cam_stamp_[i] = stamp;
+    frozen_cam_min_[i] = std::min(frozen_cam_min_[i], beta[i]);
+    frozen_cam_max_[i] = std::max(frozen_cam_max_[i], beta[i]);
     const double wire = drawWireAt(i, stamp);
     if (!std::isfinite(wire)) continue;
     disagree_wire_[i] = wire;
@@ -301,6 +369,12 @@ void AdasTransform::setCameraHitchAngles(double stamp, const std::vector<double>
     if (std::abs(wire - beta[i]) > params_.hitch_disagree) {
       if (disagree_since_[i] < 0) disagree_since_[i] = stamp;
       if (stamp - disagree_since_[i] >= params_.hitch_disagree_time) disagree_found_[i] = true;
+      // The draw-wire reading has not changed (bit for bit) since before the disagreement while
+      // the camera's moved more than half the threshold: the draw-wire is the faulty one (until
+      // its reading changes). A still hitch read wrongly by the camera is not blamed on it.
+      if (disagree_found_[i] &&
+          frozen_cam_max_[i] - frozen_cam_min_[i] > 0.5 * params_.hitch_disagree)
+        wire_frozen_[i] = true;
     } else {
       disagree_since_[i] = -1.0;
       disagree_found_[i] = false;
@@ -313,8 +387,50 @@ void AdasTransform::setSecondPublisher(bool present, const std::string& who) {
   second_publisher_name_ = who;
 }
 
-StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
+void AdasTransform::selectSources(double now) {
   const auto& p = params_;
+  out_.degraded = false;
+  std::string text;
+  for (std::size_t i = 0; i < beta_.size(); ++i) {
+    on_camera_[i] = false;
+    camera_ignored_[i] = false;
+    used_[i] = beta_[i];
+    if (p.hitch_disagree_action == DisagreeAction::kStop || p.hitch_disagree <= 0) continue;
+    if (p.hitch_disagree_action == DisagreeAction::kCamera) {
+      // The draw-wire is set aside only on evidence against it, and only for a camera reading
+      // that is confident (setCameraHitchAngles keeps only those) and fresh.
+      const char* why = nullptr;
+      if (!std::isfinite(beta_[i]))
+        why = "non-finite";
+      else if (std::abs(beta_[i]) > p.hitch_sensor_range)
+        why = "beyond its range";
+      else if (p.hitch_stuck_change > 0 && stuck_found_[i] != 0.0)
+        why = "stuck";
+      else if (wire_frozen_[i])
+        why = "frozen while the camera's reading moves";
+      const bool camera_fresh = cam_stamp_[i] >= 0 && now - cam_stamp_[i] <= p.camera_timeout;
+      if (!why || !camera_fresh || hitch_count_received_ != beta_.size()) continue;
+      on_camera_[i] = true;
+      used_[i] = cam_beta_[i];
+      out_.degraded = true;
+      if (!text.empty()) text += "; ";
+      text += hitch_names_[i] + " from the camera, draw-wire " + why;
+    } else if (disagree_found_[i] && !wire_frozen_[i]) {
+      // kDrawWire: a disagreement with nothing against the draw-wire sets the camera aside until
+      // they agree again.
+      camera_ignored_[i] = true;
+      out_.degraded = true;
+      if (!text.empty()) text += "; ";
+      text += hitch_names_[i] + " camera set aside: " + str(disagree_camera_[i] / kDeg) +
+              " deg against draw-wire " + str(disagree_wire_[i] / kDeg) + " deg";
+    }
+  }
+  if (out_.degraded_detail != text) out_.degraded_detail = text;
+}
+
+StopReason AdasTransform::checkInputs(double now, std::string* detail, bool* hitch_fault) const {
+  const auto& p = params_;
+  *hitch_fault = false;
   if (second_publisher_) {
     *detail = "another node publishes the command topic" +
               (second_publisher_name_.empty() ? std::string() : ": " + second_publisher_name_);
@@ -329,8 +445,10 @@ StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
   if (hitch_stamp_ < 0 || now - hitch_stamp_ > p.hitch_timeout) {
     *detail = hitch_stamp_ < 0 ? "no hitch angles yet"
                                : "last hitch angles " + str(now - hitch_stamp_) + " s old";
+    *hitch_fault = true;
     return StopReason::kHitchStale;
   }
+  *hitch_fault = false;
   if (!std::isfinite(controls_.wheel_angle) || !std::isfinite(controls_.pedal) ||
       !std::isfinite(controls_.wheel_range)) {
     *detail = "wheel_angle = " + str(controls_.wheel_angle) + ", pedal = " + str(controls_.pedal) +
@@ -340,11 +458,13 @@ StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
   if (hitch_count_received_ != beta_.size()) {
     *detail = "expected " + std::to_string(beta_.size()) + " hitch angles, got " +
               std::to_string(hitch_count_received_);
+    *hitch_fault = true;
     return StopReason::kOutOfRangeInput;
   }
   for (std::size_t i = 0; i < beta_.size(); ++i) {
-    if (!std::isfinite(beta_[i])) {
+    if (!std::isfinite(beta_[i]) && !on_camera_[i]) {
       *detail = hitch_names_[i] + " = " + str(beta_[i]);
+      *hitch_fault = true;
       return StopReason::kNonFiniteInput;
     }
   }
@@ -369,14 +489,16 @@ StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
     *detail = "lever = " + std::to_string(controls_.lever) + " not in {-1, 0, 1}";
     return StopReason::kOutOfRangeInput;
   }
+  // From here on every reason but the limit is a hitch-sensing fault.
+  *hitch_fault = true;
   for (std::size_t i = 0; i < beta_.size(); ++i) {
-    if (std::abs(beta_[i]) > p.hitch_sensor_range) {
+    if (std::abs(beta_[i]) > p.hitch_sensor_range && !on_camera_[i]) {
       *detail = hitch_names_[i] + " = " + str(beta_[i] / kDeg) + " deg beyond the sensor range";
       return StopReason::kOutOfRangeInput;
     }
   }
   for (std::size_t i = 0; p.hitch_stuck_change > 0 && i < beta_.size(); ++i) {
-    if (stuck_found_[i] != 0.0) {
+    if (stuck_found_[i] != 0.0 && !on_camera_[i]) {
       *detail = hitch_names_[i] + " reads " + str(beta_[i] / kDeg) +
                 " deg unchanged while the kinematics predicted " + str(stuck_found_[i] / kDeg) +
                 " deg of change";
@@ -384,17 +506,18 @@ StopReason AdasTransform::checkInputs(double now, std::string* detail) const {
     }
   }
   for (std::size_t i = 0; p.hitch_disagree > 0 && i < beta_.size(); ++i) {
-    if (disagree_found_[i]) {
+    if (disagree_found_[i] && !on_camera_[i] && !camera_ignored_[i]) {
       *detail = hitch_names_[i] + ": draw-wire " + str(disagree_wire_[i] / kDeg) + " deg, camera " +
                 str(disagree_camera_[i] / kDeg) + " deg (differ by more than " +
                 str(p.hitch_disagree / kDeg) + " deg for " + str(p.hitch_disagree_time) + " s)";
       return StopReason::kHitchDisagree;
     }
   }
+  *hitch_fault = false;
   if (params_.assist) {
     for (std::size_t i = 0; i < beta_.size(); ++i) {
-      if (std::abs(beta_[i]) >= limits_[i] - p.hitch_stop_margin) {
-        *detail = hitch_names_[i] + " = " + str(beta_[i] / kDeg) + " deg at its limit " +
+      if (std::abs(used_[i]) >= limits_[i] - p.hitch_stop_margin) {
+        *detail = hitch_names_[i] + " = " + str(used_[i] / kDeg) + " deg at its limit " +
                   str(limits_[i] / kDeg) + " deg";
         return StopReason::kHitchAtLimit;
       }
@@ -466,7 +589,7 @@ void AdasTransform::runEnvelope(double g_request, bool inputs_ok) {
   } else {
     const auto d = direction_ > 0 ? auriga_trailers::Direction::kForward
                                   : auriga_trailers::Direction::kBackward;
-    const auto& e = envelope_->step(d, g_request, out_.g_m, beta_.data(), deliveredEstimate(),
+    const auto& e = envelope_->step(d, g_request, out_.g_m, used_.data(), deliveredEstimate(),
                                     params_.max_speed);
     out_.g_s = e.applied;
     // Active: the envelope cut the request, or the wheel rests on an end stop it narrowed.
@@ -495,14 +618,14 @@ void AdasTransform::updateSlipEstimate(double now, bool moving) {
   auto restart = [&] {
     slip_travel_ = 0.0;
     slip_settled_windows_ = 0;
-    std::copy(beta_.begin(), beta_.end(), slip_anchor_.begin());
+    std::copy(used_.begin(), used_.end(), slip_anchor_.begin());
   };
   if (!params_.assist || params_.slip_adaptation <= 0.0 || direction_ >= 0 || !moving ||
       hitch_count_received_ != beta_.size()) {
     restart();
     return;
   }
-  for (double b : beta_)
+  for (double b : used_)
     if (!std::isfinite(b)) return restart();
   // The last trailer's travel: the tractor's measured speed (odometry while fresh, else the motor
   // model's) times the ratio of the last cycle's set-points (leading unit / tractor).
@@ -514,10 +637,10 @@ void AdasTransform::updateSlipEstimate(double now, bool moving) {
   if (slip_travel_ < kWindow) return;
   double fastest = 0.0;
   for (std::size_t i = 0; i < beta_.size(); ++i)
-    fastest = std::max(fastest, std::abs(beta_[i] - slip_anchor_[i]) / slip_travel_);
+    fastest = std::max(fastest, std::abs(used_[i] - slip_anchor_[i]) / slip_travel_);
   const double travelled = slip_travel_;
   const double g = out_.g_s;  // the set-point of the cycle that just ran
-  std::copy(beta_.begin(), beta_.end(), slip_anchor_.begin());
+  std::copy(used_.begin(), used_.end(), slip_anchor_.begin());
   slip_travel_ = 0.0;
   if (fastest > params_.slip_settle_rate || std::abs(g) < params_.slip_min_curvature) {
     slip_settled_windows_ = 0;
@@ -526,7 +649,7 @@ void AdasTransform::updateSlipEstimate(double now, bool moving) {
   // Two settled windows in a row: the last hitch angle gives the curvature delivered (the driver's
   // frame: the last trailer faces backwards, its REP-103 curvature is -g).
   if (++slip_settled_windows_ < 2) return;
-  const double delivered = -chain_.lastCurvatureAtSteadyState(beta_.back());
+  const double delivered = -chain_.lastCurvatureAtSteadyState(used_.back());
   if (!std::isfinite(delivered)) return;
   gain_ += params_.slip_adaptation * travelled * (g - delivered) / g;
   const double lo = 1.0 - params_.slip_limit, hi = 1.0 + params_.slip_limit;
@@ -536,10 +659,16 @@ void AdasTransform::updateSlipEstimate(double now, bool moving) {
 
 const AdasOutput& AdasTransform::step(double now) {
   updateStuckCheck(now);
-  for (std::size_t i = 0; i < beta_.size(); ++i) out_.margins[i] = limits_[i] - std::abs(beta_[i]);
+  selectSources(now);
+  for (std::size_t i = 0; i < used_.size(); ++i) out_.margins[i] = limits_[i] - std::abs(used_[i]);
 
   std::string detail;
-  StopReason reason = checkInputs(now, &detail);
+  bool hitch_fault = false;
+  StopReason reason = checkInputs(now, &detail, &hitch_fault);
+  if (hitch_fault) out_.degraded = false;
+  out_.hitch_source = hitch_fault ? HitchSource::kNone : HitchSource::kDrawWire;
+  for (std::size_t i = 0; !hitch_fault && i < on_camera_.size(); ++i)
+    if (on_camera_[i]) out_.hitch_source = HitchSource::kCamera;
   // The wheel and the hitch angles are usable (the envelope can run) when nothing is wrong with
   // them; a latch waiting for the pedal does not make them wrong.
   const bool inputs_ok = reason == StopReason::kOk;
@@ -579,7 +708,8 @@ const AdasOutput& AdasTransform::step(double now) {
   const bool moving_allowed =
       reason == StopReason::kOk && direction_ != 0 && requested == direction_;
   if (moving_allowed) {
-    out_.v_s = std::min(controls_.pedal * params_.max_speed, out_.speed_limit);
+    const double factor = out_.degraded ? params_.degraded_speed_factor : 1.0;
+    out_.v_s = std::min(controls_.pedal * params_.max_speed * factor, out_.speed_limit);
     if (envelope_stop_) {
       out_.v_s = 0.0;
       reason = StopReason::kEnvelopeStop;
@@ -598,7 +728,7 @@ const AdasOutput& AdasTransform::step(double now) {
       // Virtual tractor: the driver faces backwards, so + g_s (left) is + yaw while v < 0.
       // Slip compensation: the set-point's gain brings the last trailer's curvature to g_s.
       const Twist2D last{-out_.v_s, gain_ * out_.g_s * out_.v_s};
-      cmd = propagator_.propagate(last, beta_.data(), deliveredEstimate());
+      cmd = propagator_.propagate(last, used_.data(), deliveredEstimate());
     } else {
       // Unaided: the wheel steers the tractor as in a car reversing (+ g_s = + w / v).
       cmd = {-out_.v_s, -out_.g_s * out_.v_s};

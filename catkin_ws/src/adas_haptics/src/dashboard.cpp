@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
@@ -337,6 +338,28 @@ void DashboardComposer::drawPanel(const CameraView& cam, const StateView& s, con
               cv::FONT_HERSHEY_SIMPLEX, 0.55 * fs, kText, 1, cv::LINE_AA);
 }
 
+HitchBadge hitchBadge(const StateView& s) {
+  HitchBadge b;
+  if (!s.valid || s.hitch_source.empty()) return b;
+  if (s.hitch_source == "draw_wire") {
+    b.text = "HITCH: DRAW-WIRE";
+  } else if (s.hitch_source == "camera") {
+    b.text = "HITCH: CAMERA";
+    b.level = Level::kWarn;
+  } else {
+    std::string up = s.hitch_source;
+    for (char& ch : up) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    b.text = "HITCH: " + up;
+    b.level = Level::kDanger;
+    return b;
+  }
+  if (s.hitch_degraded) {
+    b.text += " (DEGRADED)";
+    b.level = Level::kWarn;
+  }
+  return b;
+}
+
 void DashboardComposer::drawHeader(const StateView& s) {
   const double fs = params_.height / 540.0;
   std::string dir = "NO STATE";
@@ -354,6 +377,19 @@ void DashboardComposer::drawHeader(const StateView& s) {
   cv::putText(canvas_, dir, org, cv::FONT_HERSHEY_SIMPLEX, 0.75 * fs,
               s.valid && s.age <= params_.state_timeout ? kText : colourOf(Level::kWarn), 2,
               cv::LINE_AA);
+  const HitchBadge hb = hitchBadge(s);
+  stats_.hitch_badge = hb.text;
+  stats_.hitch_badge_rect = cv::Rect();
+  if (!hb.text.empty()) {
+    const cv::Size hs = cv::getTextSize(hb.text, cv::FONT_HERSHEY_SIMPLEX, 0.6 * fs, 2, &base);
+    const cv::Rect r(std::max(0, params_.width - hs.width - 22), org.y - hs.height - 6,
+                     std::min(params_.width, hs.width + 12), hs.height + 14);
+    stats_.hitch_badge_rect = r;
+    cv::rectangle(canvas_, r, colourOf(hb.level), cv::FILLED);
+    cv::putText(canvas_, hb.text, cv::Point(r.x + 6, org.y), cv::FONT_HERSHEY_SIMPLEX, 0.6 * fs,
+                hb.level == Level::kWarn ? cv::Scalar(0, 0, 0) : cv::Scalar(255, 255, 255), 2,
+                cv::LINE_AA);
+  }
   if (s.valid && s.stopped) {
     stats_.stop_banner = true;
     std::string text = std::string("STOP: ") +

@@ -83,6 +83,9 @@ TEST(AdasConfigMutations, Adas) {
        {"adas.camera_min_confidence", "1.1", ""},
        {"adas.camera_timeout", "0", ""},
        {"adas.camera_timeout", "2.1", ""},
+       {"adas.hitch_disagree_action", "trust_me", ""},
+       {"adas.degraded_speed_factor", "0", ""},
+       {"adas.degraded_speed_factor", "1.1", ""},
        {"adas.assist", "maybe", ""}},
       {}, 15);
 }

@@ -713,3 +713,186 @@ TEST(AdasCore, CameraReadingsOfLowConfidenceOrTooLateAreNotUsed) {
   a.setCameraHitchAngles(t, {0.0, 0.01}, {1.0, 1.0});
   EXPECT_NE(a.step(t).reason, StopReason::kHitchDisagree) << a.output().detail;
 }
+
+namespace {
+/// A draw-wire fault of hitch 2 from t_fault on.
+enum class WireFault {
+  kStuck,  ///< the reading stays where it was
+  kNaN,    ///< the reading is NaN
+  kBias,   ///< the reading goes on moving, 6 deg off (a slipped cable drum: a bare disagreement)
+};
+
+struct DegradedRun {
+  int disagree_stops = 0, other_stops = 0;      ///< cycles stopped after the fault, by reason
+  int on_camera = 0, degraded = 0, cycles = 0;  ///< cycles after the fault
+  double worst_speed_ratio = 0.0;               ///< largest v_s / (pedal max_speed) while degraded
+  double worst_used_error = 0.0;  ///< [rad] largest |angle used - truth| of hitch 2 on the camera
+  double min_margin = 1e9;        ///< [rad] smallest true margin of every hitch
+  std::string source_seen;        ///< hitch sources seen after the fault, in order of change
+  std::string detail;             ///< the last stop or degraded detail
+};
+
+/// Reverses off/on with the camera at 15 Hz, 80 ms late, 0.3 deg noise; the draw-wire 100 Hz,
+/// 0.1 deg noise; hitch 2's draw-wire fails at 3 s. The camera goes silent at `camera_off` (< 0:
+/// never).
+DegradedRun degradedRun(DisagreeAction action, WireFault fault, double duration,
+                        double camera_off = -1.0) {
+  const VehicleConfig v = vehicle("auriga_off_on");
+  AdasParams p = fastParams();
+  p.hitch_stuck_change = 0.0;
+  p.hitch_disagree_action = action;
+  AdasTransform a(v, p);
+  Plant plant(v);
+  std::mt19937 rng(11u);
+  std::normal_distribution<double> wire_noise(0.0, 0.1 * kDeg), cam_noise(0.0, 0.3 * kDeg);
+  double t = start(a, -1);
+  const double t_fault = t + 3.0;
+  struct Frame {
+    double stamp;
+    std::vector<double> beta;
+  };
+  std::vector<Frame> pending;
+  double next_frame = t;
+  std::vector<double> frozen;
+  DegradedRun r;
+  std::string last_source;
+  const double pedal = 0.6;
+  for (const double t_end = t + duration; t < t_end; t += 0.01) {
+    const double wheel = 35 * kDeg * std::sin(0.25 * t);
+    std::vector<double> wire = plant.s.beta;
+    for (double& b : wire) b += wire_noise(rng);
+    const bool failed = t >= t_fault;
+    if (failed) {
+      if (frozen.empty()) frozen = wire;
+      if (fault == WireFault::kStuck) wire[1] = frozen[1];
+      if (fault == WireFault::kNaN) wire[1] = std::nan("");
+      if (fault == WireFault::kBias) wire[1] += 6 * kDeg;
+    }
+    a.setControls({t, wheel, pedal, -1});
+    a.setHitchAngles(t, wire);
+    if (t >= next_frame && (camera_off < 0 || t < t_fault + camera_off)) {
+      Frame f{t, plant.s.beta};
+      for (double& b : f.beta) b += cam_noise(rng);
+      pending.push_back(f);
+    }
+    if (t >= next_frame) next_frame += 1.0 / 15.0;
+    while (!pending.empty() && pending.front().stamp + 0.08 <= t) {
+      a.setCameraHitchAngles(pending.front().stamp, pending.front().beta, {0.9, 0.9});
+      pending.erase(pending.begin());
+    }
+    const AdasOutput& o = a.step(t);
+    for (std::size_t i = 0; i < plant.s.beta.size(); ++i)
+      r.min_margin = std::min(r.min_margin, v.trailers[i].hitch_limit - std::abs(plant.s.beta[i]));
+    if (!failed) continue;
+    ++r.cycles;
+    const std::string src = toString(o.hitch_source);
+    if (src != last_source) r.source_seen += (r.source_seen.empty() ? "" : ",") + src;
+    last_source = src;
+    if (o.reason == StopReason::kHitchDisagree) ++r.disagree_stops;
+    if (o.stopped && o.reason != StopReason::kHitchDisagree) ++r.other_stops;
+    if (o.hitch_source == HitchSource::kCamera) {
+      ++r.on_camera;
+      r.worst_used_error =
+          std::max(r.worst_used_error, std::abs(a.hitchAnglesUsed()[1] - plant.s.beta[1]));
+    }
+    if (o.degraded) {
+      ++r.degraded;
+      r.worst_speed_ratio = std::max(r.worst_speed_ratio, o.v_s / (pedal * p.max_speed));
+    }
+    if (!o.detail.empty()) r.detail = o.detail;
+    if (o.degraded) r.detail = o.degraded_detail;
+    plant.drive(o);
+  }
+  return r;
+}
+}  // namespace
+
+TEST(AdasDegraded, ActionParsesAndIsValidated) {
+  AdasParams p =
+      parseAdasParams("adas: {hitch_disagree_action: camera, degraded_speed_factor: 0.5}");
+  EXPECT_EQ(p.hitch_disagree_action, DisagreeAction::kCamera);
+  EXPECT_DOUBLE_EQ(p.degraded_speed_factor, 0.5);
+  EXPECT_EQ(parseAdasParams("adas: {hitch_disagree_action: draw_wire}").hitch_disagree_action,
+            DisagreeAction::kDrawWire);
+  EXPECT_EQ(parseAdasParams("adas: {}").hitch_disagree_action, DisagreeAction::kStop);
+  try {
+    parseAdasParams("adas: {hitch_disagree_action: trust_me}", "f.yaml");
+    FAIL() << "accepted";
+  } catch (const auriga_trailers::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("f.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("adas.hitch_disagree_action"), std::string::npos) << m;
+    EXPECT_NE(m.find("trust_me"), std::string::npos) << m;
+    EXPECT_NE(m.find("stop, camera, draw_wire"), std::string::npos) << m;
+  }
+  // Degraded mode needs the cross-check.
+  EXPECT_THROW(parseAdasParams("adas: {hitch_disagree_action: camera, hitch_disagree_deg: 0}"),
+               auriga_trailers::ConfigError);
+  EXPECT_THROW(parseAdasParams("adas: {degraded_speed_factor: 0}"), auriga_trailers::ConfigError);
+  EXPECT_THROW(parseAdasParams("adas: {degraded_speed_factor: 1.1}"), auriga_trailers::ConfigError);
+}
+
+TEST(AdasDegraded, StopByDefaultOnEveryDrawWireFault) {
+  for (WireFault f : {WireFault::kStuck, WireFault::kNaN, WireFault::kBias}) {
+    const DegradedRun r = degradedRun(DisagreeAction::kStop, f, 8.0);
+    EXPECT_EQ(r.degraded, 0) << static_cast<int>(f);
+    EXPECT_EQ(r.on_camera, 0) << static_cast<int>(f);
+    EXPECT_GT(r.disagree_stops + r.other_stops, r.cycles / 2) << static_cast<int>(f) << r.detail;
+    EXPECT_NE(r.source_seen.find("none"), std::string::npos) << r.source_seen;
+    EXPECT_GT(r.min_margin, 0.0);
+  }
+}
+
+TEST(AdasDegraded, CameraActionContinuesOnTheCameraWhenTheDrawWireIsShownFaulty) {
+  for (WireFault f : {WireFault::kStuck, WireFault::kNaN}) {
+    const DegradedRun r = degradedRun(DisagreeAction::kCamera, f, 20.0);
+    std::printf(
+        "camera action, %s: %d of %d cycles on the camera, %d stopped (%d disagree), "
+        "worst angle used %.2f deg off, speed ratio %.2f, sources %s: %s\n",
+        f == WireFault::kStuck ? "stuck" : "NaN", r.on_camera, r.cycles,
+        r.disagree_stops + r.other_stops, r.disagree_stops, r.worst_used_error / kDeg,
+        r.worst_speed_ratio, r.source_seen.c_str(), r.detail.c_str());
+    // Stuck: stopped only while the disagreement builds up (0.1 s + frames); NaN: never.
+    EXPECT_GT(r.on_camera, r.cycles * 9 / 10);
+    EXPECT_EQ(r.other_stops, 0) << r.detail;
+    EXPECT_LE(r.disagree_stops, f == WireFault::kNaN ? 0 : 60) << r.detail;
+    EXPECT_LE(r.worst_speed_ratio, 0.3 + 1e-9);
+    EXPECT_GT(r.worst_speed_ratio, 0.29);
+    EXPECT_LT(r.worst_used_error, 1.5 * kDeg);
+    EXPECT_GT(r.min_margin, 0.0);
+    EXPECT_NE(r.detail.find("hitch_2 from the camera"), std::string::npos) << r.detail;
+  }
+}
+
+TEST(AdasDegraded, CameraActionStopsOnABareDisagreementAndWhenTheCameraGoes) {
+  // Both readings move, 6 deg apart: which one is wrong is not known.
+  DegradedRun r = degradedRun(DisagreeAction::kCamera, WireFault::kBias, 8.0);
+  EXPECT_EQ(r.on_camera, 0) << r.detail;
+  EXPECT_GT(r.disagree_stops, r.cycles / 2) << r.detail;
+  // On the camera after a NaN draw-wire; the camera goes silent 2 s later: stopped within the
+  // camera's timeout (0.3 s) plus a frame and its delay.
+  r = degradedRun(DisagreeAction::kCamera, WireFault::kNaN, 8.0, 2.0);
+  EXPECT_GT(r.on_camera, 150);
+  EXPECT_LT(r.on_camera, 200 + 30 + 8 + 7) << "still on the camera after it went silent";
+  EXPECT_GT(r.other_stops, r.cycles / 2) << r.detail;
+  EXPECT_NE(r.detail.find("hitch_2 = nan"), std::string::npos) << r.detail;
+}
+
+TEST(AdasDegraded, DrawWireActionSetsADisagreeingCameraAsideButNotAFrozenDrawWire) {
+  DegradedRun r = degradedRun(DisagreeAction::kDrawWire, WireFault::kBias, 10.0);
+  std::printf(
+      "draw_wire action, bias: %d of %d cycles degraded, %d stopped, speed ratio %.2f: "
+      "%s\n",
+      r.degraded, r.cycles, r.disagree_stops + r.other_stops, r.worst_speed_ratio,
+      r.detail.c_str());
+  EXPECT_GT(r.degraded, r.cycles * 9 / 10);
+  EXPECT_EQ(r.disagree_stops + r.other_stops, 0) << r.detail;
+  EXPECT_EQ(r.on_camera, 0);
+  EXPECT_LE(r.worst_speed_ratio, 0.3 + 1e-9);
+  EXPECT_NE(r.detail.find("hitch_2 camera set aside"), std::string::npos) << r.detail;
+  EXPECT_EQ(r.source_seen, "draw_wire");
+  // A frozen draw-wire reading while the camera's moves is evidence against the draw-wire.
+  r = degradedRun(DisagreeAction::kDrawWire, WireFault::kStuck, 10.0);
+  EXPECT_GT(r.disagree_stops, r.cycles / 2) << r.detail;
+  EXPECT_EQ(r.on_camera, 0);
+}

@@ -349,3 +349,49 @@ int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+TEST(DashboardState, HitchSourceBadgeSaysWhichSourceTheAdasUses) {
+  db::StateView s = reverseState();
+  EXPECT_TRUE(db::hitchBadge(s).text.empty()) << "no source stated: no badge";
+  s.hitch_source = "draw_wire";
+  EXPECT_EQ(db::hitchBadge(s).text, "HITCH: DRAW-WIRE");
+  EXPECT_EQ(db::hitchBadge(s).level, db::Level::kOk);
+  s.hitch_degraded = true;  // the camera set aside
+  EXPECT_EQ(db::hitchBadge(s).text, "HITCH: DRAW-WIRE (DEGRADED)");
+  EXPECT_EQ(db::hitchBadge(s).level, db::Level::kWarn);
+  s.hitch_source = "camera";
+  EXPECT_EQ(db::hitchBadge(s).text, "HITCH: CAMERA (DEGRADED)");
+  EXPECT_EQ(db::hitchBadge(s).level, db::Level::kWarn);
+  s.hitch_source = "none";
+  s.hitch_degraded = false;
+  EXPECT_EQ(db::hitchBadge(s).text, "HITCH: NONE");
+  EXPECT_EQ(db::hitchBadge(s).level, db::Level::kDanger);
+  s.valid = false;
+  EXPECT_TRUE(db::hitchBadge(s).text.empty());
+
+  // Drawn top-right in the level's colour, beside the header, not over the strip.
+  const db::DashboardParams p = shipped();
+  db::DashboardComposer c(p);
+  db::DashboardInput in;
+  in.state = reverseState();
+  in.state.hitch_source = "camera";
+  in.state.hitch_degraded = true;
+  const cv::Mat& img = c.compose(in);
+  const db::ComposeStats& st = c.lastStats();
+  EXPECT_EQ(st.hitch_badge, "HITCH: CAMERA (DEGRADED)");
+  ASSERT_GT(st.hitch_badge_rect.area(), 0);
+  EXPECT_GT(st.hitch_badge_rect.x, p.width / 2);
+  EXPECT_LT(st.hitch_badge_rect.y + st.hitch_badge_rect.height, c.stripTop());
+  EXPECT_TRUE((st.hitch_badge_rect & cv::Rect(0, 0, p.width, p.height)) == st.hitch_badge_rect);
+  EXPECT_GT(countColour(img, st.hitch_badge_rect, db::colourOf(db::Level::kWarn)),
+            st.hitch_badge_rect.area() / 2);
+  EXPECT_FALSE(st.stop_banner);
+  in.state.hitch_source = "none";
+  in.state.hitch_degraded = false;
+  in.state.stopped = true;
+  in.state.stop_reason = 11;
+  const cv::Mat& img2 = c.compose(in);
+  EXPECT_EQ(c.lastStats().hitch_badge, "HITCH: NONE");
+  EXPECT_GT(countColour(img2, c.lastStats().hitch_badge_rect, db::colourOf(db::Level::kDanger)),
+            c.lastStats().hitch_badge_rect.area() / 2);
+}

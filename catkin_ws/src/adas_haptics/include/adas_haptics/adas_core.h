@@ -69,6 +69,29 @@ enum class StopReason : std::uint8_t {  // values match AdasState.msg
 };
 const char* toString(StopReason r);
 
+/// What the ADAS does when a hitch's two sources part (adas.hitch_disagree_action).
+enum class DisagreeAction : std::uint8_t {
+  kStop,      ///< any disagreement or draw-wire fault stops the vehicle (default)
+  kCamera,    ///< a draw-wire sensor shown faulty (non-finite, out of range, stuck, or frozen
+              ///< while disagreeing with a camera reading that moved more than half of
+              ///< hitch_disagree) is replaced by a confident, fresh camera reading at
+              ///< degraded_speed_factor of the speed; a bare disagreement still stops
+  kDrawWire,  ///< a bare disagreement disregards the camera of that hitch, the vehicle continues on
+              ///< the draw-wire at degraded_speed_factor; a draw-wire shown faulty still stops
+};
+const char* toString(DisagreeAction a);
+/// "stop", "camera" or "draw_wire"; throws auriga_trailers::ConfigError naming `source`.
+DisagreeAction parseDisagreeAction(const std::string& name, const std::string& source);
+
+/// Which source the hitch angles in use come from (AdasState.hitch_source).
+enum class HitchSource : std::uint8_t {
+  kDrawWire,  ///< every hitch from its draw-wire sensor
+  kCamera,    ///< at least one hitch from its camera (the others from the draw-wire)
+  kNone,      ///< stopped for a hitch-sensing fault: no source trusted
+};
+/// "draw_wire", "camera", "none" (the strings of AdasState.hitch_source).
+const char* toString(HitchSource s);
+
 enum class Lever : std::int8_t { kReverse = -1, kNeutral = 0, kForward = 1 };
 
 struct AdasParams {
@@ -112,6 +135,11 @@ struct AdasParams {
   double hitch_disagree_time = 0.1;            ///< [s] of continued disagreement
   double camera_min_confidence = 0.5;          ///< camera readings below it are not used
   double camera_timeout = 0.3;  ///< [s] older camera readings are not used (no cross-check)
+  /// What a disagreement or a faulty draw-wire sensor does (DisagreeAction); kStop by default.
+  DisagreeAction hitch_disagree_action = DisagreeAction::kStop;
+  /// Degraded mode (kCamera or kDrawWire acting): the speed set-point is this fraction of the
+  /// pedal's, (0, 1].
+  double degraded_speed_factor = 0.3;
 };
 
 /// Checks every field; throws auriga_trailers::ConfigError naming the field, value and range.
@@ -160,6 +188,11 @@ struct AdasOutput {
   bool curvature_gain_at_limit = false;  ///< the gain sits at 1 +- slip_limit
   bool wheel_at_limit = false;           ///< |theta| >= theta_m: the request is held at +-g_m
   bool stopped = true;
+  /// Source of the hitch angles in use; degraded: one source was set aside
+  /// (hitch_disagree_action), the speed is degraded_speed_factor of the pedal's.
+  HitchSource hitch_source = HitchSource::kDrawWire;
+  bool degraded = false;
+  std::string degraded_detail;  ///< which hitch, which source set aside and why (empty: none)
   StopReason reason = StopReason::kNoDirection;
   std::string detail;           ///< e.g. "hitch_2 = nan"
   std::vector<double> margins;  ///< [rad] limit_i - |beta_i|
@@ -192,7 +225,11 @@ class AdasTransform {
   double forwardLimit() const { return g_forward_; }
   double backwardLimit() const { return g_backward_; }
   const std::string& leadingUnit(int direction) const;
+  /// The draw-wire readings as received.
   const std::vector<double>& hitchAngles() const { return beta_; }
+  /// The hitch angles the ADAS uses this cycle: the draw-wire's, or the camera's for a hitch in
+  /// degraded mode on the camera.
+  const std::vector<double>& hitchAnglesUsed() const { return used_; }
   const std::vector<double>& hitchLimits() const { return limits_; }
   /// The envelope's governor (null when the envelope is off).
   const auriga_trailers::SafetyEnvelope* envelope() const { return envelope_.get(); }
@@ -203,7 +240,12 @@ class AdasTransform {
   double hitchStamp() const { return hitch_stamp_; }
 
  private:
-  StopReason checkInputs(double now, std::string* detail) const;
+  /// `hitch_fault`: set when the reason is a hitch-sensing fault (stale, non-finite, out of
+  /// range, stuck, disagreeing).
+  StopReason checkInputs(double now, std::string* detail, bool* hitch_fault) const;
+  /// Degraded mode: decides per hitch which source is used (on_camera_, camera_ignored_) and
+  /// fills used_ and out_.degraded / degraded_detail.
+  void selectSources(double now);
   /// Accumulates the predicted change of every hitch whose reading has not changed.
   void updateStuckCheck(double now);
   /// The draw-wire reading of hitch i at time t, interpolated in the recent history (NaN when
@@ -243,6 +285,14 @@ class AdasTransform {
   std::vector<double> disagree_wire_, disagree_camera_;  // [rad] values of the last comparison
   std::vector<bool> disagree_found_;
   double camera_stamp_ = -1.0;  // [s]
+  // Degraded mode: the last usable camera reading per hitch, the range of the confident camera
+  // readings since the draw-wire reading last changed (frozen while the camera's moves).
+  std::vector<double> cam_beta_, cam_stamp_;                            // [rad], [s] (-1: none)
+  std::vector<double> frozen_value_, frozen_cam_min_, frozen_cam_max_;  // [rad]
+  std::vector<bool> wire_frozen_;     // frozen while the camera moved, and disagreeing
+  std::vector<bool> on_camera_;       // this cycle: hitch i from its camera
+  std::vector<bool> camera_ignored_;  // this cycle: the camera of hitch i set aside
+  std::vector<double> used_;          // [rad] hitch angles in use
   bool second_publisher_ = false;
   std::string second_publisher_name_;
 

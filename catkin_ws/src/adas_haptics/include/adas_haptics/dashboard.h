@@ -9,6 +9,9 @@
 //     safety envelope steers, an "ENVELOPE" badge over the curvature gauge with the wheel's
 //     request, and ticks at the admissible interval [g_lower, g_upper];
 //   - a red banner with the reason of a safety stop;
+//   - top-right: a badge with the source of the hitch angles (hitchBadge): "HITCH: DRAW-WIRE"
+//     green, "HITCH: CAMERA (DEGRADED)" or "HITCH: DRAW-WIRE (DEGRADED)" amber while one source
+//     is set aside at reduced speed, "HITCH: NONE" red while stopped for a hitch-sensing fault;
 //   - the predicted path of the leading unit for the current set-point, projected into the image
 //     of the camera carried by the leading unit (ground plane z = 0 of that unit's frame), through
 //     the same camera model as the simulator's renderer (auriga_trailers::camera);
@@ -100,10 +103,22 @@ struct StateView {
   double g_request = 0.0, g_lower = 0.0, g_upper = 0.0;
   double pedal = 0.0;                                             ///< [0..1]
   std::vector<double> hitch_angles, hitch_limits, hitch_margins;  ///< [rad]
+  std::string hitch_source;     ///< "draw_wire", "camera", "none" (AdasState); empty: not stated
+  bool hitch_degraded = false;  ///< one hitch source set aside, reduced speed
   bool stopped = false;
   int stop_reason = 0;  ///< AdasState.msg constants (adas_haptics::StopReason)
   std::string stop_detail;
 };
+
+/// The hitch-source badge's text and level: "HITCH: DRAW-WIRE" (kOk), "HITCH: CAMERA" (kWarn:
+/// the camera stands in for a draw-wire sensor), " (DEGRADED)" appended while degraded (kWarn),
+/// "HITCH: NONE" (kDanger); an unknown source is shown as it is, in upper case (kDanger). Empty
+/// text when the state does not say (no state, or an empty hitch_source).
+struct HitchBadge {
+  std::string text;
+  Level level = Level::kOk;
+};
+HitchBadge hitchBadge(const StateView& s);
 
 /// One camera as the dashboard received it.
 struct CameraView {
@@ -132,6 +147,8 @@ struct ComposeStats {
   cv::Rect wheel_badge;               ///< where it went
   bool envelope_badge = false;        ///< the ENVELOPE badge is shown over the curvature gauge
   cv::Rect curvature_badge;           ///< where it went
+  std::string hitch_badge;            ///< the hitch-source badge's text (empty: not shown)
+  cv::Rect hitch_badge_rect;          ///< where it went
   Level wheel = Level::kOk;           ///< wheel gauge level
   std::vector<Level> hitches;         ///< hitch gauge levels
   std::vector<cv::Rect> panel_rects;  ///< where each camera image went

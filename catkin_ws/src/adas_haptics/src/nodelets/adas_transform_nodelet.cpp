@@ -209,6 +209,15 @@ class AdasTransformNodelet : public nodelet::Nodelet {
       NODELET_WARN("slip compensation at its bound: set-point gain %.3f (adas.slip_limit)",
                    o.curvature_gain);
     last_gain_limit_ = o.curvature_gain_at_limit;
+    // Logged when degraded mode starts or ends (its detail's numbers change every frame).
+    if (o.degraded != last_degraded_) {
+      if (o.degraded)
+        NODELET_WARN("degraded hitch sensing (%.0f %% speed): %s",
+                     100.0 * adas_->params().degraded_speed_factor, o.degraded_detail.c_str());
+      else
+        NODELET_INFO("hitch sensing: every hitch on its draw-wire sensor again");
+      last_degraded_ = o.degraded;
+    }
 
     if (state_pub_.getNumSubscribers() == 0) return;
     state_.header.stamp = now;
@@ -224,7 +233,10 @@ class AdasTransformNodelet : public nodelet::Nodelet {
     state_.cmd_v = o.cmd.v;
     state_.cmd_w = o.cmd.w;
     state_.saturation = o.saturation;
-    state_.hitch_angles = adas_->hitchAngles();
+    state_.hitch_angles = adas_->hitchAnglesUsed();
+    state_.hitch_source = toString(o.hitch_source);
+    state_.hitch_degraded = o.degraded;
+    state_.hitch_degraded_detail = o.degraded_detail;
     state_.hitch_margins = o.margins;
     state_.stopped = o.stopped;
     state_.stop_reason = static_cast<std::uint8_t>(o.reason);
@@ -255,6 +267,7 @@ class AdasTransformNodelet : public nodelet::Nodelet {
   std::vector<double> cam_beta_, cam_conf_;  // scratch of onCameraHitch
   WheelBounds bounds_;
   bool last_active_ = false, last_gain_limit_ = false;
+  bool last_degraded_ = false;
   ros::Timer timer_;
   std::mutex mutex_;
   std::string other_publisher_;

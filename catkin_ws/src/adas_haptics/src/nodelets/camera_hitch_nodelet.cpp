@@ -10,9 +10,15 @@
 //             for k = 1, trailer_{k-1} otherwise), looked up once (a fixed mount: the URDF)
 // Parameters  ~vehicle_file (string, required), ~hitches (int list, default 1..N: the cameras
 //             to use), ~min_side_px, ~max_rms_px, ~fit_scale_px, ~sigma_px, ~roi_margin_px
-//             (CameraHitchParams; a value out of range stops the nodelet naming it)
+//             (CameraHitchParams; a value out of range stops the nodelet naming it),
+//             ~frame_timeout (0.5 s: older or later frames are STALE), ~min_confidence (0.5:
+//             below it WARN, as the ADAS's camera_min_confidence)
+// Diagnostics /diagnostics, one status per hitch camera ("<node>: hitch_k camera", 1 Hz of wall
+//             time; camera_hitch_diagnostics.h): OK, WARN with the reason of no reading
+//             (occluded or dirty marker, covered lens), STALE for missing or late frames
 #include <auriga_common/ros_params.h>
 #include <cv_bridge/cv_bridge.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <image_transport/image_transport.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -27,6 +33,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "adas_haptics/camera_hitch.h"
+#include "adas_haptics/camera_hitch_diagnostics.h"
 
 namespace adas_haptics {
 
@@ -37,7 +44,7 @@ class CameraHitchNodelet : public nodelet::Nodelet {
     std::string unit_frame;
     std::unique_ptr<CameraHitchEstimator> estimator;  // once the mount is known from TF
     image_transport::CameraSubscriber sub;
-    std::uint64_t frames = 0, readings = 0;
+    CameraHitchHealth health;
   };
 
   void onInit() override {
@@ -55,6 +62,16 @@ class CameraHitchNodelet : public nodelet::Nodelet {
       pp::get(pnh, "sigma_px", params_.sigma_px);
       pp::get(pnh, "roi_margin_px", params_.roi_margin_px);
       validateParams(params_);
+      pp::get(pnh, "frame_timeout", frame_timeout_);
+      pp::get(pnh, "min_confidence", min_confidence_);
+      if (!(frame_timeout_ > 0 && frame_timeout_ <= 10))
+        throw auriga_trailers::ConfigError(pnh.resolveName("frame_timeout") + " = " +
+                                           std::to_string(frame_timeout_) +
+                                           " is out of range: (0, 10] s");
+      if (!(min_confidence_ > 0 && min_confidence_ <= 1))
+        throw auriga_trailers::ConfigError(pnh.resolveName("min_confidence") + " = " +
+                                           std::to_string(min_confidence_) +
+                                           " is out of range: (0, 1]");
       std::vector<int> hitches;
       if (!pnh.getParam("hitches", hitches))
         for (std::size_t k = 1; k <= vehicle_.numTrailers(); ++k)
@@ -69,6 +86,7 @@ class CameraHitchNodelet : public nodelet::Nodelet {
         auto c = std::make_unique<Camera>();
         c->hitch = k;
         c->unit_frame = k == 1 ? "base_link" : "trailer_" + std::to_string(k - 1);
+        c->health.hitch = k;
         cameras_.push_back(std::move(c));
       }
     } catch (const std::exception& e) {
@@ -85,17 +103,36 @@ class CameraHitchNodelet : public nodelet::Nodelet {
           "hitch_camera_" + std::to_string(cam->hitch) + "/image_raw", 2,
           [this, cam](const sensor_msgs::ImageConstPtr& img,
                       const sensor_msgs::CameraInfoConstPtr& info) { onImage(*cam, img, info); });
+      cam->health.topic = cam->sub.getTopic();
       NODELET_INFO("camera hitch: hitch_%d from %s (marker %d, %.3f m, on '%s')", cam->hitch,
                    cam->sub.getTopic().c_str(), vehicle_.trailers[cam->hitch - 1].marker.id,
                    vehicle_.trailers[cam->hitch - 1].marker.size,
                    vehicle_.trailers[cam->hitch - 1].name.c_str());
     }
+    // /diagnostics once a second of wall time (also while the simulated clock stands still).
+    updater_ = std::make_unique<diagnostic_updater::Updater>(nh, getPrivateNodeHandle(), getName());
+    updater_->setHardwareID("hitch cameras");
+    for (auto& c : cameras_) {
+      Camera* cam = c.get();
+      updater_->add("hitch_" + std::to_string(cam->hitch) + " camera",
+                    [this, cam](diagnostic_updater::DiagnosticStatusWrapper& st) {
+                      std::lock_guard<std::mutex> lock(mutex_);
+                      fillStatus(cam->health, ros::Time::now().toSec(), frame_timeout_,
+                                 min_confidence_, st);
+                    });
+    }
+    diag_timer_ = nh.createWallTimer(
+        ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { updater_->force_update(); });
   }
 
   void onImage(Camera& cam, const sensor_msgs::ImageConstPtr& img,
                const sensor_msgs::CameraInfoConstPtr& info) {
     std::lock_guard<std::mutex> lock(mutex_);
-    ++cam.frames;
+    CameraHitchHealth& h = cam.health;
+    ++h.frames;
+    h.last_arrival = ros::Time::now().toSec();
+    h.last_stamp = img->header.stamp.toSec();
+    h.last_valid = false;
     if (!cam.estimator) {
       geometry_msgs::TransformStamped t;
       try {
@@ -103,6 +140,7 @@ class CameraHitchNodelet : public nodelet::Nodelet {
       } catch (const tf2::TransformException& e) {
         NODELET_WARN_THROTTLE(2.0, "camera hitch: hitch_%d: no mount yet (%s in %s): %s", cam.hitch,
                               img->header.frame_id.c_str(), cam.unit_frame.c_str(), e.what());
+        h.last_reason = "no camera mount in TF";
         return;
       }
       const auto& q = t.transform.rotation;
@@ -112,6 +150,7 @@ class CameraHitchNodelet : public nodelet::Nodelet {
       m.translation() = Eigen::Vector3d(p.x, p.y, p.z);
       cam.estimator =
           std::make_unique<CameraHitchEstimator>(params_, hitchViews(vehicle_, {m}, cam.hitch));
+      h.mount_known = true;
       NODELET_INFO("camera hitch: hitch_%d camera %s at (%.3f, %.3f, %.3f) m in %s", cam.hitch,
                    img->header.frame_id.c_str(), p.x, p.y, p.z, cam.unit_frame.c_str());
     }
@@ -132,7 +171,11 @@ class CameraHitchNodelet : public nodelet::Nodelet {
       NODELET_WARN_THROTTLE(5.0, "camera hitch: hitch_%d: no reading: %s", cam.hitch,
                             r.reason.c_str());
     else
-      ++cam.readings;
+      ++h.readings;
+    h.last_valid = r.valid;
+    h.last_reason = r.reason;
+    h.angle = r.valid ? r.angle : 0.0;
+    h.confidence = r.valid ? r.confidence : 0.0;
     sensor_msgs::JointState m;
     m.header.stamp = img->header.stamp;
     m.name.push_back("hitch_" + std::to_string(cam.hitch));
@@ -148,6 +191,9 @@ class CameraHitchNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher pub_;
+  double frame_timeout_ = 0.5, min_confidence_ = 0.5;
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  ros::WallTimer diag_timer_;
   std::mutex mutex_;  // callbacks may run on several threads of the manager
 };
 

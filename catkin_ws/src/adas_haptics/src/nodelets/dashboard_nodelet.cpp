@@ -208,6 +208,8 @@ class DashboardNodelet : public nodelet::Nodelet {
       s.stopped = state_.stopped;
       s.stop_reason = state_.stop_reason;
       s.stop_detail = state_.stop_detail;
+      s.hitch_source = state_.hitch_source;
+      s.hitch_degraded = state_.hitch_degraded;
     }
     const int direction = have_state_ ? state_.direction : 0;
     db::CameraView* views[2] = {&in.front, &in.rear};
