@@ -28,6 +28,9 @@
   <arg name="monitor_required" default="true" doc="the run ends when the referee exits (false in rostests)"/>
   <arg name="wheel_deg" default="0.0" doc="constant driver: wheel angle [deg]"/>
   <arg name="pedal" default="0.5" doc="constant driver: pedal [0..1]"/>
+  <arg name="camera_hitch" default="false"
+       doc="true: the hitch cameras too (adas_haptics/CameraHitch -> /camera_hitch/hitch_angles), cross-checked by the ADAS against the draw-wire sensors (HITCH_DISAGREE, adas.hitch_disagree_action); the simulator renders the hitch cameras only then"/>
+  <arg name="adas_file" default="$(find auriga_bringup)/config/adas/adas.yaml" doc="ADAS parameters (config/adas/adas.yaml)"/>
 
   <arg name="config" value="$(find auriga_bringup)/config"/>
   <arg name="plant_vehicle_file" value="$(eval plant_vehicle if '/' in plant_vehicle else config + '/vehicles/' + plant_vehicle + '.yaml')"/>
@@ -44,6 +47,8 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="wheel_deg" value="$(arg wheel_deg)"/>
     <arg name="pedal" value="$(arg pedal)"/>
+    <arg name="camera_hitch" value="$(arg camera_hitch)"/>
+    <arg name="adas_file" value="$(arg adas_file)"/>
     <!-- the driver waits until laser_odom runs, so that its map starts at the true start pose -->
     <arg name="start_delay" value="5.0"/>
     <arg name="map_odom" value="$(eval not laser_odom)"/>

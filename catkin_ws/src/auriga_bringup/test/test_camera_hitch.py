@@ -3,7 +3,10 @@
 (from /ground_truth/<unit> headings: beta_i = theta_{i-1} - theta_i) before the fault (RMS, worst,
 latency = arrival - image stamp, simulated time), then the draw-wire sensor of hitch 2 stuck at
 fault_time: the ADAS must stop with HITCH_DISAGREE (11) within max_time_to_find of the stuck
-reading being disagree_deg off the truth."""
+reading being disagree_deg off the truth.
+No-fault mode (fault_time < 0; camera_hitch_lane.test, a lane experiment): the accuracy over
+`observe` s of simulated time, and no HITCH_DISAGREE stop at all (no false stop), the hitch angles
+from the draw-wire sensors throughout (AdasState.hitch_source)."""
 import bisect
 import math
 import sys
@@ -14,6 +17,7 @@ import rostest
 from adas_haptics.msg import AdasState
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
+from std_msgs.msg import String
 
 HITCH_DISAGREE = 11
 
@@ -33,7 +37,7 @@ class CameraHitchTest(unittest.TestCase):
         units = ["base_link", "trailer_1", "trailer_2"]
         truth = {u: ([], []) for u in units}  # stamps, headings
         camera = []  # (stamp, arrival, name, angle, confidence)
-        states = []  # (time, reason, detail)
+        states = []  # (time, reason, detail, hitch_source)
         wire = []  # (stamp, beta_2) draw-wire
 
         def gt(u):
@@ -50,7 +54,7 @@ class CameraHitchTest(unittest.TestCase):
                 camera.append((m.header.stamp.to_sec(), now, n, m.position[i], m.effort[i]))
 
         def on_state(m):
-            states.append((m.header.stamp.to_sec(), m.stop_reason, m.stop_detail))
+            states.append((m.header.stamp.to_sec(), m.stop_reason, m.stop_detail, m.hitch_source))
 
         def on_wire(m):
             if len(m.position) >= 2:
@@ -59,10 +63,19 @@ class CameraHitchTest(unittest.TestCase):
         subs.append(rospy.Subscriber("/camera_hitch/hitch_angles", JointState, on_cam, queue_size=100))
         subs.append(rospy.Subscriber("/adas/state", AdasState, on_state, queue_size=2000))
         subs.append(rospy.Subscriber("/hitch_angles", JointState, on_wire, queue_size=2000))
-        end = fault_time + observe
+        # The lane referee's verdict (latched): a safety stop ends the experiment, so "completed"
+        # also says that no stop was given (the test's own /adas/state copy may drop messages).
+        expected = rospy.get_param("~expected_outcome", "")
+        outcome = []
+        subs.append(rospy.Subscriber("/experiment/outcome", String, lambda m: outcome.append(m.data)))
+        no_fault = fault_time < 0
+        end = (0.0 if no_fault else fault_time) + observe
         wall_limit = rospy.Time.now()
-        while not rospy.is_shutdown() and (rospy.Time.now().to_sec() < end or not camera):
+        while not rospy.is_shutdown() and (rospy.Time.now().to_sec() < end or not camera or
+                                           (expected and not outcome)):
             rospy.sleep(0.1)
+        for s in subs:  # a snapshot: the callbacks stop appending
+            s.unregister()
         self.assertTrue(camera, "no /camera_hitch/hitch_angles message")
 
         def heading(u, t):
@@ -79,7 +92,7 @@ class CameraHitchTest(unittest.TestCase):
         # Accuracy and latency over the whole run (the cameras are not affected by the fault).
         for name in ("hitch_1", "hitch_2"):
             i = int(name[-1])
-            errs, lat, frames, valid = [], [], 0, 0
+            errs, lat, frames, valid, seen = [], [], 0, 0, []
             for stamp, arrival, n, angle, conf in camera:
                 if n != name or stamp < 1.0:
                     continue
@@ -89,6 +102,7 @@ class CameraHitchTest(unittest.TestCase):
                 valid += 1
                 b = true_beta(i, stamp)
                 if b is not None:
+                    seen.append(b)
                     errs.append(angle - b)
                     lat.append(arrival - stamp)
             self.assertGreater(frames, 0, name)
@@ -97,11 +111,30 @@ class CameraHitchTest(unittest.TestCase):
             worst = max(abs(e) for e in errs)
             lat.sort()
             print("[camera_hitch] %s: %d frames, %d readings, RMS %.3f deg, worst %.3f deg, latency "
-                  "median %.3f s, max %.3f s (simulated time)" % (
+                  "median %.3f s, max %.3f s (simulated time); true angle %.1f..%.1f deg" % (
                       name, frames, valid, math.degrees(rms), math.degrees(worst),
-                      lat[len(lat) // 2], lat[-1]))
+                      lat[len(lat) // 2], lat[-1], math.degrees(min(seen)), math.degrees(max(seen))))
             self.assertLess(math.degrees(rms), rospy.get_param("~max_rms_deg"), name)
             self.assertLess(math.degrees(worst), rospy.get_param("~max_worst_deg"), name)
+
+        if no_fault:
+            disagree = [s for s in states if s[1] == HITCH_DISAGREE]
+            stops = {}
+            for s in states:
+                stops[s[1]] = stops.get(s[1], 0) + 1
+            sources = sorted(set(s[3] for s in states))
+            print("[camera_hitch] no fault, %.1f s of simulated time: %d states, HITCH_DISAGREE in "
+                  "%d (false stops), states by stop reason %s, hitch sources %s" % (
+                      states[-1][0] - states[0][0], len(states), len(disagree), stops, sources))
+            self.assertGreater(len(states), 50 * observe, "too few /adas/state messages")
+            self.assertFalse(disagree, "false HITCH_DISAGREE stop: %s" % (disagree[:1],))
+            self.assertEqual(sources, ["draw_wire"], "hitch source other than the draw-wire")
+            if expected:
+                print("[camera_hitch] experiment outcome at %.1f s: %s" % (states[-1][0], outcome[0]))
+                self.assertTrue(outcome[0].startswith(expected + ":"),
+                                "expected %s, got '%s'" % (expected, outcome[0]))
+            del subs, wall_limit
+            return
 
         # No HITCH_DISAGREE before the fault; found soon after the stuck reading is off.
         before = [s for s in states if s[0] < fault_time and s[1] == HITCH_DISAGREE]
