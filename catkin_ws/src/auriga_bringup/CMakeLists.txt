@@ -96,6 +96,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/camera_hitch.test)
   # the reverse lane experiment with the hitch cameras, no fault: accuracy, no false stop
   add_rostest(test/camera_hitch_lane.test)
+  # degraded mode (adas.hitch_disagree_action camera): the stuck draw-wire replaced by the camera
+  add_rostest(test/camera_hitch_degraded.test)
   # the controls say 70 deg on a 60 deg force-feedback bound (a driver leaning on it): the
   # vehicle keeps moving at g_m; past the wheel's range it stops
   add_rostest_gtest(test_wheel_past_bound test/wheel_past_bound.test test/test_wheel_past_bound.cpp)

@@ -54,7 +54,8 @@ class CameraHitchTest(unittest.TestCase):
                 camera.append((m.header.stamp.to_sec(), now, n, m.position[i], m.effort[i]))
 
         def on_state(m):
-            states.append((m.header.stamp.to_sec(), m.stop_reason, m.stop_detail, m.hitch_source))
+            states.append((m.header.stamp.to_sec(), m.stop_reason, m.stop_detail, m.hitch_source,
+                           m.stopped, m.v_s, m.pedal, m.hitch_degraded))
 
         def on_wire(m):
             if len(m.position) >= 2:
@@ -151,6 +152,30 @@ class CameraHitchTest(unittest.TestCase):
                 exceeded = t
                 break
         self.assertIsNotNone(exceeded, "the true hitch 2 never left the stuck reading by the threshold")
+        factor = rospy.get_param("~degraded_speed_factor", 0.0)
+        if factor > 0:
+            # adas.hitch_disagree_action camera: the frozen draw-wire is replaced by the camera,
+            # the vehicle goes on at factor x the pedal's speed, without a stop.
+            switched = [s for s in states if s[0] >= fault_time and s[3] == "camera"]
+            self.assertTrue(switched, "never on the camera (last state: %s)" % (states[-1:],))
+            t_switch = switched[0][0]
+            after = [s for s in states if s[0] >= t_switch]
+            stops = [s for s in after if s[4]]
+            fastest = max(s[5] / max(s[6] * rospy.get_param("~max_speed"), 1e-9) for s in after)
+            on_camera = sum(1 for s in after if s[3] == "camera" and s[7])
+            print("[camera_hitch] stuck hitch_2 at %.2f s, %.1f deg off at %.2f s, on the camera at "
+                  "%.2f s (%.2f s later): %d of %d states after it on the camera (degraded), %d "
+                  "stopped, speed at most %.3f x the pedal's; all stop reasons after the fault %s" % (
+                      fault_time, rospy.get_param("~disagree_deg"), exceeded, t_switch,
+                      t_switch - exceeded, on_camera, len(after), len(stops), fastest,
+                      sorted(set(s[1] for s in states if s[0] >= fault_time))))
+            self.assertLess(t_switch - exceeded, rospy.get_param("~max_time_to_find"))
+            self.assertFalse(stops, "stopped on the camera: %s" % (stops[:1],))
+            self.assertEqual(on_camera, len(after))
+            self.assertLessEqual(fastest, factor + 1e-6)
+            self.assertGreater(fastest, 0.9 * factor, "not moving on the camera")
+            del subs, wall_limit
+            return
         found = [s for s in states if s[0] >= fault_time and s[1] == HITCH_DISAGREE]
         self.assertTrue(found, "no HITCH_DISAGREE after the stuck hitch_2 (last state: %s)" % (states[-1:],))
         print("[camera_hitch] stuck hitch_2 at %.2f s, %.1f deg off at %.2f s, HITCH_DISAGREE at "
