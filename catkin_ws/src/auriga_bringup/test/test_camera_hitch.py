@@ -17,6 +17,7 @@ import rostest
 from adas_haptics.msg import AdasState
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
+from diagnostic_msgs.msg import DiagnosticArray
 from std_msgs.msg import String
 
 HITCH_DISAGREE = 11
@@ -66,6 +67,14 @@ class CameraHitchTest(unittest.TestCase):
         subs.append(rospy.Subscriber("/hitch_angles", JointState, on_wire, queue_size=2000))
         # The lane referee's verdict (latched): a safety stop ends the experiment, so "completed"
         # also says that no stop was given (the test's own /adas/state copy may drop messages).
+        diag = {}  # status name -> levels seen (the CameraHitch nodelet's, one per hitch camera)
+
+        def on_diag(m):
+            for st in m.status:
+                if st.name.endswith(" camera") and "hitch_" in st.name:
+                    diag.setdefault(st.name, []).append((ord(st.level) if isinstance(st.level, bytes) else st.level, st.message))
+
+        subs.append(rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag, queue_size=50))
         expected = rospy.get_param("~expected_outcome", "")
         outcome = []
         subs.append(rospy.Subscriber("/experiment/outcome", String, lambda m: outcome.append(m.data)))
@@ -130,6 +139,14 @@ class CameraHitchTest(unittest.TestCase):
             self.assertGreater(len(states), 50 * observe, "too few /adas/state messages")
             self.assertFalse(disagree, "false HITCH_DISAGREE stop: %s" % (disagree[:1],))
             self.assertEqual(sources, ["draw_wire"], "hitch source other than the draw-wire")
+            print("[camera_hitch] /diagnostics: %s" % {
+                n: "%d statuses, levels %s, last '%s'" % (len(v), sorted(set(l for l, _ in v)), v[-1][1])
+                for n, v in diag.items()})
+            for k in (1, 2):
+                names = [n for n in diag if n.endswith("hitch_%d camera" % k)]
+                self.assertTrue(names, "no /diagnostics status of the hitch_%d camera" % k)
+                # after the first second (no image yet: STALE) every status OK
+                self.assertEqual(diag[names[0]][-1][0], 0, diag[names[0]][-1])
             if expected:
                 print("[camera_hitch] experiment outcome at %.1f s: %s" % (states[-1][0], outcome[0]))
                 self.assertTrue(outcome[0].startswith(expected + ":"),
