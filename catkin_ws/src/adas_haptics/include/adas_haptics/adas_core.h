@@ -36,6 +36,10 @@
 // the wheel's own range (ControlsSample::wheel_range, + wheel_tolerance) g_s is held at +-g_m and
 // AdasOutput::wheel_at_limit is raised; only a reading beyond that range, or a non-finite one,
 // stops the vehicle.
+// Hitch sensing: the draw-wire angles are cross-checked against the camera's
+// (setCameraHitchAngles, HITCH_DISAGREE); with hitch_disagree_action camera or draw_wire one source
+// shown faulty is set aside and the vehicle goes on on the other at degraded_speed_factor of the
+// pedal's speed (AdasOutput::hitch_source, degraded); the default stops.
 #pragma once
 
 #include <auriga_trailers/kinematics.h>
@@ -216,7 +220,8 @@ class AdasTransform {
   /// The adapter counts the publishers on the command topic; more than one stops the vehicle.
   void setSecondPublisher(bool present, const std::string& who = "");
 
-  /// One control cycle at time `now` [s]. Allocation-free unless the stop detail changes.
+  /// One control cycle at time `now` [s]. Allocation-free unless the stop detail or the degraded
+  /// mode's detail changes.
   const AdasOutput& step(double now);
 
   const AdasOutput& output() const { return out_; }
