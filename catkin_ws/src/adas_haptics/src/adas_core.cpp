@@ -713,12 +713,13 @@ const AdasOutput& AdasTransform::step(double now) {
     if (envelope_stop_) {
       out_.v_s = 0.0;
       reason = StopReason::kEnvelopeStop;
-      char buf[160];
+      char buf[200];
       std::snprintf(buf, sizeof(buf),
                     "no set-point keeps the hitches %.1f deg inside their limits (predicted %.2f "
-                    "deg short)",
+                    "deg short)%s",
                     (vehicle_.envelope.margin + vehicle_.envelope.allowance) / kDeg,
-                    -out_.predicted_margin / kDeg);
+                    -out_.predicted_margin / kDeg,
+                    direction_ < 0 ? "; select forward to straighten the train" : "");
       detail = buf;
     }
     Twist2D cmd;
