@@ -46,17 +46,24 @@ double start(AdasTransform& a, int lever) {
 }
 
 /// The plant of the core (chain kinematics, motors with their lag, track saturation) driven by
-/// the ADAS's command for one 10 ms cycle in 1 ms steps.
+/// the ADAS's command for one 10 ms cycle in 1 ms steps. The tractor's body turns `1 - yaw_slip`
+/// and moves `1 - long_slip` times what its tracks say (a skid-steer on paved ground).
 struct Plant {
   explicit Plant(const VehicleConfig& v) : chain(v), integ(chain), act(v.tractor) {}
   Plant(const Plant&) = delete;  // integ refers to chain
   void drive(const AdasOutput& o) {
-    for (int j = 0; j < 10; ++j) integ.step(s, act.step(o.cmd, 1e-3), 1e-3);
+    for (int j = 0; j < 10; ++j) {
+      const auriga_trailers::Twist2D tracks = act.step(o.cmd, 1e-3);
+      body = {tracks.v * (1 - long_slip), tracks.w * (1 - yaw_slip)};
+      integ.step(s, body, 1e-3);
+    }
   }
   auriga_trailers::TrailerChain chain;
   auriga_trailers::ChainIntegrator integ;
   auriga_trailers::TractorActuator act;
   auriga_trailers::ChainState s{{0, 0, 0}, {0, 0}};
+  double yaw_slip = 0.0, long_slip = 0.0;
+  auriga_trailers::Twist2D body;  ///< the tractor's twist of the last step
 };
 }  // namespace
 
@@ -460,29 +467,23 @@ double reverseOnSlippingGround(const VehicleConfig& believed, const VehicleConfi
                                AdasParams p, double yaw_slip, double long_slip, double seconds,
                                double* gain = nullptr) {
   AdasTransform a(believed, p);
-  const auriga_trailers::TrailerChain chain(truth);
-  auriga_trailers::ChainIntegrator plant(chain);
-  auriga_trailers::TractorActuator motors(truth.tractor);
-  auriga_trailers::ChainState s;
-  s.beta.assign(truth.trailers.size(), 0.0);
-  std::vector<auriga_trailers::Twist2D> units(chain.numUnits());
+  Plant plant(truth);
+  plant.yaw_slip = yaw_slip;
+  plant.long_slip = long_slip;
+  std::vector<auriga_trailers::Twist2D> units(plant.chain.numUnits());
   double g_s = 0.0, ratio = 0.0;
   const int steps = static_cast<int>(seconds / p.control_period);
   for (int k = 0; k < steps; ++k) {
     const double t = k * p.control_period;
     a.setControls({t, 30 * kDeg, k < 50 ? 0.0 : 0.5, -1});
-    a.setHitchAngles(t, s.beta);
+    a.setHitchAngles(t, plant.s.beta);
     const AdasOutput& o = a.step(t);
     EXPECT_FALSE(o.stopped && k > 60) << "t = " << t << ": " << o.detail;
     if (o.stopped && k > 60) return NAN;
     g_s = o.g_s;
     if (gain) *gain = o.curvature_gain;
-    for (int j = 0; j < 10; ++j) {
-      const auriga_trailers::Twist2D tracks = motors.step(o.cmd, 1e-3);
-      const auriga_trailers::Twist2D body{tracks.v * (1 - long_slip), tracks.w * (1 - yaw_slip)};
-      plant.step(s, body, 1e-3);
-      chain.propagate(body, s.beta.data(), units.data());
-    }
+    plant.drive(o);
+    plant.chain.propagate(plant.body, plant.s.beta.data(), units.data());
     const auriga_trailers::Twist2D& last = units.back();
     ratio = last.v != 0.0 ? -(last.w / last.v) / g_s : 0.0;  // driver's frame: -w/v
   }
